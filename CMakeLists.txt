@@ -1,0 +1,75 @@
+# NNSVolume: exact visibility sorting and projected-tetrahedra volume rendering of unstructured
+# grids (Stein, Becker & Max 1994) as a VTK external module.
+cmake_minimum_required(VERSION 3.16)
+project(NNSVolume VERSION 0.1.0 LANGUAGES C CXX)
+
+list(INSERT CMAKE_MODULE_PATH 0 "${CMAKE_CURRENT_SOURCE_DIR}/Module")
+include(NNSVolumeHelpers)
+
+set(BUILD_SHARED_LIBS ON CACHE BOOL "NNSVolume is always built as shared libraries" FORCE)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+include(CTest)
+
+option(NNSVOLUME_WRAP_PYTHON "Build the nnsvolume Python package" ON)
+
+# The one VTK: ParaView 5.11's (VTK 9.2) by default; any VTK >= 9.1 through VTK_DIR.
+nnsvolume_find_vtk()
+
+# Debian's Python imports from lib/python3/dist-packages, not the versioned site-packages
+# folder VTK's helper proposes; make that the default so an install into /usr/local imports
+# with no PYTHONPATH.
+set(NNSVOLUME_PYTHON_DESTINATION "lib/python3/dist-packages"
+  CACHE STRING "Where the nnsvolume Python package is installed, relative to the prefix")
+set(NNSVOLUME_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/NNSVolume")
+set(NNSVOLUME_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${NNSVOLUME_PYTHON_DESTINATION}")
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+# Tests of the modules live beside them (<Module>/Testing); VTK's module system adds those
+# directories when BUILD_TESTING is on.  Baselines are plain PNG files, used in place.
+set(NNSVOLUME_TEST_DATA_TARGET NNSVolumeData)
+set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
+
+vtk_module_scan(
+  MODULE_FILES        "${CMAKE_CURRENT_SOURCE_DIR}/Sorting/vtk.module"
+                      "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
+  REQUEST_MODULES     NNSVolume::Sorting NNSVolume::Rendering
+  PROVIDES_MODULES    nnsvolume_modules
+  ENABLE_TESTS        "${BUILD_TESTING}")
+
+vtk_module_build(
+  MODULES             ${nnsvolume_modules}
+  PACKAGE             NNSVolume
+  INSTALL_EXPORT      NNSVolume
+  INSTALL_HEADERS     ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/nnsvolume"
+  CMAKE_DESTINATION   "${NNSVOLUME_CMAKE_DESTINATION}"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/NNSVolume"
+  VERSION             "${PROJECT_VERSION}"
+  SOVERSION           "${PROJECT_VERSION_MAJOR}"
+  TEST_DATA_TARGET    "${NNSVOLUME_TEST_DATA_TARGET}"
+  TEST_INPUT_DATA_DIRECTORY  "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data"
+  TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/ExternalData/Testing/Data"
+  TEST_OUTPUT_DIRECTORY      "${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
+
+if (NNSVOLUME_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif ()
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+  ExternalData_Add_Target("${NNSVOLUME_TEST_DATA_TARGET}")
+endif ()
+
+include(NNSVolumePackage)

@@ -1,0 +1,51 @@
+# NNSVolume: the README's commands.
+#
+#   make demo      renders the built-in dataset to a PNG and prints its path
+#   make test      builds and runs the whole test suite headless (under Xvfb)
+#   make build     installs missing Debian packages, configures and builds into build/
+#   make install   installs into /usr/local (PREFIX=...)
+#
+# Debian's VTK and ParaView are built for X only (no OSMesa, no EGL), so every render, in
+# the tests too, runs on Mesa's llvmpipe inside an Xvfb server started by xvfb-run.
+
+BUILD_DIR ?= build
+PREFIX ?= /usr/local
+PYTHON := /usr/bin/python3
+CMAKE_ARGS ?=
+JOBS ?= $(shell nproc)
+XVFB := xvfb-run -a -s "-screen 0 1280x1024x24"
+DEMO_PNG := $(BUILD_DIR)/nnsvolume-demo.png
+PYTHON_BUILD_DIR := $(BUILD_DIR)/lib/python3/dist-packages
+
+.PHONY: all deps configure build demo test install clean
+
+all: build
+
+deps:
+	@sh Module/install-dependencies.sh
+
+$(BUILD_DIR)/build.ninja: CMakeLists.txt | deps
+	cmake -S . -B $(BUILD_DIR) -G Ninja \
+	  -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_INSTALL_PREFIX=$(PREFIX) \
+	  -DPython3_EXECUTABLE=$(PYTHON) \
+	  -DBUILD_TESTING=ON \
+	  $(CMAKE_ARGS)
+
+configure: deps $(BUILD_DIR)/build.ninja
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+demo: build
+	@PYTHONPATH=$(CURDIR)/$(PYTHON_BUILD_DIR) $(XVFB) $(PYTHON) -m nnsvolume render -o $(DEMO_PNG)
+
+test: build
+	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS)
+
+install: build
+	cmake --install $(BUILD_DIR)
+	-ldconfig
+
+clean:
+	rm -rf $(BUILD_DIR)

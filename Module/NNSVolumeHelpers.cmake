@@ -1,0 +1,56 @@
+# CMake helpers of the NNSVolume project.
+
+# The VTK components the modules, their tests and the Python package use.  Listing them
+# (rather than finding ParaView with no components) keeps ParaView's Qt parts out.
+set(NNSVOLUME_VTK_COMPONENTS
+  CommonCore
+  CommonDataModel
+  CommonExecutionModel
+  CommonMath
+  CommonSystem
+  CommonTransforms
+  FiltersCore
+  FiltersGeneral
+  FiltersSources
+  IOLegacy
+  IOXML
+  ImagingCore
+  InteractionStyle
+  RenderingCore
+  RenderingOpenGL2
+  RenderingVolume
+  RenderingVolumeOpenGL2
+  TestingCore
+  TestingRendering)
+
+# Find the project's one VTK.  With no VTK_DIR given this is the VTK that ParaView carries
+# (Debian: <libdir>/cmake/paraview-5.11/vtk); a plain VTK >= 9.1 is used when VTK_DIR points
+# at it.
+macro(nnsvolume_find_vtk)
+  if (NOT VTK_DIR)
+    find_path(NNSVOLUME_PARAVIEW_CMAKE_DIR
+      NAMES paraview-config.cmake
+      PATH_SUFFIXES
+        lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11
+        lib/cmake/paraview-5.11
+      DOC "ParaView's CMake package folder, whose vtk/ subfolder holds ParaView's VTK")
+    if (NNSVOLUME_PARAVIEW_CMAKE_DIR)
+      set(VTK_DIR "${NNSVOLUME_PARAVIEW_CMAKE_DIR}/vtk" CACHE PATH "VTK's CMake package folder")
+    endif ()
+  endif ()
+  find_package(VTK 9.1 REQUIRED
+    COMPONENTS ${NNSVOLUME_VTK_COMPONENTS}
+    OPTIONAL_COMPONENTS Python WrappingPythonCore)
+  message(STATUS "NNSVolume: VTK ${VTK_VERSION} from ${VTK_DIR}")
+endmacro()
+
+# Run a Python test with the system interpreter (vtk_add_test_python's default one passes
+# --enable-bt, which /usr/bin/python3 rejects) with the build tree's package on the path.
+function(nnsvolume_add_python_test name script)
+  add_test(NAME "${name}"
+    COMMAND "${Python3_EXECUTABLE}" "${script}" ${ARGN})
+  set_tests_properties("${name}" PROPERTIES
+    LABELS "NNSVolume;Python"
+    ENVIRONMENT "PYTHONPATH=${NNSVOLUME_PYTHON_BUILD_DIR};NNSVOLUME_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary;NNSVOLUME_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    SKIP_RETURN_CODE 125)
+endfunction()

@@ -1,0 +1,4 @@
+vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
+  NO_DATA
+  TestNNSProjectedTetrahedraMapper.cxx)
+vtk_test_cxx_executable(NNSVolumeRenderingCxxTests tests RENDERING_FACTORY)

@@ -1,0 +1,4 @@
+vtk_module_add_module(NNSVolume::Sorting
+  CLASSES
+    vtkNNSPistonSource
+    vtkNNSVisibilitySort)

@@ -1,0 +1,4 @@
+add_subdirectory(Cxx)
+if (NNSVOLUME_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()

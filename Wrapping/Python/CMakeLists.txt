@@ -1,0 +1,43 @@
+# The nnsvolume Python package: the wrapped modules (nnsvolume.NNSVolumeSorting,
+# nnsvolume.NNSVolumeRendering) plus the pure-Python helpers and the command line.
+vtk_module_wrap_python(
+  MODULES             ${nnsvolume_modules}
+  TARGET              NNSVolume::Python
+  WRAPPED_MODULES     nnsvolume_wrapped_modules
+  PYTHON_PACKAGE      nnsvolume
+  MODULE_DESTINATION  "${NNSVOLUME_PYTHON_DESTINATION}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  CMAKE_DESTINATION   "${NNSVOLUME_CMAKE_DESTINATION}"
+  INSTALL_EXPORT      NNSVolumePython
+  BUILD_STATIC        OFF
+  INSTALL_HEADERS     ON)
+
+# The wrapping makes no __init__.py; ours is generated so it carries the version.
+configure_file(nnsvolume/__init__.py.in "${CMAKE_CURRENT_BINARY_DIR}/nnsvolume/__init__.py" @ONLY)
+set(nnsvolume_python_sources
+  "${CMAKE_CURRENT_BINARY_DIR}/nnsvolume/__init__.py"
+  "${CMAKE_CURRENT_SOURCE_DIR}/nnsvolume/__main__.py"
+  "${CMAKE_CURRENT_SOURCE_DIR}/nnsvolume/cli.py"
+  "${CMAKE_CURRENT_SOURCE_DIR}/nnsvolume/scene.py")
+
+set(nnsvolume_python_outputs)
+foreach (source IN LISTS nnsvolume_python_sources)
+  get_filename_component(name "${source}" NAME)
+  set(output "${NNSVOLUME_PYTHON_BUILD_DIR}/nnsvolume/${name}")
+  add_custom_command(
+    OUTPUT  "${output}"
+    DEPENDS "${source}"
+    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${source}" "${output}"
+    COMMENT "Copying nnsvolume/${name} to the build tree")
+  list(APPEND nnsvolume_python_outputs "${output}")
+endforeach ()
+add_custom_target(nnsvolume_python_package ALL DEPENDS ${nnsvolume_python_outputs})
+
+install(FILES ${nnsvolume_python_sources}
+  DESTINATION "${NNSVOLUME_PYTHON_DESTINATION}/nnsvolume"
+  COMPONENT python)
+# The `nnsvolume` command.
+install(PROGRAMS "${CMAKE_CURRENT_SOURCE_DIR}/nnsvolume-launcher"
+  DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  RENAME nnsvolume
+  COMPONENT python)
