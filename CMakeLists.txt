@@ -1,6 +1,6 @@
 # NNSVolume: exact visibility sorting and projected-tetrahedra volume rendering of unstructured
 # grids (Stein, Becker & Max 1994) as a VTK external module.
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.20)
 project(NNSVolume VERSION 0.1.0 LANGUAGES C CXX)
 
 list(INSERT CMAKE_MODULE_PATH 0 "${CMAKE_CURRENT_SOURCE_DIR}/Module")
@@ -22,10 +22,11 @@ option(NNSVOLUME_WRAP_PYTHON "Build the nnsvolume Python package" ON)
 # The one VTK: ParaView 5.11's (VTK 9.2) by default; any VTK >= 9.1 through VTK_DIR.
 nnsvolume_find_vtk()
 
-# Debian's Python imports from lib/python3/dist-packages, not the versioned site-packages
-# folder VTK's helper proposes; make that the default so an install into /usr/local imports
-# with no PYTHONPATH.
-set(NNSVOLUME_PYTHON_DESTINATION "lib/python3/dist-packages"
+# Where the system Python imports from under the install prefix, so that an install needs
+# no PYTHONPATH: on Debian lib/python3/dist-packages for /usr, lib/python3.X/dist-packages
+# for /usr/local -- not the lib/python3.X/site-packages that VTK's helper proposes.
+nnsvolume_python_destination(nnsvolume_default_python_destination)
+set(NNSVOLUME_PYTHON_DESTINATION "${nnsvolume_default_python_destination}"
   CACHE STRING "Where the nnsvolume Python package is installed, relative to the prefix")
 set(NNSVOLUME_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/NNSVolume")
 set(NNSVOLUME_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${NNSVOLUME_PYTHON_DESTINATION}")

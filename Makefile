@@ -15,7 +15,6 @@ CMAKE_ARGS ?=
 JOBS ?= $(shell nproc)
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24"
 DEMO_PNG := $(BUILD_DIR)/nnsvolume-demo.png
-PYTHON_BUILD_DIR := $(BUILD_DIR)/lib/python3/dist-packages
 
 .PHONY: all deps configure build demo test install clean
 
@@ -38,7 +37,7 @@ build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 demo: build
-	@PYTHONPATH=$(CURDIR)/$(PYTHON_BUILD_DIR) $(XVFB) $(PYTHON) -m nnsvolume render -o $(DEMO_PNG)
+	@$(XVFB) $(BUILD_DIR)/bin/nnsvolume render -o $(DEMO_PNG)
 
 test: build
 	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS)

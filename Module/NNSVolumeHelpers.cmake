@@ -12,6 +12,7 @@ set(NNSVOLUME_VTK_COMPONENTS
   FiltersCore
   FiltersGeneral
   FiltersSources
+  IOImage
   IOLegacy
   IOXML
   ImagingCore
@@ -53,4 +54,28 @@ function(nnsvolume_add_python_test name script)
     LABELS "NNSVolume;Python"
     ENVIRONMENT "PYTHONPATH=${NNSVOLUME_PYTHON_BUILD_DIR};NNSVOLUME_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary;NNSVOLUME_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     SKIP_RETURN_CODE 125)
+endfunction()
+
+# The folder, relative to CMAKE_INSTALL_PREFIX, from which Python3_EXECUTABLE imports
+# packages installed under that prefix (Debian patches sysconfig with its own schemes).
+function(nnsvolume_python_destination out)
+  execute_process(
+    COMMAND "${Python3_EXECUTABLE}" -c [=[
+import os, sys, sysconfig
+prefix = os.path.normpath(sys.argv[1])
+schemes = sysconfig.get_scheme_names()
+if prefix == "/usr" and "deb_system" in schemes:
+    path = sysconfig.get_path("purelib", "deb_system", vars={"base": "/usr", "platbase": "/usr"})
+elif prefix == "/usr/local" and "posix_local" in schemes:
+    path = sysconfig.get_path("purelib", "posix_local", vars={"base": "/usr", "platbase": "/usr"})
+else:
+    path = sysconfig.get_path("purelib", "posix_prefix", vars={"base": prefix, "platbase": prefix})
+print(os.path.relpath(path, prefix), end="")
+]=] "${CMAKE_INSTALL_PREFIX}"
+    OUTPUT_VARIABLE destination
+    RESULT_VARIABLE result)
+  if (NOT result EQUAL 0 OR NOT destination)
+    set(destination "lib/python3/dist-packages")
+  endif ()
+  set("${out}" "${destination}" PARENT_SCOPE)
 endfunction()

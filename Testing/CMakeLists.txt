@@ -18,3 +18,13 @@ gtest_discover_tests(NNSVolumeUnitTests
   PROPERTIES LABELS "NNSVolume;GTest")
 
 add_subdirectory(Benchmarks)
+
+# find_package(NNSVolume) from another project, against an install of this build.
+add_test(NAME NNSVolume.InstalledPackage
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Package"
+    "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary/InstalledPackage"
+    "-DVTK_DIR=${VTK_DIR}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Package/TestInstalledPackage.cmake")
+set_tests_properties(NNSVolume.InstalledPackage PROPERTIES LABELS "NNSVolume;Package")

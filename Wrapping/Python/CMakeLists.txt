@@ -41,3 +41,8 @@ install(PROGRAMS "${CMAKE_CURRENT_SOURCE_DIR}/nnsvolume-launcher"
   DESTINATION "${CMAKE_INSTALL_BINDIR}"
   RENAME nnsvolume
   COMPONENT python)
+
+# `build/bin/nnsvolume`: the command run from the build tree, with the build tree's package.
+configure_file(nnsvolume-build-launcher.in "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/nnsvolume"
+  @ONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+  WORLD_READ WORLD_EXECUTE)

@@ -5,12 +5,13 @@
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
 
+#include "NNSImageTest.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -70,10 +71,10 @@ int TestNNSProjectedTetrahedraMapper(int argc, char* argv[])
   renderer->ResetCameraClippingRange();
   window->Render();
 
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
+  const int result = nnstest::RegressionTestImage(window, argc, argv);
+  if (result == vtkTesting::DO_INTERACTOR)
   {
     interactor->Start();
   }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return result == vtkTesting::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -8,7 +8,7 @@ import unittest
 
 import numpy as np
 import vtk
-from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import nnsvolume
 
@@ -51,13 +51,13 @@ class RenderFromPython(unittest.TestCase):
         reader = vtk.vtkPNGReader()
         reader.SetFileName(BASELINE)
         reader.Update()
-        difference = vtk.vtkImageDifference()
-        difference.SetInputData(to_image(self.pixels))
-        difference.SetImageData(reader.GetOutput())
-        difference.Update()
-        # vtkRegressionTestImage's default threshold.
-        self.assertLess(difference.GetThresholdedError(), 0.05)
-
+        height, width, _ = self.pixels.shape
+        baseline = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+        baseline = baseline.reshape(height, width, -1)[::-1, :, :3].astype(int)
+        # llvmpipe renders deterministically: at most 0.2% of the pixels may be off by more
+        # than 12 in a channel (VTK's own image difference forgives far more).
+        differing = (np.abs(self.pixels.astype(int) - baseline).max(axis=2) > 12).mean()
+        self.assertLessEqual(differing, 0.002)
 
 if __name__ == "__main__":
     unittest.main()
