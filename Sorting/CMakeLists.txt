@@ -1,4 +1,12 @@
 vtk_module_add_module(NNSVolume::Sorting
   CLASSES
     vtkNNSPistonSource
-    vtkNNSVisibilitySort)
+    vtkNNSVisibilitySort
+  SOURCES
+    vtkNNSConvexCells.cxx
+    vtkNNSOrderings.cxx
+    vtkNNSPairTests.cxx
+  PRIVATE_HEADERS
+    vtkNNSConvexCells.h
+    vtkNNSOrderings.h
+    vtkNNSPairTests.h)

@@ -1,111 +1,38 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSVisibilitySort.h"
 
-#include "vtkArrayDispatch.h"
+#include "vtkNNSConvexCells.h"
+#include "vtkNNSOrderings.h"
+#include "vtkNNSPairTests.h"
+
 #include "vtkCamera.h"
-#include "vtkCellType.h"
-#include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
-#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointSet.h"
-#include "vtkPoints.h"
-#include "vtkSMPTools.h"
-#include "vtkUnstructuredGrid.h"
+#include "vtkTimerLog.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <numeric>
 #include <vector>
-
-namespace
-{
-// The cells the paper sorts: linear 3-D cells, each a convex polyhedron when well formed.
-// Higher-order cells are not polyhedra and are left to a tessellating filter.
-bool IsSortableCellType(int type)
-{
-  switch (type)
-  {
-    case VTK_TETRA:
-    case VTK_VOXEL:
-    case VTK_HEXAHEDRON:
-    case VTK_WEDGE:
-    case VTK_PYRAMID:
-    case VTK_PENTAGONAL_PRISM:
-    case VTK_HEXAGONAL_PRISM:
-    case VTK_POLYHEDRON:
-      return true;
-    default:
-      return false;
-  }
-}
-
-// Stage 1 of the paper ("The Sorting Algorithm"): apply every viewing transformation to the
-// vertices to obtain screen coordinates with a perspective-corrected Z.  A point on or
-// behind the eye plane (w <= 0) has no screen position; its Z is set nearer than any point
-// in front of the eye, which is where the perspective-corrected Z tends as w -> 0+.
-struct TransformToScreen
-{
-  const double* M; // row-major 4x4: projection * view * model
-  double* Screen;
-
-  template <typename ArrayT>
-  void operator()(ArrayT* points)
-  {
-    const auto range = vtk::DataArrayTupleRange<3>(points);
-    vtkSMPTools::For(0, range.size(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const auto p = range[i];
-        this->Apply(static_cast<double>(p[0]), static_cast<double>(p[1]),
-          static_cast<double>(p[2]), this->Screen + 3 * i);
-      }
-    });
-  }
-
-  void Apply(double x, double y, double z, double* out) const
-  {
-    const double* m = this->M;
-    const double sx = m[0] * x + m[1] * y + m[2] * z + m[3];
-    const double sy = m[4] * x + m[5] * y + m[6] * z + m[7];
-    const double sz = m[8] * x + m[9] * y + m[10] * z + m[11];
-    const double sw = m[12] * x + m[13] * y + m[14] * z + m[15];
-    if (sw > 0.0)
-    {
-      out[0] = sx / sw;
-      out[1] = sy / sw;
-      out[2] = sz / sw;
-    }
-    else
-    {
-      out[0] = sx;
-      out[1] = sy;
-      out[2] = -std::numeric_limits<double>::infinity();
-    }
-  }
-};
-}
 
 //------------------------------------------------------------------------------
 struct vtkNNSVisibilitySort::vtkInternals
 {
-  // Cells to sort, gathered by PrepareCells() when the input changes.
+  // View-independent, rebuilt when the input changes.
+  nnsvolume::ConvexCells Cells;
   vtkDataSet* PreparedInput = nullptr;
   vtkTimeStamp PreparedTime;
-  std::vector<vtkIdType> CellIds;      // input cell id of each sorted cell
-  std::vector<vtkIdType> PointOffsets; // CSR offsets into PointIds, CellIds.size() + 1
-  std::vector<vtkIdType> PointIds;     // the points of each sorted cell
-  vtkIdType NumberOfSkipped = 0;
+  bool PlanesForAll = false;
+  double PlanesFloor = -1;
+  bool HavePlanes = false;
 
   // Per view.
-  std::vector<double> Screen; // 3 per input point: x, y, perspective-corrected Z
-  std::vector<double> RearZ;  // per sorted cell: Z of its rearmost vertex
-  std::vector<vtkIdType> Order; // indices into CellIds, back to front
+  nnsvolume::ScreenView View;
+  std::vector<vtkIdType> Order; // cell indices, back to front
   bool HaveOrder = false;
+  nnsvolume::OrderingStatistics Statistics;
+  double PreparationTime = 0, TransformTime = 0, RoughTime = 0, FineTime = 0;
 
   // Traversal.
   vtkNew<vtkIdTypeArray> Batch;
@@ -126,6 +53,20 @@ vtkNNSVisibilitySort::vtkNNSVisibilitySort()
 vtkNNSVisibilitySort::~vtkNNSVisibilitySort() = default;
 
 //------------------------------------------------------------------------------
+const char* vtkNNSVisibilitySort::GetMethodAsString()
+{
+  switch (this->Method)
+  {
+    case NNS_LIST:
+      return "NNS_LIST";
+    case ROUGH:
+      return "ROUGH";
+    default:
+      return "EXACT";
+  }
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkNNSVisibilitySort::GetNumberOfSortedCells() const
 {
   return this->Internals->HaveOrder ? static_cast<vtkIdType>(this->Internals->Order.size()) : 0;
@@ -134,7 +75,99 @@ vtkIdType vtkNNSVisibilitySort::GetNumberOfSortedCells() const
 //------------------------------------------------------------------------------
 vtkIdType vtkNNSVisibilitySort::GetNumberOfSkippedCells() const
 {
-  return this->Internals->NumberOfSkipped;
+  return this->Internals->Cells.GetNumberOfSkipped();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetNumberOfCyclesBroken() const
+{
+  return this->Internals->Statistics.CyclesBroken;
+}
+
+//------------------------------------------------------------------------------
+void vtkNNSVisibilitySort::GetCycleCellIds(vtkIdTypeArray* ids) const
+{
+  const auto& cycle = this->Internals->Statistics.CycleCells;
+  std::vector<vtkIdType> inputIds;
+  inputIds.reserve(cycle.size());
+  for (vtkIdType c : cycle)
+  {
+    inputIds.push_back(this->Internals->Cells.InputId(c));
+  }
+  std::sort(inputIds.begin(), inputIds.end());
+  inputIds.erase(std::unique(inputIds.begin(), inputIds.end()), inputIds.end());
+  ids->SetNumberOfComponents(1);
+  ids->SetNumberOfTuples(static_cast<vtkIdType>(inputIds.size()));
+  std::copy(inputIds.begin(), inputIds.end(), ids->GetPointer(0));
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetNumberOfPairsTested(int test) const
+{
+  return test >= 1 && test <= nnsvolume::PairStatistics::Stages
+    ? this->Internals->Statistics.Pairs.Reached[test - 1]
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetNumberOfPairsDecided(int test) const
+{
+  return test >= 1 && test <= nnsvolume::PairStatistics::Stages
+    ? this->Internals->Statistics.Pairs.Decided[test - 1]
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetNumberOfMoves() const
+{
+  return this->Internals->Statistics.Moves;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetNumberOfFaceRelations() const
+{
+  return this->Internals->Statistics.FaceRelations;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetNumberOfCandidatePairs() const
+{
+  return this->Internals->Statistics.CandidatePairs;
+}
+
+//------------------------------------------------------------------------------
+double vtkNNSVisibilitySort::GetPreparationTime() const
+{
+  return this->Internals->PreparationTime;
+}
+
+//------------------------------------------------------------------------------
+double vtkNNSVisibilitySort::GetTransformTime() const
+{
+  return this->Internals->TransformTime;
+}
+
+//------------------------------------------------------------------------------
+double vtkNNSVisibilitySort::GetRoughSortTime() const
+{
+  return this->Internals->RoughTime;
+}
+
+//------------------------------------------------------------------------------
+double vtkNNSVisibilitySort::GetFineSortTime() const
+{
+  return this->Internals->FineTime;
+}
+
+//------------------------------------------------------------------------------
+size_t vtkNNSVisibilitySort::GetMemorySize() const
+{
+  const vtkInternals& internals = *this->Internals;
+  return internals.Cells.GetMemorySize() + internals.View.Screen.capacity() * sizeof(double) +
+    internals.View.Model.capacity() * sizeof(double) +
+    internals.View.Extents.capacity() * sizeof(nnsvolume::ScreenView::Extent) +
+    internals.Order.capacity() * sizeof(vtkIdType) +
+    internals.Statistics.CycleCells.capacity() * sizeof(vtkIdType);
 }
 
 //------------------------------------------------------------------------------
@@ -149,139 +182,6 @@ bool vtkNNSVisibilitySort::NeedsSort()
   const vtkMTimeType sorted = this->LastSortTime.GetMTime();
   return sorted < this->GetMTime() || sorted < this->Camera->GetMTime() ||
     sorted < this->ModelTransform->GetMTime() || sorted < this->Input->GetMTime();
-}
-
-//------------------------------------------------------------------------------
-bool vtkNNSVisibilitySort::PrepareCells()
-{
-  vtkInternals& internals = *this->Internals;
-  vtkDataSet* input = this->Input;
-  if (internals.PreparedInput == input && internals.PreparedTime > input->GetMTime())
-  {
-    return !internals.CellIds.empty();
-  }
-
-  internals.CellIds.clear();
-  internals.PointOffsets.assign(1, 0);
-  internals.PointIds.clear();
-  internals.NumberOfSkipped = 0;
-
-  const vtkIdType numberOfCells = input->GetNumberOfCells();
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(input);
-  vtkNew<vtkIdList> idList;
-  internals.CellIds.reserve(numberOfCells);
-  internals.PointIds.reserve(4 * numberOfCells);
-  for (vtkIdType cellId = 0; cellId < numberOfCells; ++cellId)
-  {
-    if (!IsSortableCellType(input->GetCellType(cellId)))
-    {
-      ++internals.NumberOfSkipped;
-      continue;
-    }
-    vtkIdType npts;
-    const vtkIdType* pts;
-    if (grid)
-    {
-      grid->GetCellPoints(cellId, npts, pts);
-    }
-    else
-    {
-      input->GetCellPoints(cellId, idList);
-      npts = idList->GetNumberOfIds();
-      pts = idList->GetPointer(0);
-    }
-    // A bad id must be caught here, before any point is read through it.
-    const bool valid = npts > 0 &&
-      std::all_of(pts, pts + npts, [=](vtkIdType id) { return id >= 0 && id < numberOfPoints; });
-    if (!valid)
-    {
-      ++internals.NumberOfSkipped;
-      continue;
-    }
-    internals.CellIds.push_back(cellId);
-    internals.PointIds.insert(internals.PointIds.end(), pts, pts + npts);
-    internals.PointOffsets.push_back(static_cast<vtkIdType>(internals.PointIds.size()));
-  }
-
-  if (internals.NumberOfSkipped > 0)
-  {
-    vtkWarningMacro(<< "Skipped " << internals.NumberOfSkipped << " of " << numberOfCells
-                    << " cells that are not linear 3-D cells or have point ids out of range.");
-  }
-
-  internals.PreparedInput = input;
-  internals.PreparedTime.Modified();
-  return !internals.CellIds.empty();
-}
-
-//------------------------------------------------------------------------------
-void vtkNNSVisibilitySort::TransformPoints()
-{
-  vtkInternals& internals = *this->Internals;
-  vtkDataSet* input = this->Input;
-
-  // The aspect ratio only scales screen X, which changes no visibility relation, so the
-  // sort needs no renderer.
-  vtkNew<vtkMatrix4x4> toScreen;
-  vtkMatrix4x4::Multiply4x4(
-    this->Camera->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0), this->ModelTransform,
-    toScreen);
-
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  internals.Screen.resize(3 * static_cast<size_t>(numberOfPoints));
-  TransformToScreen worker{ toScreen->GetData(), internals.Screen.data() };
-
-  vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
-  vtkDataArray* points =
-    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
-  if (!points || !vtkArrayDispatch::Dispatch::Execute(points, worker))
-  {
-    // vtkDataSet::GetPoint is not thread safe for every data set; stay serial here.
-    double p[3];
-    for (vtkIdType i = 0; i < numberOfPoints; ++i)
-    {
-      input->GetPoint(i, p);
-      worker.Apply(p[0], p[1], p[2], internals.Screen.data() + 3 * i);
-    }
-  }
-}
-
-//------------------------------------------------------------------------------
-void vtkNNSVisibilitySort::RoughSort()
-{
-  vtkInternals& internals = *this->Internals;
-  const vtkIdType numberOfCells = static_cast<vtkIdType>(internals.CellIds.size());
-  internals.RearZ.resize(numberOfCells);
-  internals.Order.resize(numberOfCells);
-
-  // Stage 2 of the paper: the Z of each cell's rearmost vertex.  A NaN Z never wins the
-  // comparison, so the key stays a number and the ordering below stays strict and weak.
-  const double* screen = internals.Screen.data();
-  const vtkIdType* offsets = internals.PointOffsets.data();
-  const vtkIdType* ids = internals.PointIds.data();
-  double* rear = internals.RearZ.data();
-  vtkSMPTools::For(0, numberOfCells, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
-    {
-      double z = -std::numeric_limits<double>::infinity();
-      for (vtkIdType k = offsets[c]; k < offsets[c + 1]; ++k)
-      {
-        const double pz = screen[3 * ids[k] + 2];
-        if (pz > z)
-        {
-          z = pz;
-        }
-      }
-      rear[c] = z;
-    }
-  });
-
-  // Farthest rearmost vertex first; equal keys keep the input order so the result is
-  // deterministic.
-  std::iota(internals.Order.begin(), internals.Order.end(), vtkIdType(0));
-  vtkSMPTools::Sort(internals.Order.begin(), internals.Order.end(),
-    [rear](vtkIdType a, vtkIdType b) { return rear[a] > rear[b] || (rear[a] == rear[b] && a < b); });
 }
 
 //------------------------------------------------------------------------------
@@ -303,24 +203,84 @@ void vtkNNSVisibilitySort::InitTraversal()
     internals.HaveOrder = false;
     return;
   }
-
-  if (this->NeedsSort())
+  if (!this->NeedsSort())
   {
-    internals.HaveOrder = false;
-    if (!this->PrepareCells())
-    {
-      internals.Order.clear();
-      internals.HaveOrder = true;
-      this->LastSortTime.Modified();
-      internals.Traversing = true;
-      return;
-    }
-    this->TransformPoints();
-    this->RoughSort();
-    internals.HaveOrder = true;
-    this->LastSortTime.Modified();
+    internals.Traversing = true;
+    return;
   }
+
+  internals.HaveOrder = false;
+  internals.Statistics = nnsvolume::OrderingStatistics();
+  internals.PreparationTime = internals.TransformTime = 0;
+  internals.RoughTime = internals.FineTime = 0;
+  double start = vtkTimerLog::GetUniversalTime();
+
+  // Preparation, when the input changed.
+  if (internals.PreparedInput != this->Input || internals.PreparedTime < this->Input->GetMTime())
+  {
+    internals.Cells.Build(this->Input);
+    internals.HavePlanes = false;
+    if (internals.Cells.GetNumberOfSkipped() > 0)
+    {
+      vtkWarningMacro(<< "Skipped " << internals.Cells.GetNumberOfSkipped() << " of "
+                      << this->Input->GetNumberOfCells()
+                      << " cells: " << internals.Cells.GetSkipReason() << ".");
+    }
+    internals.PreparedInput = this->Input;
+    internals.PreparedTime.Modified();
+  }
+  const bool planesForAll = this->Method == NNS_LIST;
+  if (this->Method != ROUGH &&
+    (!internals.HavePlanes || (planesForAll && !internals.PlanesForAll) ||
+      internals.PlanesFloor != this->ToleranceFloor))
+  {
+    internals.Cells.ComputePlanes(this->Input, planesForAll, this->ToleranceFloor);
+    internals.HavePlanes = true;
+    internals.PlanesForAll = planesForAll;
+    internals.PlanesFloor = this->ToleranceFloor;
+  }
+  double now = vtkTimerLog::GetUniversalTime();
+  internals.PreparationTime = now - start;
+  start = now;
+
+  if (internals.Cells.GetNumberOfCells() > 0)
+  {
+    // Stage 1.
+    internals.View.Transform(this->Input, this->Camera, this->ModelTransform);
+    now = vtkTimerLog::GetUniversalTime();
+    internals.TransformTime = now - start;
+    start = now;
+
+    switch (this->Method)
+    {
+      case ROUGH:
+        nnsvolume::RoughOrder(internals.Cells, internals.View, internals.Order);
+        internals.RoughTime = vtkTimerLog::GetUniversalTime() - start;
+        break;
+      case NNS_LIST:
+        internals.View.ComputeExtents(internals.Cells, nullptr);
+        nnsvolume::RoughOrder(internals.Cells, internals.View, internals.Order);
+        now = vtkTimerLog::GetUniversalTime();
+        internals.RoughTime = now - start;
+        start = now;
+        nnsvolume::ListOrder(internals.Cells, internals.View, internals.Order, internals.Statistics);
+        internals.FineTime = vtkTimerLog::GetUniversalTime() - start;
+        break;
+      default:
+        internals.View.ComputeExtents(internals.Cells, &internals.Cells.GetBoundaryFlags());
+        nnsvolume::GraphOrder(
+          internals.Cells, internals.View, internals.Order, internals.Statistics);
+        internals.FineTime = vtkTimerLog::GetUniversalTime() - start;
+        break;
+    }
+  }
+  else
+  {
+    internals.Order.clear();
+  }
+  internals.HaveOrder = true;
   internals.Traversing = true;
+  this->LastSortTime.Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -342,7 +302,7 @@ vtkIdTypeArray* vtkNNSVisibilitySort::GetNextCells()
   {
     const vtkIdType position = internals.Cursor + i;
     const vtkIdType index = backToFront ? position : total - 1 - position;
-    out[i] = internals.CellIds[internals.Order[index]];
+    out[i] = internals.Cells.InputId(internals.Order[index]);
   }
   internals.Cursor += count;
   return internals.Batch;
@@ -359,7 +319,7 @@ void vtkNNSVisibilitySort::GetSortedCellIds(vtkIdTypeArray* ids) const
   for (vtkIdType i = 0; i < total; ++i)
   {
     const vtkIdType index = backToFront ? i : total - 1 - i;
-    ids->SetValue(i, internals.CellIds[internals.Order[index]]);
+    ids->SetValue(i, internals.Cells.InputId(internals.Order[index]));
   }
 }
 
@@ -367,6 +327,25 @@ void vtkNNSVisibilitySort::GetSortedCellIds(vtkIdTypeArray* ids) const
 void vtkNNSVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << this->GetMethodAsString() << "\n";
+  os << indent << "ToleranceFloor: " << this->ToleranceFloor << "\n";
   os << indent << "NumberOfSortedCells: " << this->GetNumberOfSortedCells() << "\n";
   os << indent << "NumberOfSkippedCells: " << this->GetNumberOfSkippedCells() << "\n";
+  os << indent << "NumberOfCyclesBroken: " << this->GetNumberOfCyclesBroken() << "\n";
+  os << indent << "NumberOfMoves: " << this->GetNumberOfMoves() << "\n";
+  os << indent << "NumberOfFaceRelations: " << this->GetNumberOfFaceRelations() << "\n";
+  os << indent << "NumberOfCandidatePairs: " << this->GetNumberOfCandidatePairs() << "\n";
+  static const char* names[nnsvolume::PairStatistics::Stages] = { "1 X extents", "2 Y extents",
+    "3 behind a back plane", "4 in front of a front plane", "5 edge intersection",
+    "6 ray probe", "7 silhouettes" };
+  for (int t = 1; t <= nnsvolume::PairStatistics::Stages; ++t)
+  {
+    os << indent << "Test " << names[t - 1] << ": " << this->GetNumberOfPairsTested(t)
+       << " pairs tested, " << this->GetNumberOfPairsDecided(t) << " decided\n";
+  }
+  os << indent << "PreparationTime: " << this->GetPreparationTime() << " s\n";
+  os << indent << "TransformTime: " << this->GetTransformTime() << " s\n";
+  os << indent << "RoughSortTime: " << this->GetRoughSortTime() << " s\n";
+  os << indent << "FineSortTime: " << this->GetFineSortTime() << " s\n";
+  os << indent << "MemorySize: " << this->GetMemorySize() << " bytes\n";
 }

@@ -1,32 +1,49 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkNNSVisibilitySort
- * @brief   Back-to-front order of the convex polyhedral cells of a grid (Stein, Becker & Max 1994).
+ * @brief   Exact back-to-front order of the convex cells of a grid (Stein, Becker & Max 1994).
  *
  * vtkNNSVisibilitySort orders the 3-D cells of its input for compositing, after the sorting
  * algorithm of C. Stein, B. Becker and N. Max, "Sorting and Hardware Assisted Rendering for
  * Volume Visualization" (1994), section "The Sorting Algorithm": the Newell, Newell and
  * Sancha painter's sort extended from polygons to convex polyhedra.  It needs no cell
- * adjacency, so grids with cavities, sliding interfaces and several disconnected parts are
- * handled like any other.
+ * adjacency from the caller, so grids with cavities, sliding interfaces and several
+ * disconnected parts are handled like any other.
  *
- * The paper sorts in three stages:
- *  1. every vertex is taken to screen space by the full viewing transformation (model
- *     transform, view, projection) with a perspective-corrected Z;
- *  2. the cells are roughly sorted by the Z of their rearmost vertex;
- *  3. the rough order is fine tuned by the paper's five tests.
- * This class implements stages 1 and 2.  In the paper's screen space the eye looks down
- * the Z axis; here Z is OpenGL's normalised device depth (larger is farther), which orders
- * every point in front of the eye exactly as the paper's perspective-corrected Z does.  A
- * vertex behind the eye is nearer than every vertex in front of it.
+ * The cells are tetrahedra, pyramids, wedges, hexahedra, voxels, pentagonal and hexagonal
+ * prisms and convex VTK_POLYHEDRON cells.  Other cells (vertices, lines, polygons,
+ * higher-order cells), cells whose point ids are out of range and polyhedra whose face list
+ * is not a closed surface are not returned; one warning per input says how many were
+ * skipped and why.
  *
- * Cells that are not 3-D (vertices, lines, polygons) and cells whose point ids are out of
- * range are not returned; one warning per input says how many were skipped.
+ * The paper sorts in three stages: (1) every vertex is taken to screen space by the whole
+ * viewing transformation with a perspective-corrected Z; (2) the cells are roughly sorted
+ * by the Z of their rearmost vertex; (3) the rough order is fine tuned by five tests of
+ * rising cost (X extents, Y extents, P behind a back-facing face plane of Q, Q in front of
+ * a front-facing face plane of P, intersections of the projected edges), moving a failing
+ * Q to the head of the list, detecting cycles by tagging and breaking them by drawing
+ * first the cell whose nearest vertex is farthest from the eye.  Face planes come from
+ * Newell's method through the face centroid, with a per-face tolerance delta for
+ * non-planar faces (section "Non-planar Faces").  All of it is done when the input changes
+ * except the per-view work.
+ *
+ * Three methods:
+ * - EXACT (default): orders just as correctly as the paper's fine tuning, and scales to
+ *   millions of cells.  Cells that share a face are ordered by that face's plane alone;
+ *   the paper's tests run only on pairs of boundary cells (a face no other cell shares:
+ *   the outside, cavities, sliding interfaces) whose projections overlap; a topological
+ *   order of the resulting "drawn before" relation is exact, its strongly connected
+ *   components are the cycles, broken by the paper's rule.
+ * - NNS_LIST: the paper's list algorithm as published, O(n^2) pair tests in the worst
+ *   case; the reference.
+ * - ROUGH: stage 2 only, the paper's "QuickSort only" mode: fast and not always right.
  *
  * Traversal follows vtkVisibilitySort: InitTraversal() sorts (or reuses the last order
  * when neither the input, the camera, the model transform nor this object changed), then
  * GetNextCells() returns the ids in batches of at most MaxCellsReturned until it returns
- * nullptr.  FRONT_TO_BACK traverses the same order from its far end.
+ * nullptr.  FRONT_TO_BACK traverses the same order from its far end.  Both projections
+ * and the model transform are honoured.  After a sort, PrintSelf and the getters below
+ * report what it did.
  *
  * @sa vtkVisibilitySort vtkCellCenterDepthSort vtkNNSProjectedTetrahedraMapper
  */
@@ -58,13 +75,43 @@ public:
   vtkIdTypeArray* GetNextCells() override;
   ///@}
 
+  enum Methods
+  {
+    EXACT = 0,
+    NNS_LIST = 1,
+    ROUGH = 2
+  };
+
+  ///@{
   /**
-   * The number of cells in the last order: the 3-D cells of the input with valid point ids.
+   * How the cells are ordered: EXACT (default), NNS_LIST (the paper's list algorithm) or
+   * ROUGH (rearmost Z only).
+   */
+  vtkSetClampMacro(Method, int, EXACT, ROUGH);
+  vtkGetMacro(Method, int);
+  void SetMethodToExact() { this->SetMethod(EXACT); }
+  void SetMethodToNNSList() { this->SetMethod(NNS_LIST); }
+  void SetMethodToRough() { this->SetMethod(ROUGH); }
+  const char* GetMethodAsString();
+  ///@}
+
+  ///@{
+  /**
+   * The least tolerance delta of a face, as a fraction of its cell's diameter, added to
+   * the face's own non-planarity (section "Non-planar Faces").  It absorbs round-off on
+   * faces that touch.  Default 1e-6.
+   */
+  vtkSetClampMacro(ToleranceFloor, double, 0.0, 1.0);
+  vtkGetMacro(ToleranceFloor, double);
+  ///@}
+
+  /**
+   * The number of cells in the last order: the input's cells that can be sorted.
    */
   vtkIdType GetNumberOfSortedCells() const;
 
   /**
-   * The number of input cells the last sort skipped (not 3-D, or point ids out of range).
+   * The number of input cells the last sort skipped (see the class description).
    */
   vtkIdType GetNumberOfSkippedCells() const;
 
@@ -74,30 +121,64 @@ public:
    */
   void GetSortedCellIds(vtkIdTypeArray* ids) const;
 
+  ///@{
+  /**
+   * Cycles of the last sort: how many were broken, and the input ids of the cells that
+   * took part in one (ascending).
+   */
+  vtkIdType GetNumberOfCyclesBroken() const;
+  void GetCycleCellIds(vtkIdTypeArray* ids) const;
+  ///@}
+
+  ///@{
+  /**
+   * Statistics of the last sort.  test is 1 to 5, the paper's tests: how many cell pairs
+   * reached the test, and how many it decided.  Test 6 is the ray probe through a vertex
+   * of nested projections, test 7 the EXACT method's exact comparison of silhouettes.
+   */
+  vtkIdType GetNumberOfPairsTested(int test) const;
+  vtkIdType GetNumberOfPairsDecided(int test) const;
+  ///@}
+
+  ///@{
+  /**
+   * Statistics of the last sort: cells moved to the head of the list (NNS_LIST), pairs of
+   * face neighbours ordered by their shared face, and boundary pairs whose screen boxes
+   * overlapped (EXACT).
+   */
+  vtkIdType GetNumberOfMoves() const;
+  vtkIdType GetNumberOfFaceRelations() const;
+  vtkIdType GetNumberOfCandidatePairs() const;
+  ///@}
+
+  ///@{
+  /**
+   * Seconds spent by the last sort: preparing the cells (only when the input changed), the
+   * screen transform (stage 1), the rough sort (stage 2) and the fine tuning (stage 3, or
+   * the whole EXACT ordering).
+   */
+  double GetPreparationTime() const;
+  double GetTransformTime() const;
+  double GetRoughSortTime() const;
+  double GetFineSortTime() const;
+  ///@}
+
+  /**
+   * Bytes held by the sort between frames (prepared cells, per-view data, the order).
+   */
+  size_t GetMemorySize() const;
+
 protected:
   vtkNNSVisibilitySort();
   ~vtkNNSVisibilitySort() override;
 
   /**
-   * Collect the cells to sort and their points.  Runs when the input changes, not each
-   * frame.  Returns false when there is nothing that can be sorted.
-   */
-  bool PrepareCells();
-
-  /**
-   * Stage 1 of the paper: take every point to screen space with perspective-corrected Z.
-   */
-  void TransformPoints();
-
-  /**
-   * Stage 2 of the paper: order the cells by the Z of their rearmost vertex, farthest first.
-   */
-  void RoughSort();
-
-  /**
    * True when the order must be computed again for this view.
    */
   bool NeedsSort();
+
+  int Method = EXACT;
+  double ToleranceFloor = 1e-6;
 
 private:
   vtkNNSVisibilitySort(const vtkNNSVisibilitySort&) = delete;

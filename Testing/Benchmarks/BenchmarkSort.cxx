@@ -3,7 +3,7 @@
 // vtkCellCenterDepthSort on tetrahedralised wavelets of growing size, side by side in one
 // run, and prints a table of median seconds over several views (after a warm-up view).
 //
-//   NNSVolumeBenchmarkSort [max-cells] [views]
+//   NNSVolumeBenchmarkSort [max-cells] [views] [NNS_LIST seconds limit]
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkCamera.h"
@@ -77,21 +77,39 @@ int main(int argc, char* argv[])
 {
   const double maxCells = argc > 1 ? std::atof(argv[1]) : 1.0e6;
   const int views = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  // NNS_LIST is timed while one traversal of it stays under this many seconds.
+  const double listLimit = argc > 3 ? std::atof(argv[3]) : 60.0;
 
   std::printf("| cells | method | median s | ratio to vtkCellCenterDepthSort |\n");
   std::printf("|---:|---|---:|---:|\n");
+  bool timeList = true;
   // A wavelet of (2h)^3 voxels gives 5 (2h)^3 tetrahedra.
   for (int half = 6; 5.0 * std::pow(2.0 * half, 3) <= maxCells * 1.01; half = int(half * 1.26 + 1))
   {
     auto grid = MakeWavelet(half);
-    vtkNew<vtkCellCenterDepthSort> centre;
-    vtkNew<vtkNNSVisibilitySort> nns;
-    const double reference = TimeSort(centre, grid, views);
-    const double rough = TimeSort(nns, grid, views);
     const long long cells = grid->GetNumberOfCells();
+    vtkNew<vtkCellCenterDepthSort> centre;
+    const double reference = TimeSort(centre, grid, views);
     std::printf("| %lld | vtkCellCenterDepthSort | %.4f | 1.00 |\n", cells, reference);
-    std::printf("| %lld | vtkNNSVisibilitySort (rough) | %.4f | %.2f |\n", cells, rough,
-      rough / reference);
+    const int methods[] = { vtkNNSVisibilitySort::ROUGH, vtkNNSVisibilitySort::EXACT,
+      vtkNNSVisibilitySort::NNS_LIST };
+    for (int method : methods)
+    {
+      if (method == vtkNNSVisibilitySort::NNS_LIST && !timeList)
+      {
+        continue;
+      }
+      vtkNew<vtkNNSVisibilitySort> nns;
+      nns->SetMethod(method);
+      const double seconds =
+        TimeSort(nns, grid, method == vtkNNSVisibilitySort::NNS_LIST ? 1 : views);
+      std::printf("| %lld | vtkNNSVisibilitySort %s | %.4f | %.2f |\n", cells,
+        nns->GetMethodAsString(), seconds, seconds / reference);
+      if (method == vtkNNSVisibilitySort::NNS_LIST && seconds * 2.5 > listLimit)
+      {
+        timeList = false;
+      }
+    }
     std::fflush(stdout);
   }
   return 0;

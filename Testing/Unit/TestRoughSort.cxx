@@ -83,6 +83,7 @@ TEST_P(RoughSort, OrdersByRearmostVertex)
 {
   auto grid = MakeTetraColumn({ { -10, 0 }, { -8, -7 }, { -3, -2 } });
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   sort->SetInput(grid);
   sort->SetCamera(MakeCamera(GetParam()));
   EXPECT_EQ(Traverse(sort), (std::vector<vtkIdType>{ 0, 1, 2 }));
@@ -94,6 +95,7 @@ TEST_P(RoughSort, FrontToBackReversesTheOrder)
 {
   auto grid = MakeTetraColumn({ { -3, -2 }, { -10, 0 }, { -8, -7 } });
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   sort->SetInput(grid);
   sort->SetCamera(MakeCamera(GetParam()));
   sort->SetDirectionToBackToFront();
@@ -112,6 +114,7 @@ TEST_P(RoughSort, FollowsTheCamera)
 {
   auto grid = MakeTetraColumn({ { -10, -9 }, { -6, -5 }, { -3, -2 } });
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   sort->SetInput(grid);
   auto camera = MakeCamera(GetParam());
   sort->SetCamera(camera);
@@ -127,6 +130,7 @@ TEST_P(RoughSort, HonoursTheModelTransform)
 {
   auto grid = MakeTetraColumn({ { -10, -9 }, { -6, -5 }, { -3, -2 } });
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   sort->SetInput(grid);
   sort->SetCamera(MakeCamera(GetParam(), 40));
   vtkNew<vtkTransform> halfTurn;
@@ -147,6 +151,7 @@ TEST_P(RoughSort, ReturnsBatchesOfMaxCellsReturned)
   }
   auto grid = MakeTetraColumn(z);
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   sort->SetInput(grid);
   sort->SetCamera(MakeCamera(GetParam(), 40));
   sort->SetMaxCellsReturned(3);
@@ -167,6 +172,7 @@ TEST(RoughSortPerspective, VerticesBehindTheEye)
 {
   auto grid = MakeTetraColumn({ { 25, 26 }, { -5, -4 }, { -8, 22 } });
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   sort->SetInput(grid);
   sort->SetCamera(MakeCamera(false, 20));
   EXPECT_EQ(Traverse(sort), (std::vector<vtkIdType>{ 2, 1, 0 }));
@@ -184,6 +190,7 @@ TEST(RoughSortInput, SkipsCellsItCannotSort)
   grid->InsertNextCell(VTK_TETRA, 4, bad);
 
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   int warnings = 0;
   vtkNew<vtkCallbackCommand> counter;
   counter->SetClientData(&warnings);
@@ -203,6 +210,7 @@ TEST(RoughSortInput, SkipsCellsItCannotSort)
 TEST(RoughSortInput, NothingToSortWithoutInputOrCamera)
 {
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   int errors = 0;
   vtkNew<vtkCallbackCommand> counter;
   counter->SetClientData(&errors);
@@ -224,6 +232,7 @@ TEST(RoughSortInput, ReusesTheOrderUntilSomethingChanges)
 {
   auto grid = MakeTetraColumn({ { -10, -9 }, { -6, -5 } });
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   sort->SetInput(grid);
   sort->SetCamera(MakeCamera(true));
   EXPECT_EQ(Traverse(sort), (std::vector<vtkIdType>{ 0, 1 }));

@@ -97,6 +97,7 @@ int TestNNSVisibilitySortRough(int, char*[])
   vtkUnstructuredGrid* grid = source->GetOutput();
 
   vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetMethodToRough();
   sort->SetInput(grid);
   sort->SetMaxCellsReturned(7);
   vtkNew<vtkCamera> camera;

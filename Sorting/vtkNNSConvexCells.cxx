@@ -1,0 +1,603 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkNNSConvexCells.h"
+
+#include "vtkCellType.h"
+#include "vtkDataSet.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkSMPTools.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+namespace nnsvolume
+{
+namespace
+{
+// Face and edge tables in VTK's point order for each fixed-topology linear 3-D cell.
+// Faces need not be consistently oriented: planes are oriented outward afterwards.
+const int TetraFaceOffsets[] = { 0, 3, 6, 9, 12 };
+const int TetraFaces[] = { 0, 1, 3, 1, 2, 3, 2, 0, 3, 0, 2, 1 };
+const int TetraEdges[] = { 0, 1, 1, 2, 2, 0, 0, 3, 1, 3, 2, 3 };
+
+const int HexFaceOffsets[] = { 0, 4, 8, 12, 16, 20, 24 };
+const int HexFaces[] = { 0, 4, 7, 3, 1, 2, 6, 5, 0, 1, 5, 4, 3, 7, 6, 2, 0, 3, 2, 1, 4, 5, 6, 7 };
+const int HexEdges[] = { 0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6, 6, 7, 7, 4, 0, 4, 1, 5, 2, 6, 3, 7 };
+
+const int VoxelFaces[] = { 0, 4, 6, 2, 1, 3, 7, 5, 0, 1, 5, 4, 2, 6, 7, 3, 0, 2, 3, 1, 4, 5, 7, 6 };
+const int VoxelEdges[] = { 0, 1, 1, 3, 3, 2, 2, 0, 4, 5, 5, 7, 7, 6, 6, 4, 0, 4, 1, 5, 3, 7, 2, 6 };
+
+const int WedgeFaceOffsets[] = { 0, 3, 6, 10, 14, 18 };
+const int WedgeFaces[] = { 0, 1, 2, 3, 5, 4, 0, 3, 4, 1, 1, 4, 5, 2, 2, 5, 3, 0 };
+const int WedgeEdges[] = { 0, 1, 1, 2, 2, 0, 3, 4, 4, 5, 5, 3, 0, 3, 1, 4, 2, 5 };
+
+const int PyramidFaceOffsets[] = { 0, 4, 7, 10, 13, 16 };
+const int PyramidFaces[] = { 0, 3, 2, 1, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4 };
+const int PyramidEdges[] = { 0, 1, 1, 2, 2, 3, 3, 0, 0, 4, 1, 4, 2, 4, 3, 4 };
+
+// An n-gonal prism: bottom polygon 0..n-1, top polygon n..2n-1, n side quadrilaterals.
+template <int N>
+struct PrismTables
+{
+  int FaceOffsets[N + 3];
+  int Faces[2 * N + 4 * N];
+  int Edges[2 * 3 * N];
+  PrismTables()
+  {
+    int k = 0;
+    FaceOffsets[0] = 0;
+    for (int i = 0; i < N; ++i)
+    {
+      Faces[k++] = i;
+    }
+    FaceOffsets[1] = k;
+    for (int i = 0; i < N; ++i)
+    {
+      Faces[k++] = N + i;
+    }
+    FaceOffsets[2] = k;
+    for (int i = 0; i < N; ++i)
+    {
+      const int j = (i + 1) % N;
+      Faces[k++] = i;
+      Faces[k++] = j;
+      Faces[k++] = N + j;
+      Faces[k++] = N + i;
+      FaceOffsets[3 + i] = k;
+    }
+    int e = 0;
+    for (int i = 0; i < N; ++i)
+    {
+      const int j = (i + 1) % N;
+      Edges[e++] = i;
+      Edges[e++] = j;
+      Edges[e++] = N + i;
+      Edges[e++] = N + j;
+      Edges[e++] = i;
+      Edges[e++] = N + i;
+    }
+  }
+};
+
+const PrismTables<5>& PentagonalPrism()
+{
+  static const PrismTables<5> tables;
+  return tables;
+}
+
+const PrismTables<6>& HexagonalPrism()
+{
+  static const PrismTables<6> tables;
+  return tables;
+}
+
+// The three smallest vertex ids and the count identify a face for matching; equal keys
+// are then compared in full.
+struct FaceKey
+{
+  vtkIdType K[3];
+  std::int32_t Cell;
+  std::uint8_t Face;
+  std::uint8_t Count;
+
+  bool operator<(const FaceKey& o) const
+  {
+    if (this->K[0] != o.K[0])
+      return this->K[0] < o.K[0];
+    if (this->K[1] != o.K[1])
+      return this->K[1] < o.K[1];
+    if (this->K[2] != o.K[2])
+      return this->K[2] < o.K[2];
+    if (this->Count != o.Count)
+      return this->Count < o.Count;
+    if (this->Cell != o.Cell)
+      return this->Cell < o.Cell;
+    return this->Face < o.Face;
+  }
+  bool SameFace(const FaceKey& o) const
+  {
+    return this->K[0] == o.K[0] && this->K[1] == o.K[1] && this->K[2] == o.K[2] &&
+      this->Count == o.Count;
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+const CellShape* CellShape::ForType(int cellType)
+{
+  static const CellShape tetra{ 4, 4, TetraFaceOffsets, TetraFaces, 6, TetraEdges };
+  static const CellShape hexahedron{ 8, 6, HexFaceOffsets, HexFaces, 12, HexEdges };
+  static const CellShape voxel{ 8, 6, HexFaceOffsets, VoxelFaces, 12, VoxelEdges };
+  static const CellShape wedge{ 6, 5, WedgeFaceOffsets, WedgeFaces, 9, WedgeEdges };
+  static const CellShape pyramid{ 5, 5, PyramidFaceOffsets, PyramidFaces, 8, PyramidEdges };
+  static const CellShape pentagonal{ 10, 7, PentagonalPrism().FaceOffsets,
+    PentagonalPrism().Faces, 15, PentagonalPrism().Edges };
+  static const CellShape hexagonal{ 12, 8, HexagonalPrism().FaceOffsets, HexagonalPrism().Faces,
+    18, HexagonalPrism().Edges };
+  switch (cellType)
+  {
+    case VTK_TETRA:
+      return &tetra;
+    case VTK_HEXAHEDRON:
+      return &hexahedron;
+    case VTK_VOXEL:
+      return &voxel;
+    case VTK_WEDGE:
+      return &wedge;
+    case VTK_PYRAMID:
+      return &pyramid;
+    case VTK_PENTAGONAL_PRISM:
+      return &pentagonal;
+    case VTK_HEXAGONAL_PRISM:
+      return &hexagonal;
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+void NewellNormal(const double (*p)[3], int n, double normal[3], double centroid[3])
+{
+  // Section "Non-planar Faces": a = sum (y_i - y_j)(z_i + z_j), b = sum (z_i - z_j)(x_i + x_j),
+  // c = sum (x_i - x_j)(y_i + y_j), j = (i + 1) mod n; the plane passes through the centre
+  // of gravity of the face's vertices.
+  normal[0] = normal[1] = normal[2] = 0.0;
+  centroid[0] = centroid[1] = centroid[2] = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    const double* a = p[i];
+    const double* b = p[(i + 1) % n];
+    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    centroid[0] += a[0];
+    centroid[1] += a[1];
+    centroid[2] += a[2];
+  }
+  centroid[0] /= n;
+  centroid[1] /= n;
+  centroid[2] /= n;
+}
+
+//------------------------------------------------------------------------------
+int ConvexCells::NumberOfFaces(vtkIdType c) const
+{
+  const CellShape* shape = this->Shapes[c];
+  if (shape)
+  {
+    return shape->NumberOfFaces;
+  }
+  return static_cast<int>(this->PolyShapes[this->PolyIndex[c]].FaceOffsets.size()) - 1;
+}
+
+//------------------------------------------------------------------------------
+int ConvexCells::FaceVertices(vtkIdType c, int f, const int*& vertices) const
+{
+  const CellShape* shape = this->Shapes[c];
+  if (shape)
+  {
+    vertices = shape->FaceVertices + shape->FaceOffsets[f];
+    return shape->FaceOffsets[f + 1] - shape->FaceOffsets[f];
+  }
+  const PolyShape& poly = this->PolyShapes[this->PolyIndex[c]];
+  vertices = poly.FaceVertices.data() + poly.FaceOffsets[f];
+  return poly.FaceOffsets[f + 1] - poly.FaceOffsets[f];
+}
+
+//------------------------------------------------------------------------------
+int ConvexCells::NumberOfEdges(vtkIdType c) const
+{
+  const CellShape* shape = this->Shapes[c];
+  if (shape)
+  {
+    return shape->NumberOfEdges;
+  }
+  return static_cast<int>(this->PolyShapes[this->PolyIndex[c]].Edges.size() / 2);
+}
+
+//------------------------------------------------------------------------------
+const int* ConvexCells::Edge(vtkIdType c, int e) const
+{
+  const CellShape* shape = this->Shapes[c];
+  if (shape)
+  {
+    return shape->Edges + 2 * e;
+  }
+  return this->PolyShapes[this->PolyIndex[c]].Edges.data() + 2 * e;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType ConvexCells::Build(vtkDataSet* input)
+{
+  *this = ConvexCells();
+  this->PointOffsets.push_back(0);
+
+  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(input);
+  vtkNew<vtkIdList> idList;
+  vtkIdType notLinear3D = 0, badIds = 0, badFaces = 0;
+  this->CellIds.reserve(numberOfCells);
+  this->Shapes.reserve(numberOfCells);
+  this->PointIds.reserve(4 * numberOfCells);
+
+  for (vtkIdType cellId = 0; cellId < numberOfCells; ++cellId)
+  {
+    const int type = input->GetCellType(cellId);
+    const CellShape* shape = CellShape::ForType(type);
+    if (!shape && !(type == VTK_POLYHEDRON && grid))
+    {
+      ++notLinear3D;
+      continue;
+    }
+    vtkIdType npts;
+    const vtkIdType* pts;
+    if (grid)
+    {
+      grid->GetCellPoints(cellId, npts, pts);
+    }
+    else
+    {
+      input->GetCellPoints(cellId, idList);
+      npts = idList->GetNumberOfIds();
+      pts = idList->GetPointer(0);
+    }
+    // Point ids are checked before any point is read through them.
+    const bool idsValid = npts >= 4 && (!shape || npts == shape->NumberOfPoints) &&
+      std::all_of(pts, pts + npts, [=](vtkIdType id) { return id >= 0 && id < numberOfPoints; });
+    if (!idsValid)
+    {
+      ++badIds;
+      continue;
+    }
+
+    PolyShape poly;
+    if (!shape)
+    {
+      // A polyhedron's faces, in local indices; it must be a closed surface over its points.
+      vtkIdType nfaces = 0;
+      const vtkIdType* stream = nullptr;
+      grid->GetFaceStream(cellId, nfaces, stream);
+      bool valid = stream != nullptr && nfaces >= 4 && nfaces < 255;
+      std::map<std::pair<int, int>, int> edgeUses;
+      poly.FaceOffsets.push_back(0);
+      for (vtkIdType f = 0; valid && f < nfaces; ++f)
+      {
+        const vtkIdType nv = *stream++;
+        valid = nv >= 3 && nv <= 255;
+        for (vtkIdType k = 0; valid && k < nv; ++k)
+        {
+          const vtkIdType id = stream[k];
+          const vtkIdType* where = std::find(pts, pts + npts, id);
+          valid = where != pts + npts;
+          poly.FaceVertices.push_back(static_cast<int>(where - pts));
+        }
+        if (!valid)
+        {
+          break;
+        }
+        for (vtkIdType k = 0; k < nv; ++k)
+        {
+          const int a = poly.FaceVertices[poly.FaceOffsets.back() + k];
+          const int b = poly.FaceVertices[poly.FaceOffsets.back() + (k + 1) % nv];
+          ++edgeUses[std::minmax(a, b)];
+        }
+        stream += nv;
+        poly.FaceOffsets.push_back(static_cast<int>(poly.FaceVertices.size()));
+      }
+      for (const auto& use : edgeUses)
+      {
+        valid = valid && use.second == 2 && use.first.first != use.first.second;
+        poly.Edges.push_back(use.first.first);
+        poly.Edges.push_back(use.first.second);
+      }
+      if (!valid)
+      {
+        ++badFaces;
+        continue;
+      }
+      this->PolyIndex.resize(this->CellIds.size(), -1);
+      this->PolyIndex.push_back(static_cast<std::int32_t>(this->PolyShapes.size()));
+      this->PolyShapes.push_back(std::move(poly));
+    }
+
+    this->CellIds.push_back(cellId);
+    this->Shapes.push_back(shape);
+    this->PointIds.insert(this->PointIds.end(), pts, pts + npts);
+    this->PointOffsets.push_back(static_cast<vtkIdType>(this->PointIds.size()));
+  }
+  if (!this->PolyShapes.empty())
+  {
+    this->PolyIndex.resize(this->CellIds.size(), -1);
+  }
+
+  this->NumberOfSkipped = notLinear3D + badIds + badFaces;
+  std::string reason;
+  auto add = [&reason](vtkIdType count, const char* what) {
+    if (count)
+    {
+      reason += (reason.empty() ? "" : ", ") + std::to_string(count) + " " + what;
+    }
+  };
+  add(notLinear3D, "not linear 3-D cells");
+  add(badIds, "with point ids out of range");
+  add(badFaces, "polyhedra with a bad face list");
+  this->SkipReason = reason;
+
+  this->FindSharedFaces(input);
+  return this->GetNumberOfCells();
+}
+
+//------------------------------------------------------------------------------
+void ConvexCells::FindSharedFaces(vtkDataSet* input)
+{
+  const vtkIdType numberOfCells = this->GetNumberOfCells();
+  std::vector<FaceKey> keys;
+  keys.reserve(4 * numberOfCells);
+  std::vector<vtkIdType> ids;
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    const vtkIdType* points = this->Points(c);
+    const int faces = this->NumberOfFaces(c);
+    for (int f = 0; f < faces; ++f)
+    {
+      const int* local;
+      const int n = this->FaceVertices(c, f, local);
+      ids.resize(n);
+      for (int k = 0; k < n; ++k)
+      {
+        ids[k] = points[local[k]];
+      }
+      std::partial_sort(ids.begin(), ids.begin() + 3, ids.end());
+      keys.push_back({ { ids[0], ids[1], ids[2] }, static_cast<std::int32_t>(c),
+        static_cast<std::uint8_t>(f), static_cast<std::uint8_t>(std::min(n, 255)) });
+    }
+  }
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+
+  this->Boundary.assign(numberOfCells, 0);
+  auto sortedFace = [this](const FaceKey& key) {
+    const int* local;
+    const int n = this->FaceVertices(key.Cell, key.Face, local);
+    std::vector<vtkIdType> v(n);
+    for (int k = 0; k < n; ++k)
+    {
+      v[k] = this->Points(key.Cell)[local[k]];
+    }
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  for (size_t i = 0; i < keys.size();)
+  {
+    size_t j = i + 1;
+    while (j < keys.size() && keys[j].SameFace(keys[i]))
+    {
+      ++j;
+    }
+    // Exactly two cells on one face (triangles are identified by their key; larger faces
+    // are compared in full) make a shared face; anything else is boundary.
+    bool shared = j - i == 2 && keys[i].Cell != keys[i + 1].Cell;
+    if (shared && keys[i].Count > 3)
+    {
+      shared = sortedFace(keys[i]) == sortedFace(keys[i + 1]);
+    }
+    if (shared)
+    {
+      this->SharedFaces.push_back({ keys[i].Cell, keys[i + 1].Cell, keys[i].Face, 0 });
+    }
+    else
+    {
+      for (size_t k = i; k < j; ++k)
+      {
+        this->Boundary[keys[k].Cell] |= static_cast<std::uint8_t>(1u << std::min<int>(keys[k].Face, 7));
+      }
+    }
+    i = j;
+  }
+
+  // Orient each shared face once: does the Newell normal of A's vertex order point out of
+  // A?  A face of no area cannot order its cells; both become boundary cells instead.
+  std::vector<SharedFace> kept;
+  kept.reserve(this->SharedFaces.size());
+  for (SharedFace& shared : this->SharedFaces)
+  {
+    const int* local;
+    const int n = this->FaceVertices(shared.A, shared.FaceOfA, local);
+    std::vector<std::array<double, 3>> p(n);
+    for (int k = 0; k < n; ++k)
+    {
+      input->GetPoint(this->Points(shared.A)[local[k]], p[k].data());
+    }
+    double normal[3], centroid[3], centre[3] = { 0, 0, 0 };
+    NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), n, normal, centroid);
+    const int m = this->NumberOfPoints(shared.A);
+    for (int k = 0; k < m; ++k)
+    {
+      double x[3];
+      input->GetPoint(this->Points(shared.A)[k], x);
+      centre[0] += x[0] / m;
+      centre[1] += x[1] / m;
+      centre[2] += x[2] / m;
+    }
+    const double side = normal[0] * (centre[0] - centroid[0]) +
+      normal[1] * (centre[1] - centroid[1]) + normal[2] * (centre[2] - centroid[2]);
+    if (side < 0)
+    {
+      shared.Sign = 1;
+    }
+    else if (side > 0)
+    {
+      shared.Sign = -1;
+    }
+    if (shared.Sign == 0 || !std::isfinite(side))
+    {
+      // Both cells' copies of the face become boundary faces.
+      this->Boundary[shared.A] |= static_cast<std::uint8_t>(1u << std::min<int>(shared.FaceOfA, 7));
+      this->Boundary[shared.B] = 0xFF;
+      continue;
+    }
+    kept.push_back(shared);
+  }
+  this->SharedFaces.swap(kept);
+}
+
+//------------------------------------------------------------------------------
+bool ConvexCells::SharedFaceNormal(
+  const SharedFace& s, const double* model, double normal[3], double centroid[3]) const
+{
+  const int* local;
+  const int n = this->FaceVertices(s.A, s.FaceOfA, local);
+  double p[64][3];
+  for (int k = 0; k < n && k < 64; ++k)
+  {
+    const double* x = model + 3 * this->Points(s.A)[local[k]];
+    p[k][0] = x[0];
+    p[k][1] = x[1];
+    p[k][2] = x[2];
+  }
+  NewellNormal(p, std::min(n, 64), normal, centroid);
+  normal[0] *= s.Sign;
+  normal[1] *= s.Sign;
+  normal[2] *= s.Sign;
+  return normal[0] != 0 || normal[1] != 0 || normal[2] != 0;
+}
+
+//------------------------------------------------------------------------------
+void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFloor)
+{
+  const vtkIdType numberOfCells = this->GetNumberOfCells();
+  this->PlaneOffsets.assign(numberOfCells, -1);
+  vtkIdType total = 0;
+  for (vtkIdType c = 0; c < numberOfCells; ++c)
+  {
+    if (allCells || this->Boundary[c])
+    {
+      this->PlaneOffsets[c] = total;
+      total += this->NumberOfFaces(c);
+    }
+  }
+  this->PlaneStore.assign(total, FacePlane{ { 0, 0, 0 }, 0, -1 });
+
+  vtkSMPTools::For(0, numberOfCells, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<std::array<double, 3>> p;
+    std::vector<std::array<double, 3>> face;
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      if (this->PlaneOffsets[c] < 0)
+      {
+        continue;
+      }
+      const int n = this->NumberOfPoints(c);
+      p.resize(n);
+      double centre[3] = { 0, 0, 0 };
+      double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+      double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
+      for (int i = 0; i < n; ++i)
+      {
+        input->GetPoint(this->Points(c)[i], p[i].data());
+        for (int k = 0; k < 3; ++k)
+        {
+          centre[k] += p[i][k] / n;
+          lo[k] = std::min(lo[k], p[i][k]);
+          hi[k] = std::max(hi[k], p[i][k]);
+        }
+      }
+      const double diameter =
+        std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+          (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      FacePlane* planes = this->PlaneStore.data() + this->PlaneOffsets[c];
+      const int faces = this->NumberOfFaces(c);
+      for (int f = 0; f < faces; ++f)
+      {
+        const int* local;
+        const int nv = this->FaceVertices(c, f, local);
+        face.resize(nv);
+        for (int k = 0; k < nv; ++k)
+        {
+          face[k] = p[local[k]];
+        }
+        double normal[3], centroid[3];
+        NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), nv, normal, centroid);
+        const double length =
+          std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+        FacePlane& plane = planes[f];
+        // A face of no area (or a NaN point) defines no plane: Delta < 0 marks it unusable.
+        if (!(length > 1e-300) || !std::isfinite(length) || !(diameter > 0))
+        {
+          continue;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          plane.N[k] = normal[k] / length;
+        }
+        plane.D = -(plane.N[0] * centroid[0] + plane.N[1] * centroid[1] + plane.N[2] * centroid[2]);
+        // Outward: the cell's centre lies on the inner (negative) side.
+        const double inside =
+          plane.N[0] * centre[0] + plane.N[1] * centre[1] + plane.N[2] * centre[2] + plane.D;
+        if (inside > 0)
+        {
+          plane.N[0] = -plane.N[0];
+          plane.N[1] = -plane.N[1];
+          plane.N[2] = -plane.N[2];
+          plane.D = -plane.D;
+        }
+        // Section "Non-planar Faces": a unique delta per face, the largest deviation of a
+        // vertex from its average plane; the floor absorbs round-off on planar faces.
+        double deviation = 0;
+        for (int k = 0; k < nv; ++k)
+        {
+          const double distance = plane.N[0] * face[k][0] + plane.N[1] * face[k][1] +
+            plane.N[2] * face[k][2] + plane.D;
+          deviation = std::max(deviation, std::abs(distance));
+        }
+        plane.Delta = deviation + deltaFloor * diameter;
+      }
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+size_t ConvexCells::GetMemorySize() const
+{
+  size_t bytes = this->CellIds.capacity() * sizeof(vtkIdType) +
+    this->PointOffsets.capacity() * sizeof(vtkIdType) +
+    this->PointIds.capacity() * sizeof(vtkIdType) +
+    this->Shapes.capacity() * sizeof(const CellShape*) +
+    this->PolyIndex.capacity() * sizeof(std::int32_t) + this->Boundary.capacity() +
+    this->SharedFaces.capacity() * sizeof(SharedFace) +
+    this->PlaneOffsets.capacity() * sizeof(vtkIdType) +
+    this->PlaneStore.capacity() * sizeof(FacePlane);
+  for (const PolyShape& poly : this->PolyShapes)
+  {
+    bytes += (poly.FaceOffsets.capacity() + poly.FaceVertices.capacity() + poly.Edges.capacity()) *
+      sizeof(int);
+  }
+  return bytes;
+}
+
+}

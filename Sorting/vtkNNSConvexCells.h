@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkNNSConvexCells.h
+ * @brief  The sort's view-independent data: the cells as convex polyhedra (private).
+ *
+ * Built when the input changes, not each frame (Stein, Becker & Max 1994, "The Sorting
+ * Algorithm": "This pre-processing is all performed while reading in the meshed
+ * topology").  For every linear 3-D cell it keeps the vertices and the faces; for the
+ * faces it finds which ones two cells share (the same vertex ids), so that the exact
+ * sort can order face neighbours by the shared face alone, and it computes, for the cells
+ * that need them, each face's outward plane by Newell's method through the face centroid
+ * with the per-face tolerance delta of section "Non-planar Faces".
+ *
+ * Not part of the public API; exported only for the project's unit tests.
+ */
+
+#ifndef vtkNNSConvexCells_h
+#define vtkNNSConvexCells_h
+
+#include "NNSVolumeSortingModule.h" // For export macro
+#include "vtkType.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkDataSet;
+
+namespace nnsvolume
+{
+
+/// The face and edge tables of a linear 3-D cell, in local vertex indices.
+struct NNSVOLUMESORTING_EXPORT CellShape
+{
+  int NumberOfPoints = 0;
+  int NumberOfFaces = 0;
+  const int* FaceOffsets = nullptr; // NumberOfFaces + 1 offsets into FaceVertices
+  const int* FaceVertices = nullptr;
+  int NumberOfEdges = 0;
+  const int* Edges = nullptr; // 2 per edge
+
+  /// The shape of a fixed-topology VTK cell type, or nullptr (polyhedra, other cells).
+  static const CellShape* ForType(int cellType);
+};
+
+/// An outward face plane n.x + d = 0 (|n| = 1, model coordinates) and its tolerance.
+struct FacePlane
+{
+  double N[3];
+  double D;
+  double Delta; // the paper's delta: largest vertex distance from the plane, plus the floor
+};
+
+/// A face two cells share: the face's plane separates them exactly.
+struct SharedFace
+{
+  std::int32_t A;       // cell index of one side
+  std::int32_t B;       // cell index of the other side
+  std::uint8_t FaceOfA; // local face index in A
+  std::int8_t Sign;     // +1 when the Newell normal of A's vertex order points out of A
+};
+
+class NNSVOLUMESORTING_EXPORT ConvexCells
+{
+public:
+  /**
+   * Gather the sortable cells of input.  Cells that are not linear 3-D cells, that have
+   * point ids out of range, or (polyhedra) a face list that is not a closed set of faces
+   * over the cell's points, are skipped and counted.  Returns the number of cells kept.
+   */
+  vtkIdType Build(vtkDataSet* input);
+
+  /**
+   * The outward normal (not normalised) and the centroid of shared face s, from the
+   * points `model` (3 doubles per input point).  Returns false for a face of no area.
+   */
+  bool SharedFaceNormal(const SharedFace& s, const double* model, double normal[3],
+    double centroid[3]) const;
+
+  /**
+   * Compute the outward face planes of the cells that need them: every cell when
+   * allCells, else the cells on a boundary (a face no other cell shares).  deltaFloor is
+   * the least tolerance, as a fraction of each cell's diameter.
+   */
+  void ComputePlanes(vtkDataSet* input, bool allCells, double deltaFloor);
+
+  vtkIdType GetNumberOfCells() const { return static_cast<vtkIdType>(this->CellIds.size()); }
+  vtkIdType GetNumberOfSkipped() const { return this->NumberOfSkipped; }
+  const std::string& GetSkipReason() const { return this->SkipReason; }
+
+  /// The input id of cell c.
+  vtkIdType InputId(vtkIdType c) const { return this->CellIds[c]; }
+  int NumberOfPoints(vtkIdType c) const
+  {
+    return static_cast<int>(this->PointOffsets[c + 1] - this->PointOffsets[c]);
+  }
+  const vtkIdType* Points(vtkIdType c) const { return this->PointIds.data() + this->PointOffsets[c]; }
+
+  int NumberOfFaces(vtkIdType c) const;
+  /// Local vertex indices of face f of cell c; returns the count.
+  int FaceVertices(vtkIdType c, int f, const int*& vertices) const;
+  int NumberOfEdges(vtkIdType c) const;
+  /// Local vertex indices (2) of edge e of cell c.
+  const int* Edge(vtkIdType c, int e) const;
+
+  bool IsBoundary(vtkIdType c) const { return this->Boundary[c] != 0; }
+  /// Is face f of cell c on a boundary (shared by no other cell)?  Bit 7 stands for the
+  /// faces from the eighth on, so a polyhedron's extra faces count as boundary faces.
+  bool IsBoundaryFace(vtkIdType c, int f) const
+  {
+    return (this->Boundary[c] >> std::min(f, 7)) & 1;
+  }
+  const std::vector<std::uint8_t>& GetBoundaryFlags() const { return this->Boundary; }
+  const std::vector<SharedFace>& GetSharedFaces() const { return this->SharedFaces; }
+
+  bool HasPlanes(vtkIdType c) const { return this->PlaneOffsets[c] >= 0; }
+  /// The planes of cell c, NumberOfFaces(c) of them (HasPlanes(c) must hold).
+  const FacePlane* Planes(vtkIdType c) const
+  {
+    return this->PlaneStore.data() + this->PlaneOffsets[c];
+  }
+
+  /// Bytes held, for the memory benchmark.
+  size_t GetMemorySize() const;
+
+private:
+  void FindSharedFaces(vtkDataSet* input);
+
+  std::vector<vtkIdType> CellIds;
+  std::vector<vtkIdType> PointOffsets;
+  std::vector<vtkIdType> PointIds;
+  std::vector<const CellShape*> Shapes; // nullptr for polyhedra
+  // Polyhedra: per cell an index into PolyShapes, -1 for other cells.
+  std::vector<std::int32_t> PolyIndex;
+  struct PolyShape
+  {
+    std::vector<int> FaceOffsets;
+    std::vector<int> FaceVertices;
+    std::vector<int> Edges;
+  };
+  std::vector<PolyShape> PolyShapes;
+
+  std::vector<std::uint8_t> Boundary; // per cell: bit f set when face f is a boundary face
+  std::vector<SharedFace> SharedFaces;
+  std::vector<vtkIdType> PlaneOffsets;
+  std::vector<FacePlane> PlaneStore;
+
+  vtkIdType NumberOfSkipped = 0;
+  std::string SkipReason;
+};
+
+/**
+ * Newell's method (section "Non-planar Faces"): the area-weighted normal of the polygon of
+ * n points (not normalised), and its centroid.
+ */
+NNSVOLUMESORTING_EXPORT void NewellNormal(const double (*points)[3], int n, double normal[3],
+  double centroid[3]);
+
+}
+
+#endif

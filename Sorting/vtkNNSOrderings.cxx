@@ -1,0 +1,672 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkNNSOrderings.h"
+
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <utility>
+
+namespace nnsvolume
+{
+namespace
+{
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// The Z extent (nearest, rearmost) of one cell: the rough key and the cycle-breaking key.
+void ZExtent(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double& front,
+  double& rear)
+{
+  front = Infinity;
+  rear = -Infinity;
+  const vtkIdType* ids = cells.Points(c);
+  for (int i = 0; i < cells.NumberOfPoints(c); ++i)
+  {
+    const double z = view.Point(ids[i])[2];
+    // A NaN Z never wins a comparison, so the keys stay numbers.
+    if (z < front)
+    {
+      front = z;
+    }
+    if (z > rear)
+    {
+      rear = z;
+    }
+  }
+  if (front > rear)
+  {
+    front = rear = -Infinity;
+  }
+}
+
+// "Must be drawn before" edges in compressed rows: for each cell, the cells to draw first.
+struct Predecessors
+{
+  std::vector<std::int32_t> Offsets;
+  std::vector<std::int32_t> Cells;
+
+  void Build(vtkIdType n, const std::vector<std::pair<std::int32_t, std::int32_t>>& edges)
+  {
+    this->Offsets.assign(n + 1, 0);
+    for (const auto& e : edges)
+    {
+      ++this->Offsets[e.second + 1];
+    }
+    std::partial_sum(this->Offsets.begin(), this->Offsets.end(), this->Offsets.begin());
+    this->Cells.resize(edges.size());
+    std::vector<std::int32_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+    for (const auto& e : edges)
+    {
+      this->Cells[fill[e.second]++] = e.first;
+    }
+  }
+};
+
+// Tarjan's strongly connected components over the predecessor graph, iteratively.  A
+// component is emitted after every component of cells that must be drawn before it, so
+// the components come out back to front.  `member` limits the walk to one subset (the
+// cells whose member stamp equals `stamp`); each walk has its own stamp.  A walk must not
+// be started from inside another walk's emit on the same walker.
+class ComponentWalker
+{
+public:
+  explicit ComponentWalker(vtkIdType n)
+    : Index(n, -1)
+    , Low(n, 0)
+    , OnStack(n, 0)
+    , Epoch(n, -1)
+  {
+  }
+
+  template <typename Emit>
+  void Walk(const Predecessors& graph, const std::vector<std::int32_t>& roots,
+    const std::vector<std::int32_t>* member, std::int32_t stamp, Emit&& emit)
+  {
+    this->Counter = 0;
+    for (std::int32_t root : roots)
+    {
+      if (this->Visited(root, stamp))
+      {
+        continue;
+      }
+      this->Open(root, graph, stamp);
+      while (!this->Calls.empty())
+      {
+        Frame& top = this->Calls.back();
+        const std::int32_t v = top.Cell;
+        if (top.Next < graph.Offsets[v + 1])
+        {
+          const std::int32_t w = graph.Cells[top.Next++];
+          if (member && (*member)[w] != stamp)
+          {
+            continue;
+          }
+          if (!this->Visited(w, stamp))
+          {
+            this->Open(w, graph, stamp);
+          }
+          else if (this->OnStack[w])
+          {
+            this->Low[v] = std::min(this->Low[v], this->Index[w]);
+          }
+          continue;
+        }
+        this->Calls.pop_back();
+        if (this->Low[v] == this->Index[v])
+        {
+          this->Component.clear();
+          std::int32_t w;
+          do
+          {
+            w = this->Stack.back();
+            this->Stack.pop_back();
+            this->OnStack[w] = 0;
+            this->Component.push_back(w);
+          } while (w != v);
+          emit(this->Component);
+        }
+        if (!this->Calls.empty())
+        {
+          const std::int32_t u = this->Calls.back().Cell;
+          this->Low[u] = std::min(this->Low[u], this->Low[v]);
+        }
+      }
+    }
+  }
+
+private:
+  struct Frame
+  {
+    std::int32_t Cell;
+    std::int32_t Next;
+  };
+
+  bool Visited(std::int32_t v, std::int32_t stamp) const { return this->Epoch[v] == stamp; }
+
+  void Open(std::int32_t v, const Predecessors& graph, std::int32_t stamp)
+  {
+    this->Epoch[v] = stamp;
+    this->Index[v] = this->Low[v] = this->Counter++;
+    this->Stack.push_back(v);
+    this->OnStack[v] = 1;
+    this->Calls.push_back({ v, graph.Offsets[v] });
+  }
+
+  std::vector<std::int32_t> Index;
+  std::vector<std::int32_t> Low;
+  std::vector<std::uint8_t> OnStack;
+  std::vector<std::int32_t> Epoch;
+  std::vector<std::int32_t> Stack;
+  std::vector<Frame> Calls;
+  std::vector<std::int32_t> Component;
+  std::int32_t Counter = 0;
+};
+
+// Order one strongly connected component of more than one cell: the paper's rule takes
+// out first the cell whose nearest vertex is farthest from the eye, and what is left is
+// ordered again (it may still hold smaller cycles).
+void BreakCycles(const ConvexCells& cells, const ScreenView& view, const Predecessors& graph,
+  const std::vector<std::int32_t>& component, ComponentWalker& walker,
+  std::vector<std::int32_t>& stamps, std::int32_t& nextStamp, std::vector<vtkIdType>& order,
+  OrderingStatistics& statistics)
+{
+  std::vector<std::vector<std::int32_t>> pending;
+  pending.push_back(component);
+  statistics.CycleCells.insert(statistics.CycleCells.end(), component.begin(), component.end());
+  while (!pending.empty())
+  {
+    std::vector<std::int32_t> current = std::move(pending.back());
+    pending.pop_back();
+    if (current.size() == 1)
+    {
+      order.push_back(current[0]);
+      continue;
+    }
+    size_t pick = 0;
+    double pickFront = -Infinity;
+    for (size_t i = 0; i < current.size(); ++i)
+    {
+      double front, rear;
+      ZExtent(cells, view, current[i], front, rear);
+      if (front > pickFront || (front == pickFront && current[i] < current[pick]))
+      {
+        pick = i;
+        pickFront = front;
+      }
+    }
+    order.push_back(current[pick]);
+    ++statistics.CyclesBroken;
+    current.erase(current.begin() + pick);
+
+    const std::int32_t stamp = nextStamp++;
+    for (std::int32_t c : current)
+    {
+      stamps[c] = stamp;
+    }
+    std::vector<std::vector<std::int32_t>> parts;
+    walker.Walk(graph, current, &stamps, stamp,
+      [&parts](const std::vector<std::int32_t>& part) { parts.push_back(part); });
+    // Draw the parts in the order they came out: push them so the first is taken next.
+    for (auto it = parts.rbegin(); it != parts.rend(); ++it)
+    {
+      pending.push_back(std::move(*it));
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+void RoughOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order)
+{
+  const vtkIdType n = cells.GetNumberOfCells();
+  std::vector<double> rear(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      double front;
+      ZExtent(cells, view, c, front, rear[c]);
+    }
+  });
+  order.resize(n);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  const double* key = rear.data();
+  vtkSMPTools::Sort(order.begin(), order.end(),
+    [key](vtkIdType a, vtkIdType b) { return key[a] > key[b] || (key[a] == key[b] && a < b); });
+}
+
+//------------------------------------------------------------------------------
+void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order,
+  OrderingStatistics& statistics)
+{
+  // The list H of the paper, as a doubly linked list over cell indices.  Cells moved to
+  // the head stay in front of the unmoved ones, which keep their rough order; so the scan
+  // for the Q's behind P's frontmost Z may stop at the first unmoved Q in front of it.
+  const vtkIdType n = static_cast<vtkIdType>(order.size());
+  std::vector<vtkIdType> next(n + 1), previous(n + 1);
+  const vtkIdType end = n; // sentinel
+  vtkIdType head = n > 0 ? order[0] : end;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    previous[order[i]] = i > 0 ? order[i - 1] : end;
+    next[order[i]] = i + 1 < n ? order[i + 1] : end;
+  }
+  auto unlink = [&](vtkIdType c) {
+    if (previous[c] != end)
+    {
+      next[previous[c]] = next[c];
+    }
+    else
+    {
+      head = next[c];
+    }
+    if (next[c] != end)
+    {
+      previous[next[c]] = previous[c];
+    }
+  };
+  auto pushFront = [&](vtkIdType c) {
+    previous[c] = end;
+    next[c] = head;
+    if (head != end)
+    {
+      previous[head] = c;
+    }
+    head = c;
+  };
+
+  std::vector<std::uint8_t> moved(n, 0), tagged(n, 0);
+  std::vector<vtkIdType> tags;
+  auto clearTags = [&]() {
+    for (vtkIdType c : tags)
+    {
+      tagged[c] = 0;
+    }
+    tags.clear();
+  };
+
+  std::vector<vtkIdType> result;
+  result.reserve(n);
+  while (head != end)
+  {
+    const vtkIdType p = head;
+    const double pFront = view.Extents[p].Z[0];
+    vtkIdType failed = end;
+    for (vtkIdType q = next[p]; q != end; q = next[q])
+    {
+      const double qRear = view.Extents[q].Z[1];
+      if (!(qRear > pFront))
+      {
+        if (moved[q])
+        {
+          continue;
+        }
+        break; // unmoved and wholly in front of P: so are all after it
+      }
+      if (!TestPolyhedra(cells, view, p, q, &statistics.Pairs))
+      {
+        failed = q;
+        break;
+      }
+    }
+    if (failed == end)
+    {
+      // P obscures nothing behind it: ship it to the renderer.
+      unlink(p);
+      result.push_back(p);
+      clearTags();
+      continue;
+    }
+    const vtkIdType q = failed;
+    if (tagged[q])
+    {
+      // A cycle: draw first whichever of P and Q has its nearest vertex farther away.
+      ++statistics.CyclesBroken;
+      statistics.CycleCells.insert(statistics.CycleCells.end(), tags.begin(), tags.end());
+      statistics.CycleCells.push_back(p);
+      const vtkIdType first = view.Extents[q].Z[0] > pFront ? q : p;
+      unlink(first);
+      result.push_back(first);
+      clearTags();
+      continue;
+    }
+    tagged[q] = 1;
+    tags.push_back(q);
+    moved[q] = 1;
+    unlink(q);
+    pushFront(q);
+    ++statistics.Moves;
+  }
+  std::sort(statistics.CycleCells.begin(), statistics.CycleCells.end());
+  statistics.CycleCells.erase(
+    std::unique(statistics.CycleCells.begin(), statistics.CycleCells.end()),
+    statistics.CycleCells.end());
+  order.swap(result);
+}
+
+//------------------------------------------------------------------------------
+void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdType>& order,
+  OrderingStatistics& statistics)
+{
+  const vtkIdType n = cells.GetNumberOfCells();
+  using Edge = std::pair<std::int32_t, std::int32_t>; // first must be drawn before second
+
+  // Face neighbours: the shared face's plane separates them; the one on the eye's side is
+  // in front.  A face seen edge-on orders nothing.
+  const std::vector<SharedFace>& shared = cells.GetSharedFaces();
+  std::vector<std::int8_t> direction(shared.size(), 0);
+  const double* model = view.Model.data();
+  vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double normal[3], centroid[3];
+      if (!cells.SharedFaceNormal(shared[i], model, normal, centroid))
+      {
+        continue;
+      }
+      double facing, scale;
+      if (view.Parallel)
+      {
+        facing = -(normal[0] * view.Direction[0] + normal[1] * view.Direction[1] +
+          normal[2] * view.Direction[2]);
+        scale = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]) *
+          std::sqrt(view.Direction[0] * view.Direction[0] + view.Direction[1] * view.Direction[1] +
+            view.Direction[2] * view.Direction[2]);
+      }
+      else
+      {
+        const double v[3] = { view.Eye[0] - centroid[0], view.Eye[1] - centroid[1],
+          view.Eye[2] - centroid[2] };
+        facing = normal[0] * v[0] + normal[1] * v[1] + normal[2] * v[2];
+        scale = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]) *
+          std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      }
+      if (facing > 1e-12 * scale)
+      {
+        direction[i] = 1; // the eye is on B's side: B in front, A first
+      }
+      else if (facing < -1e-12 * scale)
+      {
+        direction[i] = -1;
+      }
+    }
+  });
+  std::vector<Edge> edges;
+  edges.reserve(shared.size());
+  for (size_t i = 0; i < shared.size(); ++i)
+  {
+    if (direction[i] > 0)
+    {
+      edges.emplace_back(shared[i].A, shared[i].B);
+    }
+    else if (direction[i] < 0)
+    {
+      edges.emplace_back(shared[i].B, shared[i].A);
+    }
+  }
+  statistics.FaceRelations = static_cast<long long>(edges.size());
+
+  // Boundary cells.  A ray leaves a cell A through one of its back-facing boundary faces
+  // (an exit) and, past a cavity or across a sliding interface, enters a cell B through
+  // one of B's front-facing boundary faces (an entry) lying behind the exit.  So the
+  // paper's tests are needed only on the cell pairs of an exit and an entry whose screen
+  // boxes overlap, the entry reaching behind the exit; they are found through a uniform
+  // grid of screen bins.  A face with a vertex behind the eye has no screen box: its cell
+  // is compared with every other boundary cell.
+  struct BoundaryFace
+  {
+    double X[2], Y[2], Z[2];
+    std::int32_t Cell;
+    std::uint8_t Exit, Entry;
+  };
+  std::vector<BoundaryFace> faces;
+  std::vector<std::int32_t> unboxed;
+  std::vector<std::int32_t> boundaryCells;
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    if (!cells.IsBoundary(c))
+    {
+      continue;
+    }
+    boundaryCells.push_back(static_cast<std::int32_t>(c));
+    const FacePlane* planes = cells.Planes(c);
+    const vtkIdType* ids = cells.Points(c);
+    bool behind = false;
+    for (int f = 0; f < cells.NumberOfFaces(c); ++f)
+    {
+      if (!cells.IsBoundaryFace(c, f))
+      {
+        continue;
+      }
+      BoundaryFace face{ { Infinity, -Infinity }, { Infinity, -Infinity },
+        { Infinity, -Infinity }, static_cast<std::int32_t>(c), 1, 1 };
+      if (planes[f].Delta >= 0)
+      {
+        const double facing = view.Facing(planes[f]);
+        face.Exit = facing <= 0;
+        face.Entry = facing >= 0;
+      }
+      const int* local;
+      const int nv = cells.FaceVertices(c, f, local);
+      for (int k = 0; k < nv; ++k)
+      {
+        const double* p = view.Point(ids[local[k]]);
+        if (!(p[2] > -Infinity) || !std::isfinite(p[0]) || !std::isfinite(p[1]) ||
+          std::isnan(p[2]))
+        {
+          behind = true;
+        }
+        face.X[0] = std::min(face.X[0], p[0]);
+        face.X[1] = std::max(face.X[1], p[0]);
+        face.Y[0] = std::min(face.Y[0], p[1]);
+        face.Y[1] = std::max(face.Y[1], p[1]);
+        face.Z[0] = std::min(face.Z[0], p[2]);
+        face.Z[1] = std::max(face.Z[1], p[2]);
+      }
+      faces.push_back(face);
+    }
+    if (behind || view.Extents[c].BehindEye)
+    {
+      unboxed.push_back(static_cast<std::int32_t>(c));
+    }
+  }
+  // Faces of unboxed cells are left out of the grid (their cells meet everybody anyway).
+  {
+    std::vector<std::uint8_t> isUnboxed(n, 0);
+    for (std::int32_t c : unboxed)
+    {
+      isUnboxed[c] = 1;
+    }
+    faces.erase(std::remove_if(faces.begin(), faces.end(),
+                  [&](const BoundaryFace& f) { return isUnboxed[f.Cell] != 0; }),
+      faces.end());
+  }
+
+  using CellPair = std::pair<std::int32_t, std::int32_t>;
+  struct Local
+  {
+    std::vector<CellPair> Pairs;
+    std::vector<Edge> Edges;
+    PairStatistics Statistics;
+  };
+  vtkSMPThreadLocal<Local> locals;
+
+  if (!faces.empty())
+  {
+    double lo[2] = { Infinity, Infinity }, hi[2] = { -Infinity, -Infinity };
+    double meanWidth = 0, meanHeight = 0;
+    for (const BoundaryFace& f : faces)
+    {
+      lo[0] = std::min(lo[0], f.X[0]);
+      hi[0] = std::max(hi[0], f.X[1]);
+      lo[1] = std::min(lo[1], f.Y[0]);
+      hi[1] = std::max(hi[1], f.Y[1]);
+      meanWidth += (f.X[1] - f.X[0]) / faces.size();
+      meanHeight += (f.Y[1] - f.Y[0]) / faces.size();
+    }
+    const double width = std::max(hi[0] - lo[0], 1e-300);
+    const double height = std::max(hi[1] - lo[1], 1e-300);
+    auto bins = [](double extent, double mean) {
+      const double count = mean > 0 ? extent / (2 * mean) : 1.0;
+      return static_cast<int>(std::max(1.0, std::min(1024.0, std::floor(count))));
+    };
+    int nx = bins(width, meanWidth), ny = bins(height, meanHeight);
+    while (static_cast<double>(nx) * ny > 4.0 * faces.size() + 16)
+    {
+      nx = std::max(1, nx / 2);
+      ny = std::max(1, ny / 2);
+    }
+    auto column = [&](double x) {
+      return std::min(nx - 1, std::max(0, static_cast<int>((x - lo[0]) / width * nx)));
+    };
+    auto row = [&](double y) {
+      return std::min(ny - 1, std::max(0, static_cast<int>((y - lo[1]) / height * ny)));
+    };
+    // Bins in compressed rows: count, then fill.
+    std::vector<std::int32_t> binOffsets(static_cast<size_t>(nx) * ny + 1, 0);
+    auto forBins = [&](const BoundaryFace& f, auto&& visit) {
+      for (int j = row(f.Y[0]); j <= row(f.Y[1]); ++j)
+      {
+        for (int i = column(f.X[0]); i <= column(f.X[1]); ++i)
+        {
+          visit(static_cast<size_t>(j) * nx + i);
+        }
+      }
+    };
+    for (const BoundaryFace& f : faces)
+    {
+      forBins(f, [&](size_t bin) { ++binOffsets[bin + 1]; });
+    }
+    std::partial_sum(binOffsets.begin(), binOffsets.end(), binOffsets.begin());
+    std::vector<std::int32_t> binFaces(binOffsets.back());
+    std::vector<std::int32_t> fill(binOffsets.begin(), binOffsets.end() - 1);
+    for (size_t k = 0; k < faces.size(); ++k)
+    {
+      forBins(faces[k], [&](size_t bin) { binFaces[fill[bin]++] = static_cast<std::int32_t>(k); });
+    }
+
+    // An exit u and an entry v of another cell, boxes overlapping, v reaching behind u.
+    auto candidate = [&](const BoundaryFace& u, const BoundaryFace& v) {
+      return u.Exit && v.Entry && u.Cell != v.Cell && !NearerThan(v.Z[1], u.Z[0]);
+    };
+    vtkSMPTools::For(0, static_cast<vtkIdType>(nx) * ny, [&](vtkIdType begin, vtkIdType end) {
+      Local& local = locals.Local();
+      for (vtkIdType bin = begin; bin < end; ++bin)
+      {
+        const int i = static_cast<int>(bin % nx), j = static_cast<int>(bin / nx);
+        for (std::int32_t a = binOffsets[bin]; a < binOffsets[bin + 1]; ++a)
+        {
+          const BoundaryFace& u = faces[binFaces[a]];
+          for (std::int32_t b = a + 1; b < binOffsets[bin + 1]; ++b)
+          {
+            const BoundaryFace& v = faces[binFaces[b]];
+            if (!candidate(u, v) && !candidate(v, u))
+            {
+              continue;
+            }
+            if (u.X[1] < v.X[0] || v.X[1] < u.X[0] || u.Y[1] < v.Y[0] || v.Y[1] < u.Y[0])
+            {
+              continue;
+            }
+            // Each overlapping pair is found in one bin only: the one holding the lower
+            // corner of the boxes' intersection.
+            if (column(std::max(u.X[0], v.X[0])) != i || row(std::max(u.Y[0], v.Y[0])) != j)
+            {
+              continue;
+            }
+            local.Pairs.emplace_back(std::min(u.Cell, v.Cell), std::max(u.Cell, v.Cell));
+          }
+        }
+      }
+    });
+  }
+  {
+    Local& local = locals.Local();
+    std::vector<std::uint8_t> isUnboxed(n, 0);
+    for (std::int32_t c : unboxed)
+    {
+      isUnboxed[c] = 1;
+    }
+    for (std::int32_t u : unboxed)
+    {
+      for (std::int32_t b : boundaryCells)
+      {
+        if (b != u && !(isUnboxed[b] && b < u))
+        {
+          local.Pairs.emplace_back(std::min(u, b), std::max(u, b));
+        }
+      }
+    }
+  }
+
+  // Each cell pair once, then the paper's tests on it.
+  std::vector<CellPair> pairs;
+  for (Local& local : locals)
+  {
+    pairs.insert(pairs.end(), local.Pairs.begin(), local.Pairs.end());
+    local.Pairs.clear();
+    local.Pairs.shrink_to_fit();
+  }
+  vtkSMPTools::Sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  statistics.CandidatePairs = static_cast<long long>(pairs.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(pairs.size()), [&](vtkIdType begin, vtkIdType end) {
+    Local& local = locals.Local();
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      const std::int32_t a = pairs[k].first, b = pairs[k].second;
+      switch (CompareCells(cells, view, a, b, &local.Statistics))
+      {
+        case Order::FirstBehind:
+          local.Edges.emplace_back(a, b);
+          break;
+        case Order::SecondBehind:
+          local.Edges.emplace_back(b, a);
+          break;
+        case Order::None:
+          break;
+      }
+    }
+  });
+  for (Local& local : locals)
+  {
+    statistics.Pairs.Add(local.Statistics);
+    statistics.PairRelations += static_cast<long long>(local.Edges.size());
+    edges.insert(edges.end(), local.Edges.begin(), local.Edges.end());
+  }
+
+  // A topological order of the relation, cycles broken by the paper's rule.
+  Predecessors graph;
+  graph.Build(n, edges);
+  edges.clear();
+  edges.shrink_to_fit();
+  std::vector<std::int32_t> roots(n);
+  std::iota(roots.begin(), roots.end(), 0);
+  ComponentWalker walker(n);
+  std::unique_ptr<ComponentWalker> inner; // for the cycles, made when one is met
+  std::vector<std::int32_t> stamps;
+  std::int32_t nextStamp = 1;
+  order.clear();
+  order.reserve(n);
+  walker.Walk(graph, roots, nullptr, 0, [&](const std::vector<std::int32_t>& component) {
+    if (component.size() == 1)
+    {
+      order.push_back(component[0]);
+    }
+    else
+    {
+      if (!inner)
+      {
+        inner.reset(new ComponentWalker(n));
+        stamps.assign(n, -1);
+      }
+      BreakCycles(cells, view, graph, component, *inner, stamps, nextStamp, order, statistics);
+    }
+  });
+  std::sort(statistics.CycleCells.begin(), statistics.CycleCells.end());
+}
+
+}

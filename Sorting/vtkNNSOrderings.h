@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkNNSOrderings.h
+ * @brief  The three ways vtkNNSVisibilitySort orders cells for one view (private).
+ *
+ * - RoughOrder: stage 2 of Stein, Becker & Max (1994), "The Sorting Algorithm": by the Z
+ *   of each cell's rearmost vertex, farthest first (the paper's "QuickSort only" mode).
+ * - ListOrder: stage 3, the paper's own fine tuning of the rough list: the head P is
+ *   drawn once Test_Polyhedra(P, Q) holds for every Q behind P's frontmost Z; a failing Q
+ *   is tagged and moved to the head; meeting a tagged Q again is a cycle, broken by
+ *   drawing first whichever of P and Q has its nearest vertex farther from the eye.
+ * - GraphOrder: as exact, and fast.  Along any viewing ray the cells met one after the
+ *   other either share the face the ray crosses -- and that face's plane says which is in
+ *   front, with no test at all -- or both have a face no other cell shares (a boundary:
+ *   the mesh's outside, a cavity, a sliding interface).  So the "must be drawn before"
+ *   relation on face neighbours plus the paper's tests on the pairs of boundary cells
+ *   whose projections overlap orders every pair of cells on every ray, by transitivity.
+ *   A topological order of that relation is therefore exact; its strongly connected
+ *   components are the cycles, broken by the paper's rule.
+ *
+ * Not part of the public API; exported only for the project's unit tests.
+ */
+
+#ifndef vtkNNSOrderings_h
+#define vtkNNSOrderings_h
+
+#include "NNSVolumeSortingModule.h" // For export macro
+#include "vtkNNSConvexCells.h"
+#include "vtkNNSPairTests.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace nnsvolume
+{
+
+/// What one ordering did, for vtkNNSVisibilitySort's statistics.
+struct OrderingStatistics
+{
+  PairStatistics Pairs;
+  long long Moves = 0;           // ListOrder: cells moved to the head of the list
+  long long CyclesBroken = 0;    // cycles broken (one cell taken out of each)
+  long long FaceRelations = 0;   // GraphOrder: pairs ordered by a shared face
+  long long CandidatePairs = 0;  // GraphOrder: boundary pairs with overlapping screen boxes
+  long long PairRelations = 0;   // GraphOrder: boundary pairs given an order by the tests
+  std::vector<vtkIdType> CycleCells; // cell indices that took part in a broken cycle
+};
+
+/// Rough order: cell indices, rearmost Z farthest first (ties by index).
+NNSVOLUMESORTING_EXPORT void RoughOrder(const ConvexCells& cells, const ScreenView& view,
+  std::vector<vtkIdType>& order);
+
+/**
+ * The paper's list algorithm, from the rough order in `order` (replaced by the result).
+ * Needs planes and extents for every cell.
+ */
+NNSVOLUMESORTING_EXPORT void ListOrder(const ConvexCells& cells, const ScreenView& view,
+  std::vector<vtkIdType>& order, OrderingStatistics& statistics);
+
+/**
+ * The exact graph order, back to front.  Needs planes and extents for the boundary cells.
+ */
+NNSVOLUMESORTING_EXPORT void GraphOrder(const ConvexCells& cells, ScreenView& view,
+  std::vector<vtkIdType>& order, OrderingStatistics& statistics);
+
+}
+
+#endif

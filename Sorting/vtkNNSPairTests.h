@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkNNSPairTests.h
+ * @brief  The paper's five tests between two convex cells, for one view (private).
+ *
+ * Stein, Becker & Max (1994), "The Sorting Algorithm": given P and Q, find a separating
+ * plane that tells whether P may be drawn before Q, in tests of rising cost:
+ *  1. no overlap of the X extents, 2. of the Y extents (screen space);
+ *  3. P behind a back-facing face plane of Q; 4. Q in front of a front-facing face plane
+ *     of P (both honouring each face's tolerance delta, section "Non-planar Faces");
+ *  5. EdgeIntersection: where projected edges of P and Q cross, the nearer one is in front.
+ *
+ * The face planes are kept in model coordinates: a projective map keeps every point in
+ * front of the eye on the same side of a plane, so tests 3 and 4 answer as they would in
+ * the paper's screen space, and delta stays a length of the mesh.
+ *
+ * Screen space here is (x, y) normalised device coordinates and a perspective-corrected Z
+ * that grows away from the eye: -1/w under perspective (affine along every projected line,
+ * like the paper's Z), the eye-space depth under parallel projection.  A vertex on or
+ * behind the eye plane has Z = -infinity and no screen position; tests in screen space
+ * are not used for its cell.
+ *
+ * Not part of the public API; exported only for the project's unit tests.
+ */
+
+#ifndef vtkNNSPairTests_h
+#define vtkNNSPairTests_h
+
+#include "NNSVolumeSortingModule.h" // For export macro
+#include "vtkNNSConvexCells.h"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+class vtkCamera;
+class vtkDataSet;
+class vtkMatrix4x4;
+
+namespace nnsvolume
+{
+
+/// Is screen Z a nearer the eye than b, beyond round-off?  Z values closer than a relative
+/// 1e-12 are equal: touching edges, shared vertices.
+inline bool NearerThan(double a, double b)
+{
+  return a < b - 1e-12 * (std::abs(a) + std::abs(b)) - 1e-300;
+}
+
+/// What the paper's tests count: how many pairs reached each test and were decided there.
+struct PairStatistics
+{
+  // [0..4]: tests 1 to 5; [5]: the ray probe of nested projections; [6]: the exact
+  // silhouette comparison of the graph sort.
+  static constexpr int Stages = 7;
+  long long Reached[Stages] = { 0, 0, 0, 0, 0, 0, 0 };
+  long long Decided[Stages] = { 0, 0, 0, 0, 0, 0, 0 };
+  void Add(const PairStatistics& o)
+  {
+    for (int i = 0; i < Stages; ++i)
+    {
+      this->Reached[i] += o.Reached[i];
+      this->Decided[i] += o.Decided[i];
+    }
+  }
+};
+
+/// Per-view data: screen-space points, the eye, per-cell screen extents.
+class NNSVOLUMESORTING_EXPORT ScreenView
+{
+public:
+  /// Stage 1: take every point of input to screen space for camera and model transform.
+  void Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* model);
+
+  /// Screen extents of the cells (all when needed is empty, else those flagged).
+  void ComputeExtents(const ConvexCells& cells, const std::vector<std::uint8_t>* needed);
+
+  bool Parallel = false;
+  double Eye[3] = { 0, 0, 0 };       // perspective: the eye in model coordinates
+  double Direction[3] = { 0, 0, -1 }; // parallel: the direction of projection, model coords
+  std::vector<double> Screen;        // 3 per point: x, y, Z
+  std::vector<double> Model;         // 3 per point: the input's points, model coordinates
+
+  struct Extent
+  {
+    double X[2], Y[2], Z[2]; // Z[0]: frontmost, Z[1]: rearmost
+    bool BehindEye;          // a vertex on or behind the eye plane
+  };
+  std::vector<Extent> Extents; // per cell, filled by ComputeExtents
+
+  const double* Point(vtkIdType id) const { return this->Screen.data() + 3 * id; }
+  const double* ModelPoint(vtkIdType id) const { return this->Model.data() + 3 * id; }
+
+  /// Facing of a plane: > 0 front-facing (eye on its outer side), < 0 back-facing.
+  double Facing(const FacePlane& plane) const;
+};
+
+/// The answer of an exact comparison of two cells.
+enum class Order
+{
+  None,        // no common ray (or touching only): any order
+  FirstBehind, // the first cell is behind: it must be drawn first
+  SecondBehind // the second cell is behind
+};
+
+/**
+ * The paper's Test_Polyhedra(P, Q): true when P may be drawn before Q.  Both cells need
+ * planes (ConvexCells::ComputePlanes).  The paper's pseudo-code writes the fifth test as
+ * "Q != EdgeIntersection(P, Q)" with EdgeIntersection returning the polyhedron in front;
+ * drawn back to front, P may go first exactly when Q is the one in front, which is what
+ * this function does.  Where no projected edges cross, the projections are either
+ * disjoint (any order) or nested; nested projections are settled by a ray through a
+ * vertex of the inner one, which gives the paper's answer in the cases its argument
+ * covers and the right one in all others.
+ */
+NNSVOLUMESORTING_EXPORT bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view,
+  vtkIdType p, vtkIdType q, PairStatistics* statistics);
+
+/**
+ * The exact relation of two cells for the graph sort: which one must be drawn first, if
+ * any ray meets both.  Silhouettes are compared exactly first, so a pair whose screen
+ * boxes overlap but whose projections do not is given no order at all.
+ */
+NNSVOLUMESORTING_EXPORT Order CompareCells(const ConvexCells& cells, const ScreenView& view,
+  vtkIdType a, vtkIdType b, PairStatistics* statistics);
+
+/// Tests 3 and 4 alone: is P behind a back-plane of Q, or Q in front of a front-plane of P?
+NNSVOLUMESORTING_EXPORT bool BehindBackPlane(
+  const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
+NNSVOLUMESORTING_EXPORT bool InFrontOfFrontPlane(
+  const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
+
+/// Test 5 alone: +1 when Q is nearer where projected edges cross, -1 when P is, 0 if none.
+NNSVOLUMESORTING_EXPORT int EdgeIntersection(
+  const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
+
+/// Do the projections of two cells (in front of the eye) overlap with positive area?
+NNSVOLUMESORTING_EXPORT bool SilhouettesOverlap(
+  const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b);
+
+}
+
+#endif

@@ -1,0 +1,348 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The paper's five tests ("The Sorting Algorithm") and the tolerance delta ("Non-planar
+// Faces") on hand-made pairs of cells whose answer is known.
+#include "vtkNNSConvexCells.h"
+#include "vtkNNSPairTests.h"
+
+#include "vtkCamera.h"
+#include "vtkCellType.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+using namespace nnsvolume;
+
+namespace
+{
+using Box = std::array<double, 6>; // xmin, xmax, ymin, ymax, zmin, zmax
+
+// Hexahedra from boxes; each nudge moves corner Point of cell Cell by D.
+struct Nudge
+{
+  int Cell = -1, Point = -1;
+  double D[3] = { 0, 0, 0 };
+};
+
+vtkSmartPointer<vtkUnstructuredGrid> Hexahedra(
+  const std::vector<Box>& boxes, const std::vector<Nudge>& nudges = {})
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  for (size_t c = 0; c < boxes.size(); ++c)
+  {
+    const Box& b = boxes[c];
+    const double corners[8][3] = { { b[0], b[2], b[4] }, { b[1], b[2], b[4] }, { b[1], b[3], b[4] },
+      { b[0], b[3], b[4] }, { b[0], b[2], b[5] }, { b[1], b[2], b[5] }, { b[1], b[3], b[5] },
+      { b[0], b[3], b[5] } };
+    vtkIdType ids[8];
+    for (int i = 0; i < 8; ++i)
+    {
+      double p[3] = { corners[i][0], corners[i][1], corners[i][2] };
+      for (const Nudge& nudge : nudges)
+      {
+        if (nudge.Cell == static_cast<int>(c) && nudge.Point == i)
+        {
+          p[0] += nudge.D[0];
+          p[1] += nudge.D[1];
+          p[2] += nudge.D[2];
+        }
+      }
+      ids[i] = points->InsertNextPoint(p);
+    }
+    grid->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+  }
+  grid->SetPoints(points);
+  return grid;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> Tetrahedra(const std::vector<std::array<double, 12>>& tets)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  for (const auto& t : tets)
+  {
+    vtkIdType ids[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      ids[i] = points->InsertNextPoint(t[3 * i], t[3 * i + 1], t[3 * i + 2]);
+    }
+    grid->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  grid->SetPoints(points);
+  return grid;
+}
+
+// A camera at `eye` looking at `focus`.
+vtkSmartPointer<vtkCamera> Camera(
+  std::array<double, 3> eye, std::array<double, 3> focus, bool parallel, std::array<double, 3> up = { 0, 1, 0 })
+{
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  camera->SetPosition(eye.data());
+  camera->SetFocalPoint(focus.data());
+  camera->SetViewUp(up.data());
+  camera->SetParallelProjection(parallel);
+  camera->SetClippingRange(0.1, 100);
+  return camera;
+}
+
+struct Scene
+{
+  ConvexCells Cells;
+  ScreenView View;
+  Scene(vtkUnstructuredGrid* grid, vtkCamera* camera, double floor = 1e-6)
+  {
+    this->Cells.Build(grid);
+    this->Cells.ComputePlanes(grid, true, floor);
+    vtkNew<vtkMatrix4x4> identity;
+    this->View.Transform(grid, camera, identity);
+    this->View.ComputeExtents(this->Cells, nullptr);
+  }
+  bool Test(vtkIdType p, vtkIdType q, PairStatistics* s = nullptr)
+  {
+    return TestPolyhedra(this->Cells, this->View, p, q, s);
+  }
+  Order Compare(vtkIdType a, vtkIdType b, PairStatistics* s = nullptr)
+  {
+    return CompareCells(this->Cells, this->View, a, b, s);
+  }
+};
+
+class PairTests : public ::testing::TestWithParam<bool>
+{
+};
+}
+
+// Cell 0 lies behind cell 1 (camera on +z).  Test 3 finds 1's back face; test 4 finds 0's
+// front face; the reverse question fails every test.
+TEST_P(PairTests, SeparatedAlongTheView)
+{
+  auto grid = Hexahedra({ { 0, 1, 0, 1, -3, -2 }, { 0.2, 1.2, 0.3, 1.3, 0, 1 } });
+  Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
+  EXPECT_TRUE(BehindBackPlane(scene.Cells, scene.View, 0, 1));
+  EXPECT_TRUE(InFrontOfFrontPlane(scene.Cells, scene.View, 0, 1));
+  EXPECT_FALSE(BehindBackPlane(scene.Cells, scene.View, 1, 0));
+  EXPECT_FALSE(InFrontOfFrontPlane(scene.Cells, scene.View, 1, 0));
+  PairStatistics s;
+  EXPECT_TRUE(scene.Test(0, 1, &s));
+  EXPECT_EQ(s.Decided[2], 1); // by test 3
+  EXPECT_FALSE(scene.Test(1, 0));
+  EXPECT_EQ(scene.Compare(0, 1), Order::FirstBehind);
+  EXPECT_EQ(scene.Compare(1, 0), Order::SecondBehind);
+}
+
+// Side by side in x or in y: the extents tests decide, and no order is needed.
+TEST_P(PairTests, SeparatedInXOrY)
+{
+  auto grid = Hexahedra({ { 0, 1, 0, 1, -3, -2 }, { 2, 3, 0, 1, 0, 1 }, { 0, 1, 2, 3, 0, 1 } });
+  Scene scene(grid, Camera({ 1, 1, 10 }, { 1, 1, 0 }, GetParam()));
+  PairStatistics x, y;
+  EXPECT_TRUE(scene.Test(0, 1, &x));
+  EXPECT_TRUE(scene.Test(1, 0));
+  EXPECT_EQ(x.Decided[0], 1);
+  EXPECT_TRUE(scene.Test(0, 2, &y));
+  EXPECT_EQ(y.Decided[0], 0);
+  EXPECT_EQ(y.Decided[1], 1);
+  EXPECT_EQ(scene.Compare(0, 1), Order::None);
+  EXPECT_EQ(scene.Compare(0, 2), Order::None);
+}
+
+// Cells that touch on a face (a sliding interface: the faces only partly coincide) are
+// separated by the touching plane within delta, whichever side the eye is on.
+TEST_P(PairTests, TouchingFaces)
+{
+  auto grid = Hexahedra({ { 0, 1, 0, 1, -1, 0 }, { 0.5, 1.5, 0.25, 1.25, 0, 1 } });
+  Scene above(grid, Camera({ 0.7, 0.6, 10 }, { 0.7, 0.6, 0 }, GetParam()));
+  EXPECT_TRUE(BehindBackPlane(above.Cells, above.View, 0, 1));
+  EXPECT_TRUE(InFrontOfFrontPlane(above.Cells, above.View, 0, 1));
+  EXPECT_TRUE(above.Test(0, 1));
+  EXPECT_FALSE(above.Test(1, 0));
+  EXPECT_EQ(above.Compare(0, 1), Order::FirstBehind);
+  Scene below(grid, Camera({ 0.7, 0.6, -10 }, { 0.7, 0.6, 0 }, GetParam()));
+  EXPECT_TRUE(below.Test(1, 0));
+  EXPECT_FALSE(below.Test(0, 1));
+  EXPECT_EQ(below.Compare(0, 1), Order::SecondBehind);
+}
+
+// Touching on an edge or a vertex only: seen along the diagonal, the cells overlap in
+// projection and the touching point's plane does not separate; the nearer one is still
+// found in front.
+TEST_P(PairTests, SharedEdgeAndVertex)
+{
+  auto grid = Hexahedra({ { 0, 1, 0, 1, 0, 1 }, { 1, 2, 1, 2, 1, 2 }, { 1, 2, 0, 1, 1, 2 } });
+  Scene scene(grid, Camera({ 10, 10, 10 }, { 1, 1, 1 }, GetParam(), { 0, 0, 1 }));
+  EXPECT_TRUE(scene.Test(0, 1)); // 0 shares only a vertex with 1, and is farther
+  EXPECT_FALSE(scene.Test(1, 0));
+  EXPECT_TRUE(scene.Test(0, 2)); // 0 shares only an edge with 2
+  EXPECT_FALSE(scene.Test(2, 0));
+}
+
+// Section "Non-planar Faces": two cells meet on a face bent by 0.02 (corner (0, 0, 0)
+// lowered), each with its own copy of the bent face.  Against the face's average plane
+// some vertices of the back cell lie on the wrong side, so with no tolerance the cells
+// would seem to intersect; the face's delta (its own deviation) separates them.
+TEST_P(PairTests, DeltaAbsorbsNonPlanarFaces)
+{
+  std::vector<Nudge> nudges(2);
+  nudges[0].Cell = 1;
+  nudges[0].Point = 0; // the front cell's bottom corner
+  nudges[0].D[2] = -0.02;
+  nudges[1].Cell = 0;
+  nudges[1].Point = 4; // the same corner as the back cell's top corner
+  nudges[1].D[2] = -0.02;
+  auto grid = Hexahedra({ { 0, 1, 0, 1, -1, 0 }, { 0, 1, 0, 1, 0, 1 } }, nudges);
+  Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
+
+  // Cell 1's bottom face: the back-facing face whose plane must separate.
+  const FacePlane* planes = scene.Cells.Planes(1);
+  const FacePlane* bottom = nullptr;
+  for (int f = 0; f < scene.Cells.NumberOfFaces(1); ++f)
+  {
+    if (planes[f].N[2] < -0.9)
+    {
+      bottom = &planes[f];
+    }
+  }
+  ASSERT_NE(bottom, nullptr);
+  double lowest = 1;
+  for (int i = 0; i < scene.Cells.NumberOfPoints(0); ++i)
+  {
+    const double* x = scene.View.ModelPoint(scene.Cells.Points(0)[i]);
+    lowest = std::min(lowest, bottom->N[0] * x[0] + bottom->N[1] * x[1] + bottom->N[2] * x[2] + bottom->D);
+  }
+  EXPECT_LT(lowest, -1e-4);           // on the wrong side of the average plane...
+  EXPECT_GE(lowest, -bottom->Delta);  // ...by no more than the face's delta
+  EXPECT_LT(bottom->Delta, 0.02);
+
+  // The separating-plane tests themselves succeed (not only test 5 behind them).
+  EXPECT_TRUE(BehindBackPlane(scene.Cells, scene.View, 0, 1));
+  EXPECT_TRUE(InFrontOfFrontPlane(scene.Cells, scene.View, 0, 1));
+  EXPECT_TRUE(scene.Test(0, 1));
+  EXPECT_FALSE(scene.Test(1, 0));
+  EXPECT_EQ(scene.Compare(0, 1), Order::FirstBehind);
+}
+
+// A vertex pushed 0.3 into the other cell is far beyond delta: the separating-plane tests
+// must not accept it.
+TEST_P(PairTests, DeltaDoesNotHidePenetration)
+{
+  Nudge nudge;
+  nudge.Cell = 0;
+  nudge.Point = 6; // the back cell's top corner rises into the front cell
+  nudge.D[2] = 0.3;
+  auto grid = Hexahedra({ { 0, 1, 0, 1, -1, 0 }, { 0, 1, 0, 1, 0, 1 } }, { nudge });
+  Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
+  EXPECT_FALSE(BehindBackPlane(scene.Cells, scene.View, 0, 1));
+}
+
+// Projected edges that cross: the nearer edge says which cell is in front.
+TEST_P(PairTests, EdgeIntersectionFindsTheNearerCell)
+{
+  // Two thin crossing tetrahedra: 0 along x at z = 0, 1 along y at z = 1.
+  auto grid = Tetrahedra({ { -2, 0, 0, 2, -0.1, 0, 2, 0.1, 0, 0, 0, 0.2 },
+    { 0, -2, 1, -0.1, 2, 1, 0.1, 2, 1, 0, 0, 1.2 } });
+  Scene scene(grid, Camera({ 0, 0, 10 }, { 0, 0, 0 }, GetParam()));
+  EXPECT_EQ(EdgeIntersection(scene.Cells, scene.View, 0, 1), 1);  // Q = 1 nearer
+  EXPECT_EQ(EdgeIntersection(scene.Cells, scene.View, 1, 0), -1); // P = 1 nearer
+}
+
+// Figure 5(a): projections apart, no edges cross; any order will do.  Figure 5(b): a small
+// tetrahedron whose projection lies inside a brick's: no edges cross either, and the
+// brick in front is found (the paper by the brick's back face, test 3).
+TEST_P(PairTests, NoEdgeIntersection)
+{
+  auto grid = Tetrahedra({ { 0, 0, -5, 1, 0, -5, 0, 1, -5, 0, 0, -4 },
+    { 3, 0, 0, 4, 0, 0, 3, 1, 0, 3, 0, 1 } });
+  Scene apart(grid, Camera({ 2, 0.5, 10 }, { 2, 0.5, 0 }, GetParam()));
+  EXPECT_EQ(EdgeIntersection(apart.Cells, apart.View, 0, 1), 0);
+  EXPECT_EQ(apart.Compare(0, 1), Order::None);
+
+  auto nested = Hexahedra({ { -2, 2, -2, 2, 0, 1 } });
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(nested->GetPoints());
+  const vtkIdType ids[4] = { points->InsertNextPoint(0, 0, -3), points->InsertNextPoint(0.5, 0, -3),
+    points->InsertNextPoint(0, 0.5, -3), points->InsertNextPoint(0, 0, -2.5) };
+  nested->SetPoints(points);
+  nested->InsertNextCell(VTK_TETRA, 4, ids);
+  Scene inside(nested, Camera({ 0.1, 0.1, 10 }, { 0.1, 0.1, 0 }, GetParam()));
+  EXPECT_EQ(EdgeIntersection(inside.Cells, inside.View, 1, 0), 0);
+  EXPECT_TRUE(inside.Test(1, 0));
+  EXPECT_FALSE(inside.Test(0, 1));
+  EXPECT_EQ(inside.Compare(1, 0), Order::FirstBehind);
+}
+
+// Screen boxes that overlap around projections that do not: the exact silhouette test
+// gives no order, so no false "drawn before" relation is made.
+TEST_P(PairTests, OverlappingBoxesDisjointSilhouettes)
+{
+  // Two right tetrahedra facing each other across the diagonal x + y = 1.
+  auto grid = Tetrahedra({ { 0, 0, 0, 0.9, 0, 0, 0, 0.9, 0, 0, 0, -0.5 },
+    { 1, 1, -2, 0.1, 1, -2, 1, 0.1, -2, 1, 1, -1.5 } });
+  Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
+  EXPECT_FALSE(SilhouettesOverlap(scene.Cells, scene.View, 0, 1));
+  PairStatistics s;
+  EXPECT_EQ(scene.Compare(0, 1, &s), Order::None);
+  EXPECT_EQ(s.Decided[6], 1);
+}
+
+// Edge-on views: looking along x at two cubes stacked in z, every side face is seen
+// edge-on; the order is still found from the faces that are not.
+TEST_P(PairTests, EdgeOnView)
+{
+  auto grid = Hexahedra({ { 0, 1, 0, 1, 0, 1 }, { 0, 1, 0, 1, 1.5, 2.5 } });
+  Scene scene(grid, Camera({ 0.5, 0.5, 20 }, { 0.5, 0.5, 0 }, GetParam()));
+  EXPECT_TRUE(scene.Test(0, 1));
+  EXPECT_FALSE(scene.Test(1, 0));
+  Scene side(grid, Camera({ 20, 0.5, 1.25 }, { 0.5, 0.5, 1.25 }, GetParam(), { 0, 0, 1 }));
+  // Seen from the side they do not overlap at all.
+  EXPECT_TRUE(side.Test(0, 1));
+  EXPECT_TRUE(side.Test(1, 0));
+  EXPECT_EQ(side.Compare(0, 1), Order::None);
+}
+
+INSTANTIATE_TEST_SUITE_P(Projections, PairTests, ::testing::Values(false, true),
+  [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "Parallel" : "Perspective"; });
+
+// The convex-cell preparation: faces two cells share are found, the rest are boundary.
+TEST(ConvexCells, SharedAndBoundaryFaces)
+{
+  auto grid = Hexahedra({ { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 } });
+  // Make the second cell use the first cell's points on x = 1 so the face is shared.
+  vtkNew<vtkUnstructuredGrid> joined;
+  vtkNew<vtkPoints> points;
+  for (int i = 0; i < 12; ++i)
+  {
+    const double x = i % 3, y = (i / 3) % 2, z = i / 6;
+    points->InsertNextPoint(x, y, z);
+  }
+  auto id = [](int x, int y, int z) { return static_cast<vtkIdType>(z * 6 + y * 3 + x); };
+  const vtkIdType a[8] = { id(0, 0, 0), id(1, 0, 0), id(1, 1, 0), id(0, 1, 0), id(0, 0, 1),
+    id(1, 0, 1), id(1, 1, 1), id(0, 1, 1) };
+  const vtkIdType b[8] = { id(1, 0, 0), id(2, 0, 0), id(2, 1, 0), id(1, 1, 0), id(1, 0, 1),
+    id(2, 0, 1), id(2, 1, 1), id(1, 1, 1) };
+  joined->SetPoints(points);
+  joined->InsertNextCell(VTK_HEXAHEDRON, 8, a);
+  joined->InsertNextCell(VTK_HEXAHEDRON, 8, b);
+  ConvexCells cells;
+  EXPECT_EQ(cells.Build(joined), 2);
+  ASSERT_EQ(cells.GetSharedFaces().size(), 1u);
+  const SharedFace& shared = cells.GetSharedFaces()[0];
+  EXPECT_EQ(shared.A + shared.B, 1);
+  EXPECT_TRUE(cells.IsBoundary(0));
+  int boundaryFaces = 0;
+  for (int f = 0; f < 6; ++f)
+  {
+    boundaryFaces += cells.IsBoundaryFace(0, f) ? 1 : 0;
+  }
+  EXPECT_EQ(boundaryFaces, 5);
+  // Separate points: nothing is shared.
+  ConvexCells apart;
+  apart.Build(grid);
+  EXPECT_TRUE(apart.GetSharedFaces().empty());
+}
