@@ -1,6 +1,7 @@
 vtk_module_add_module(NNSVolume::Sorting
   CLASSES
     vtkNNSPistonSource
+    vtkNNSVisibilityOrder
     vtkNNSVisibilitySort
   SOURCES
     vtkNNSConvexCells.cxx

@@ -112,26 +112,6 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
   return NearerThan(zmin, zmax);
 }
 
-// Is screen point (x, y) strictly inside the projection of cell q, and if so is depth z
-// behind (+1) or in front of (-1) the cell along that ray (0: within it)?
-int Probe(const ConvexCells& cells, const ScreenView& view, vtkIdType q, const double* point)
-{
-  double zmin, zmax;
-  if (!DepthInterval(cells, view, q, point[0], point[1], zmin, zmax))
-  {
-    return 0;
-  }
-  if (NearerThan(zmax, point[2]))
-  {
-    return 1;
-  }
-  if (NearerThan(point[2], zmin))
-  {
-    return -1;
-  }
-  return 0;
-}
-
 // 2-D convex hull (monotone chain), counterclockwise, of the projected vertices of cell c.
 int Hull(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double (*hull)[2])
 {
@@ -170,31 +150,94 @@ int Hull(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double (
   return std::max(k - 1, 0);
 }
 
-// Does an edge of hull `a` separate it from hull `b` (separating axis theorem)?
-bool Separates(const double (*a)[2], int na, const double (*b)[2], int nb, double tolerance)
+// Clip convex polygon `subject` (counterclockwise) by convex polygon `clip`
+// (counterclockwise), Sutherland-Hodgman; returns the vertex count of the intersection.
+int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int nc,
+  double (*out)[2])
 {
-  for (int i = 0; i < na; ++i)
+  double a[132][2], b[132][2];
+  int n = ns;
+  for (int i = 0; i < ns; ++i)
   {
-    const double* p = a[i];
-    const double* q = a[(i + 1) % na];
-    // Outward normal of a counterclockwise edge.
-    const double nx = q[1] - p[1], ny = p[0] - q[0];
-    const double length = std::sqrt(nx * nx + ny * ny);
-    if (!(length > 0))
+    a[i][0] = subject[i][0];
+    a[i][1] = subject[i][1];
+  }
+  for (int e = 0; e < nc && n > 0; ++e)
+  {
+    const double* p = clip[e];
+    const double* q = clip[(e + 1) % nc];
+    auto side = [&](const double* x) {
+      return (q[0] - p[0]) * (x[1] - p[1]) - (q[1] - p[1]) * (x[0] - p[0]);
+    };
+    int m = 0;
+    for (int i = 0; i < n && m < 130; ++i)
     {
-      continue;
+      const double* u = a[i];
+      const double* v = a[(i + 1) % n];
+      const double su = side(u), sv = side(v);
+      if (su >= 0)
+      {
+        b[m][0] = u[0];
+        b[m][1] = u[1];
+        ++m;
+      }
+      if ((su >= 0) != (sv >= 0))
+      {
+        const double t = su / (su - sv);
+        b[m][0] = u[0] + t * (v[0] - u[0]);
+        b[m][1] = u[1] + t * (v[1] - u[1]);
+        ++m;
+      }
     }
-    double minimum = Infinity;
-    for (int j = 0; j < nb; ++j)
+    n = m;
+    for (int i = 0; i < n; ++i)
     {
-      minimum = std::min(minimum, (nx * (b[j][0] - p[0]) + ny * (b[j][1] - p[1])) / length);
-    }
-    if (minimum >= -tolerance)
-    {
-      return true;
+      a[i][0] = b[i][0];
+      a[i][1] = b[i][1];
     }
   }
-  return false;
+  for (int i = 0; i < n; ++i)
+  {
+    out[i][0] = a[i][0];
+    out[i][1] = a[i][1];
+  }
+  return n;
+}
+
+// The centroid of the overlap of the projections of cells a and b, when the overlap has
+// an area (relative to the cells' projected size); false when they do not overlap.
+bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
+  double centroid[2])
+{
+  double ha[65][2], hb[65][2], overlap[132][2];
+  const int na = Hull(cells, view, a, ha);
+  const int nb = Hull(cells, view, b, hb);
+  if (na < 3 || nb < 3)
+  {
+    return false; // seen edge-on: the projection has no area
+  }
+  const int n = Intersect(ha, na, hb, nb, overlap);
+  double area = 0, cx = 0, cy = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    const double* p = overlap[i];
+    const double* q = overlap[(i + 1) % n];
+    const double cross = p[0] * q[1] - q[0] * p[1];
+    area += cross;
+    cx += (p[0] + q[0]) * cross;
+    cy += (p[1] + q[1]) * cross;
+  }
+  const ScreenView::Extent& ea = view.Extents[a];
+  const ScreenView::Extent& eb = view.Extents[b];
+  const double size = std::max({ ea.X[1] - ea.X[0], ea.Y[1] - ea.Y[0], eb.X[1] - eb.X[0],
+    eb.Y[1] - eb.Y[0] });
+  if (!(area > 1e-12 * size * size))
+  {
+    return false; // apart, or touching along an edge or at a point
+  }
+  centroid[0] = cx / (3 * area);
+  centroid[1] = cy / (3 * area);
+  return true;
 }
 }
 
@@ -387,19 +430,26 @@ int EdgeIntersection(const ConvexCells& cells, const ScreenView& view, vtkIdType
   for (int i = 0; i < pEdges; ++i)
   {
     const int* pe = cells.Edge(p, i);
-    const double* a = view.Point(pIds[pe[0]]);
-    const double* b = view.Point(pIds[pe[1]]);
+    const vtkIdType p0 = pIds[pe[0]], p1 = pIds[pe[1]];
+    const double* a = view.Point(p0);
+    const double* b = view.Point(p1);
     const double rx = b[0] - a[0], ry = b[1] - a[1];
     for (int j = 0; j < qEdges; ++j)
     {
       const int* qe = cells.Edge(q, j);
-      const double* c = view.Point(qIds[qe[0]]);
-      const double* d = view.Point(qIds[qe[1]]);
+      const vtkIdType q0 = qIds[qe[0]], q1 = qIds[qe[1]];
+      if (q0 == p0 || q0 == p1 || q1 == p0 || q1 == p1)
+      {
+        continue; // edges meeting at a shared vertex cross there, at equal Z
+      }
+      const double* c = view.Point(q0);
+      const double* d = view.Point(q1);
       const double sx = d[0] - c[0], sy = d[1] - c[1];
       const double denominator = rx * sy - ry * sx;
-      if (std::abs(denominator) <= 1e-300)
+      // (Nearly) parallel edges have no crossing worth its round-off.
+      if (!(std::abs(denominator) > 1e-12 * std::sqrt((rx * rx + ry * ry) * (sx * sx + sy * sy))))
       {
-        continue; // parallel edges
+        continue;
       }
       const double cx = c[0] - a[0], cy = c[1] - a[1];
       const double t = (cx * sy - cy * sx) / denominator; // along P's edge
@@ -426,43 +476,39 @@ int EdgeIntersection(const ConvexCells& cells, const ScreenView& view, vtkIdType
 //------------------------------------------------------------------------------
 bool SilhouettesOverlap(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b)
 {
-  double ha[65][2], hb[65][2];
-  const int na = Hull(cells, view, a, ha);
-  const int nb = Hull(cells, view, b, hb);
-  if (na < 3 || nb < 3)
-  {
-    return false; // seen edge-on: the projection has no area
-  }
-  const ScreenView::Extent& ea = view.Extents[a];
-  const ScreenView::Extent& eb = view.Extents[b];
-  const double scale = std::max({ ea.X[1] - ea.X[0], ea.Y[1] - ea.Y[0], eb.X[1] - eb.X[0],
-    eb.Y[1] - eb.Y[0] });
-  const double tolerance = 1e-12 * scale;
-  return !Separates(ha, na, hb, nb, tolerance) && !Separates(hb, nb, ha, na, tolerance);
+  double centroid[2];
+  return OverlapCentroid(cells, view, a, b, centroid);
 }
 
 //------------------------------------------------------------------------------
 namespace
 {
-// The probe of nested projections: +1 when Q is in front of P along a ray through a
-// vertex of one inside the other, -1 when P is, 0 when no ray tells.
-int ProbeNested(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q)
+// Where no projected edges cross with different Z (the projections are apart, nested, or
+// meet only along shared edges and vertices), one viewing ray through the middle of the
+// projections' overlap settles the order: two disjoint convex cells are met in the same
+// order by every ray that meets both.  +1 when Q is in front of P, -1 when P is in front
+// of Q, 0 when the projections do not overlap or the ray finds no order (the cells
+// intersect).
+int ProbeOverlap(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q)
 {
-  for (int i = 0; i < cells.NumberOfPoints(p); ++i)
+  double centroid[2];
+  if (!OverlapCentroid(cells, view, p, q, centroid))
   {
-    const int side = Probe(cells, view, q, view.Point(cells.Points(p)[i]));
-    if (side != 0)
-    {
-      return side; // P's vertex behind Q: Q in front
-    }
+    return 0;
   }
-  for (int i = 0; i < cells.NumberOfPoints(q); ++i)
+  double pmin, pmax, qmin, qmax;
+  if (!DepthInterval(cells, view, p, centroid[0], centroid[1], pmin, pmax) ||
+    !DepthInterval(cells, view, q, centroid[0], centroid[1], qmin, qmax))
   {
-    const int side = Probe(cells, view, p, view.Point(cells.Points(q)[i]));
-    if (side != 0)
-    {
-      return -side; // Q's vertex behind P: P in front
-    }
+    return 0;
+  }
+  if (!NearerThan(pmin, qmax))
+  {
+    return 1; // all of Q along the ray is at or before the start of P
+  }
+  if (!NearerThan(qmin, pmax))
+  {
+    return -1;
   }
   return 0;
 }
@@ -518,7 +564,7 @@ bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view, vtkIdType p
     return edge > 0;
   }
   ++s.Reached[5];
-  const int probe = ProbeNested(cells, view, p, q);
+  const int probe = ProbeOverlap(cells, view, p, q);
   if (probe != 0)
   {
     ++s.Decided[5];
@@ -590,7 +636,7 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
     return edge > 0 ? Order::FirstBehind : Order::SecondBehind;
   }
   ++s.Reached[5];
-  const int probe = ProbeNested(cells, view, a, b);
+  const int probe = ProbeOverlap(cells, view, a, b);
   if (probe != 0)
   {
     ++s.Decided[5];

@@ -3,6 +3,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(NNSVolumeUnitTests
+  Unit/TestExactSort.cxx
+  Unit/TestOracle.cxx
+  Unit/TestPairTests.cxx
   Unit/TestRoughSort.cxx)
 target_link_libraries(NNSVolumeUnitTests
   PRIVATE
@@ -10,8 +13,12 @@ target_link_libraries(NNSVolumeUnitTests
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonTransforms
+    VTK::FiltersGeneral
+    VTK::IOXML
     VTK::RenderingCore
     GTest::gtest_main)
+target_compile_definitions(NNSVolumeUnitTests
+  PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 gtest_discover_tests(NNSVolumeUnitTests
   TEST_PREFIX "NNSVolumeUnit."
   DISCOVERY_MODE PRE_TEST

@@ -20,14 +20,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 #include <vector>
 
 namespace
 {
-vtkSmartPointer<vtkUnstructuredGrid> MakeWavelet(int half)
+// A tetrahedralised wavelet of m^3 voxels: 5 m^3 tetrahedra.
+vtkSmartPointer<vtkUnstructuredGrid> MakeWavelet(int m)
 {
   vtkNew<vtkRTAnalyticSource> wavelet;
-  wavelet->SetWholeExtent(-half, half, -half, half, -half, half);
+  wavelet->SetWholeExtent(0, m, 0, m, 0, m);
+  wavelet->SetCenter(m / 2.0, m / 2.0, m / 2.0);
   vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
   tetrahedralise->SetInputConnection(wavelet->GetOutputPort());
   tetrahedralise->Update();
@@ -38,9 +41,13 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeWavelet(int half)
 double TimeSort(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, int views)
 {
   vtkNew<vtkCamera> camera;
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetPosition(0, 0, 100);
-  camera->SetClippingRange(1, 300);
+  double bounds[6];
+  grid->GetBounds(bounds);
+  const double size = bounds[1] - bounds[0];
+  camera->SetFocalPoint(
+    (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2);
+  camera->SetPosition((bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, 3 * size);
+  camera->SetClippingRange(0.1 * size, 10 * size);
   sort->SetInput(grid);
   sort->SetCamera(camera);
   sort->SetMaxCellsReturned(1000);
@@ -83,14 +90,22 @@ int main(int argc, char* argv[])
   std::printf("| cells | method | median s | ratio to vtkCellCenterDepthSort |\n");
   std::printf("|---:|---|---:|---:|\n");
   bool timeList = true;
-  // A wavelet of (2h)^3 voxels gives 5 (2h)^3 tetrahedra.
-  for (int half = 6; 5.0 * std::pow(2.0 * half, 3) <= maxCells * 1.01; half = int(half * 1.26 + 1))
+  // 29, 37, 46, 58 double the cell count from about 125,000 to 1,000,000; 27 gives about
+  // 100,000 and 55 about 830,000.
+  const int sizes[] = { 13, 22, 27, 29, 37, 46, 55, 58 };
+  std::vector<std::pair<long long, double>> exactTimes, centreTimes;
+  for (int m : sizes)
   {
-    auto grid = MakeWavelet(half);
+    if (5.0 * m * m * m > maxCells * 1.01)
+    {
+      break;
+    }
+    auto grid = MakeWavelet(m);
     const long long cells = grid->GetNumberOfCells();
     vtkNew<vtkCellCenterDepthSort> centre;
     const double reference = TimeSort(centre, grid, views);
     std::printf("| %lld | vtkCellCenterDepthSort | %.4f | 1.00 |\n", cells, reference);
+    centreTimes.emplace_back(cells, reference);
     const int methods[] = { vtkNNSVisibilitySort::ROUGH, vtkNNSVisibilitySort::EXACT,
       vtkNNSVisibilitySort::NNS_LIST };
     for (int method : methods)
@@ -105,12 +120,34 @@ int main(int argc, char* argv[])
         TimeSort(nns, grid, method == vtkNNSVisibilitySort::NNS_LIST ? 1 : views);
       std::printf("| %lld | vtkNNSVisibilitySort %s | %.4f | %.2f |\n", cells,
         nns->GetMethodAsString(), seconds, seconds / reference);
+      if (method == vtkNNSVisibilitySort::EXACT)
+      {
+        exactTimes.emplace_back(cells, seconds);
+      }
       if (method == vtkNNSVisibilitySort::NNS_LIST && seconds * 2.5 > listLimit)
       {
         timeList = false;
       }
     }
     std::fflush(stdout);
+  }
+
+  // Cost of each doubling of n from about 125,000 cells on.
+  std::printf("\n| cells | doubled to | EXACT time ratio | vtkCellCenterDepthSort time ratio |\n");
+  std::printf("|---:|---:|---:|---:|\n");
+  for (size_t i = 0; i < exactTimes.size(); ++i)
+  {
+    for (size_t j = i + 1; j < exactTimes.size(); ++j)
+    {
+      const long long from = exactTimes[i].first, to = exactTimes[j].first;
+      if (from < 120000 || to < 1.8 * from || to > 2.2 * from)
+      {
+        continue;
+      }
+      std::printf("| %lld | %lld | %.2f | %.2f |\n", from, to,
+        exactTimes[j].second / exactTimes[i].second, centreTimes[j].second / centreTimes[i].second);
+      break;
+    }
   }
   return 0;
 }

@@ -3,6 +3,7 @@ import unittest
 
 import numpy as np
 import vtk
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import nnsvolume
 
@@ -62,6 +63,44 @@ class VisibilitySortFromPython(unittest.TestCase):
         order = nnsvolume.visibility_order(grid, camera)
         self.assertEqual(sorted(order.tolist()), list(range(grid.GetNumberOfCells())))
         self.assertTrue(np.issubdtype(order.dtype, np.integer))
+
+    def test_methods_agree_on_a_column(self):
+        grid = hexahedron_column([(-5, -4), (-12, -11), (-8, -7)])
+        for method in ("Exact", "NNSList", "Rough"):
+            sort = nnsvolume.vtkNNSVisibilitySort()
+            getattr(sort, "SetMethodTo" + method)()
+            sort.SetInput(grid)
+            sort.SetCamera(camera_on_z(10, False))
+            sort.InitTraversal()
+            ids = vtk.vtkIdTypeArray()
+            sort.GetSortedCellIds(ids)
+            self.assertEqual([ids.GetValue(i) for i in range(3)], [1, 2, 0], method)
+        self.assertEqual(nnsvolume.vtkNNSVisibilitySort.EXACT, 0)
+
+    def test_visibility_order_filter_on_a_wavelet(self):
+        wavelet = vtk.vtkRTAnalyticSource()
+        wavelet.SetWholeExtent(-4, 4, -4, 4, -4, 4)
+        tetrahedra = vtk.vtkDataSetTriangleFilter()
+        tetrahedra.SetInputConnection(wavelet.GetOutputPort())
+        camera = vtk.vtkCamera()
+        camera.SetPosition(30, 20, 25)
+        order = nnsvolume.vtkNNSVisibilityOrder()
+        order.SetInputConnection(tetrahedra.GetOutputPort())
+        order.SetCamera(camera)
+        order.Update()
+        output = order.GetOutput()
+        ranks = vtk_to_numpy(output.GetCellData().GetArray("VisibilityRank"))
+        cycles = vtk_to_numpy(output.GetCellData().GetArray("VisibilityCycle"))
+        self.assertEqual(sorted(ranks.tolist()), list(range(output.GetNumberOfCells())))
+        self.assertEqual(int(cycles.sum()), 0)
+        # The first cell drawn is one of the farthest from the camera.
+        first = int(np.argmin(ranks))
+        centre = np.zeros(3)
+        cell = output.GetCell(first)
+        for i in range(cell.GetNumberOfPoints()):
+            centre += np.array(output.GetPoint(cell.GetPointId(i))) / cell.GetNumberOfPoints()
+        distance = np.linalg.norm(centre - np.array(camera.GetPosition()))
+        self.assertGreater(distance, np.linalg.norm(np.array(camera.GetPosition())))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkNNSVisibilityOrder adds VisibilityRank (the back-to-front position, -1 for skipped
+// cells) and VisibilityCycle to the piston mesh, follows the camera, and refuses to run
+// without one.
+#include "vtkNNSPistonSource.h"
+#include "vtkNNSVisibilityOrder.h"
+#include "vtkNNSVisibilitySort.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cstdio>
+#include <vector>
+
+namespace
+{
+int Failures = 0;
+void Check(bool condition, const char* what)
+{
+  if (!condition)
+  {
+    std::printf("FAILED: %s\n", what);
+    ++Failures;
+  }
+}
+}
+
+int TestNNSVisibilityOrder(int, char*[])
+{
+  vtkNew<vtkNNSPistonSource> piston;
+  piston->Update();
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->DeepCopy(piston->GetOutput());
+  // A triangle the sort cannot order: it must get rank -1.
+  const vtkIdType triangle[3] = { 0, 1, 2 };
+  const vtkIdType triangleId = grid->InsertNextCell(VTK_TRIANGLE, 3, triangle);
+
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(5, -7, 6);
+  camera->SetFocalPoint(0, 0, 1.7);
+  camera->SetViewUp(0, 0, 1);
+
+  vtkNew<vtkNNSVisibilityOrder> order;
+  order->SetInputData(grid);
+  int warnings = 0;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&warnings);
+  counter->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  order->AddObserver(vtkCommand::WarningEvent, counter);
+
+  // No camera: an error, no output arrays.
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> errorCounter;
+  errorCounter->SetClientData(&errors);
+  errorCounter->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  order->AddObserver(vtkCommand::ErrorEvent, errorCounter);
+  order->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errorCounter);
+  order->Update();
+  Check(errors >= 1, "an error without a camera");
+
+  order->SetCamera(camera);
+  order->Update();
+  vtkUnstructuredGrid* output = order->GetOutput();
+  auto* rank = vtkIdTypeArray::SafeDownCast(output->GetCellData()->GetArray("VisibilityRank"));
+  auto* cycle =
+    vtkUnsignedCharArray::SafeDownCast(output->GetCellData()->GetArray("VisibilityCycle"));
+  Check(rank != nullptr && cycle != nullptr, "both arrays are added");
+  Check(output->GetNumberOfCells() == grid->GetNumberOfCells(), "all cells are passed through");
+  Check(output->GetCellData()->GetArray("Part") != nullptr, "input arrays are kept");
+  Check(warnings == 1, "one warning for the skipped triangle");
+  if (!rank || !cycle)
+  {
+    return EXIT_FAILURE;
+  }
+  const vtkIdType hexahedra = grid->GetNumberOfCells() - 1;
+  std::vector<int> seen(hexahedra, 0);
+  for (vtkIdType c = 0; c < hexahedra; ++c)
+  {
+    const vtkIdType r = rank->GetValue(c);
+    Check(r >= 0 && r < hexahedra, "rank in range");
+    if (r >= 0 && r < hexahedra)
+    {
+      ++seen[r];
+    }
+    Check(cycle->GetValue(c) == 0, "no cycles in the piston mesh");
+  }
+  for (int s : seen)
+  {
+    Check(s == 1, "the ranks are a permutation");
+  }
+  Check(rank->GetValue(triangleId) == -1, "the triangle is ranked -1");
+
+  // The ranks are the sort's back-to-front order.
+  vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetInput(grid);
+  sort->SetCamera(camera);
+  sort->InitTraversal();
+  vtkNew<vtkIdTypeArray> ids;
+  sort->GetSortedCellIds(ids);
+  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+  {
+    Check(rank->GetValue(ids->GetValue(i)) == i, "rank follows the sort");
+  }
+
+  // Moving the camera re-executes the filter and reverses the depth of the first cell.
+  const vtkIdType firstBefore = ids->GetValue(0);
+  camera->SetPosition(-5, 7, -2);
+  order->Update();
+  rank = vtkIdTypeArray::SafeDownCast(order->GetOutput()->GetCellData()->GetArray("VisibilityRank"));
+  Check(rank && rank->GetValue(firstBefore) > hexahedra / 2,
+    "from the other side the first cell is drawn late");
+
+  std::printf("%d failures\n", Failures);
+  return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

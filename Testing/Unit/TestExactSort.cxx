@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The sort against the independent ray-casting oracle (NNSRayOracle.h): on every scene
+// and every view, the EXACT and NNS_LIST orders must draw no pair of cells the wrong way.
+// The same oracle finds VTK's vtkCellCenterDepthSort wrong on these scenes, which shows the
+// oracle can fail; the counts are printed as a table (quoted in the README).
+#include "NNSRayOracle.h"
+#include "NNSTestScenes.h"
+
+#include "vtkNNSPistonSource.h"
+#include "vtkNNSVisibilitySort.h"
+
+#include "vtkCamera.h"
+#include "vtkCellCenterDepthSort.h"
+#include "vtkCellType.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkTransform.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLUnstructuredGridReader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+// Views around a scene: the six axis-aligned ones, then oblique ones.
+std::vector<vtkSmartPointer<vtkCamera>> Views(vtkUnstructuredGrid* grid, bool parallel, int oblique)
+{
+  double bounds[6];
+  grid->GetBounds(bounds);
+  const double centre[3] = { (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+    (bounds[4] + bounds[5]) / 2 };
+  const double radius = 0.5 *
+    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  std::vector<vtkSmartPointer<vtkCamera>> views;
+  auto add = [&](double dx, double dy, double dz, double ux, double uy, double uz) {
+    auto camera = vtkSmartPointer<vtkCamera>::New();
+    camera->SetFocalPoint(centre);
+    camera->SetPosition(
+      centre[0] + 3 * radius * dx, centre[1] + 3 * radius * dy, centre[2] + 3 * radius * dz);
+    camera->SetViewUp(ux, uy, uz);
+    camera->SetViewAngle(40);
+    camera->SetParallelProjection(parallel);
+    camera->SetParallelScale(1.05 * radius);
+    camera->SetClippingRange(0.5 * radius, 6 * radius);
+    views.push_back(camera);
+  };
+  add(1, 0, 0, 0, 0, 1);
+  add(-1, 0, 0, 0, 0, 1);
+  add(0, 1, 0, 0, 0, 1);
+  add(0, -1, 0, 0, 0, 1);
+  add(0, 0, 1, 0, 1, 0);
+  add(0, 0, -1, 0, 1, 0);
+  for (int k = 0; k < oblique; ++k)
+  {
+    // Golden-angle spiral of directions.
+    const double z = 1 - 2 * (k + 0.5) / oblique;
+    const double r = std::sqrt(1 - z * z);
+    const double phi = 2.399963229728653 * k + 0.3;
+    const double dx = r * std::cos(phi), dy = r * std::sin(phi);
+    add(dx, dy, z, std::abs(z) > 0.9 ? 1 : 0, 0, std::abs(z) > 0.9 ? 0 : 1);
+  }
+  return views;
+}
+
+std::vector<vtkIdType> Traverse(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* camera)
+{
+  sort->SetInput(grid);
+  sort->SetCamera(camera);
+  sort->SetDirectionToBackToFront();
+  sort->SetMaxCellsReturned(97);
+  std::vector<vtkIdType> order;
+  sort->InitTraversal();
+  for (vtkIdTypeArray* ids = sort->GetNextCells(); ids; ids = sort->GetNextCells())
+  {
+    for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+    {
+      order.push_back(ids->GetValue(i));
+    }
+  }
+  return order;
+}
+
+struct Counts
+{
+  long long Exact = 0, List = 0, Centre = 0, Pairs = 0;
+  int Views = 0;
+};
+
+// Runs the three sorts over the views and returns the violation counts.
+Counts Check(const std::string& name, vtkUnstructuredGrid* grid, int oblique, bool withList,
+  int rays = 48, bool skipParallelSideViews = false)
+{
+  Counts counts;
+  vtkNew<vtkNNSVisibilitySort> exact;
+  vtkNew<vtkNNSVisibilitySort> list;
+  list->SetMethodToNNSList();
+  vtkNew<vtkCellCenterDepthSort> centre;
+  for (int parallel = 0; parallel < 2; ++parallel)
+  {
+    const auto views = Views(grid, parallel != 0, oblique);
+    for (size_t v = 0; v < views.size(); ++v)
+    {
+      // Views 0-3 look along x and y.
+      if (skipParallelSideViews && parallel && v < 4)
+      {
+        continue;
+      }
+      const auto& camera = views[v];
+      const auto e = nnsoracle::CountViolations(grid, camera, nullptr, Traverse(exact, grid, camera), rays, rays);
+      counts.Exact += e.Violations;
+      counts.Pairs += e.PairsChecked;
+      for (const auto& example : e.Examples)
+      {
+        ADD_FAILURE() << name << ": EXACT draws cell " << example.first << " (in front) before "
+                      << example.second << (parallel ? " (parallel)" : " (perspective)");
+      }
+      if (withList)
+      {
+        counts.List +=
+          nnsoracle::CountViolations(grid, camera, nullptr, Traverse(list, grid, camera), rays, rays)
+            .Violations;
+      }
+      counts.Centre +=
+        nnsoracle::CountViolations(grid, camera, nullptr, Traverse(centre, grid, camera), rays, rays)
+          .Violations;
+      ++counts.Views;
+    }
+  }
+  std::printf("| %s | %lld | %d | %lld | %s | %lld |\n", name.c_str(),
+    static_cast<long long>(grid->GetNumberOfCells()), counts.Views, counts.Exact,
+    withList ? std::to_string(counts.List).c_str() : "-", counts.Centre);
+  std::fflush(stdout);
+  return counts;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> ReadData(const char* name)
+{
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/" + name).c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+}
+
+TEST(ExactSort, FaceConnectedGridsOfEveryCellType)
+{
+  const int types[] = { VTK_TETRA, VTK_HEXAHEDRON, VTK_VOXEL, VTK_WEDGE, VTK_PYRAMID,
+    VTK_PENTAGONAL_PRISM, VTK_HEXAGONAL_PRISM, VTK_POLYHEDRON };
+  for (int type : types)
+  {
+    auto grid = nnsscenes::FaceConnectedGrid(type, 4);
+    const Counts c = Check(std::string("face-connected type ") + std::to_string(type), grid, 6, true);
+    EXPECT_EQ(c.Exact, 0) << "cell type " << type;
+    EXPECT_EQ(c.List, 0) << "cell type " << type;
+    EXPECT_GT(c.Pairs, 0);
+  }
+}
+
+TEST(ExactSort, NonConvexCavityRingAndSlidingInterface)
+{
+  const Counts cavity = Check("cavity", nnsscenes::CavityGrid(5), 8, true);
+  EXPECT_EQ(cavity.Exact, 0);
+  EXPECT_EQ(cavity.List, 0);
+  const Counts ring = Check("ring", nnsscenes::RingGrid(12), 8, true);
+  EXPECT_EQ(ring.Exact, 0);
+  EXPECT_EQ(ring.List, 0);
+  const Counts sliding = Check("sliding interface", nnsscenes::SlidingInterface(4), 8, true);
+  EXPECT_EQ(sliding.Exact, 0);
+  EXPECT_EQ(sliding.List, 0);
+  EXPECT_GT(sliding.Centre, 0);
+  vtkNew<vtkNNSPistonSource> piston;
+  piston->SetResolution(2);
+  piston->Update();
+  const Counts p = Check("piston (Figure 3)", piston->GetOutput(), 8, true);
+  EXPECT_EQ(p.Exact, 0);
+  EXPECT_EQ(p.List, 0);
+}
+
+TEST(ExactSort, RandomCellsOfMixedSizesWithoutAdjacency)
+{
+  for (unsigned seed = 1; seed <= 3; ++seed)
+  {
+    const Counts c = Check("random convex cells, seed " + std::to_string(seed),
+      nnsscenes::RandomConvexCells(60, seed), 10, true, 64);
+    EXPECT_EQ(c.Exact, 0);
+    EXPECT_EQ(c.List, 0);
+  }
+}
+
+// Slightly non-planar faces (vertices moved by 2% of the spacing): no false cycles (delta)
+// and no wrong pairs.  Parallel views along x and y are left out: they see the bent
+// faces across z exactly edge-on on average, where each is crossed upwards by some rays
+// and downwards by others -- a true cycle of the two cells, which no order satisfies and
+// which the paper's delta is there to tolerate.
+TEST(ExactSort, SlightlyNonPlanarHexahedra)
+{
+  auto grid = nnsscenes::NonPlanarHexahedra(5, 0.02);
+  const Counts c = Check("non-planar hexahedra", grid, 8, true, 48, true);
+  EXPECT_EQ(c.Exact, 0);
+  EXPECT_EQ(c.List, 0);
+  EXPECT_GT(c.Centre, 0);
+  vtkNew<vtkNNSVisibilitySort> exact, list;
+  list->SetMethodToNNSList();
+  for (const auto& camera : Views(grid, false, 8))
+  {
+    Traverse(exact, grid, camera);
+    Traverse(list, grid, camera);
+    EXPECT_EQ(exact->GetNumberOfCyclesBroken(), 0);
+    EXPECT_EQ(list->GetNumberOfCyclesBroken(), 0);
+  }
+}
+
+// Real meshes nobody here wrote: gmsh's examples (Testing/Data/gmsh).
+TEST(ExactSort, RealMeshesFromGmsh)
+{
+  auto tetra = ReadData("gmsh/part-tetra.vtu");
+  ASSERT_GT(tetra->GetNumberOfCells(), 1000);
+  const Counts t = Check("gmsh part, tetrahedra", tetra, 4, false, 40);
+  EXPECT_EQ(t.Exact, 0);
+  EXPECT_GT(t.Centre, 0);
+  auto mixed = ReadData("gmsh/part-mixed.vtu");
+  ASSERT_GT(mixed->GetNumberOfCells(), 1000);
+  const Counts m = Check("gmsh part, mixed cells", mixed, 4, false, 40);
+  EXPECT_EQ(m.Exact, 0);
+}
+
+// The model transform moves the cells before viewing; the oracle sees it too.
+TEST(ExactSort, HonoursTheModelTransform)
+{
+  auto grid = nnsscenes::RandomConvexCells(40, 7);
+  vtkNew<vtkTransform> model;
+  model->RotateX(40);
+  model->RotateZ(25);
+  model->Scale(1, 2, 0.5);
+  model->Translate(3, 0, 1);
+  vtkNew<vtkNNSVisibilitySort> exact;
+  exact->SetModelTransform(model->GetMatrix());
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0, -40, 10);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetClippingRange(1, 100);
+  long long violations = 0;
+  for (int k = 0; k < 8; ++k)
+  {
+    camera->Azimuth(45);
+    violations += nnsoracle::CountViolations(grid, camera, model->GetMatrix(),
+      Traverse(exact, grid, camera), 64, 64)
+                    .Violations;
+  }
+  EXPECT_EQ(violations, 0);
+}
+
+// The paper's Figure 4: three sticks, each over one and under the other.  No order is right;
+// the sort ends, reports one cycle of the three sticks, and draws exactly one pair wrong.
+TEST(ExactSort, Figure4CycleOfThreeSticks)
+{
+  auto sticks = nnsscenes::InterlockingSticks();
+  auto camera = nnsscenes::InterlockingSticksCamera();
+  for (int method : { vtkNNSVisibilitySort::EXACT, vtkNNSVisibilitySort::NNS_LIST })
+  {
+    vtkNew<vtkNNSVisibilitySort> sort;
+    sort->SetMethod(method);
+    const auto order = Traverse(sort, sticks, camera);
+    EXPECT_EQ(order.size(), 3u);
+    EXPECT_EQ(sort->GetNumberOfCyclesBroken(), 1) << sort->GetMethodAsString();
+    vtkNew<vtkIdTypeArray> cycle;
+    sort->GetCycleCellIds(cycle);
+    EXPECT_EQ(cycle->GetNumberOfTuples(), 3) << sort->GetMethodAsString();
+    const auto result = nnsoracle::CountViolations(sticks, camera, nullptr, order, 96, 96);
+    EXPECT_EQ(result.PairsChecked, 3);
+    EXPECT_EQ(result.Violations, 1) << sort->GetMethodAsString();
+  }
+}
