@@ -51,7 +51,7 @@ inline bool NearerThan(double a, double b)
 /// What the paper's tests count: how many pairs reached each test and were decided there.
 struct PairStatistics
 {
-  // [0..4]: tests 1 to 5; [5]: the ray probe of nested projections; [6]: the exact
+  // [0..4]: tests 1 to 5; [5]: the ray through the overlap of the projections; [6]: the exact
   // silhouette comparison of the graph sort.
   static constexpr int Stages = 7;
   long long Reached[Stages] = { 0, 0, 0, 0, 0, 0, 0 };
@@ -109,10 +109,10 @@ enum class Order
  * planes (ConvexCells::ComputePlanes).  The paper's pseudo-code writes the fifth test as
  * "Q != EdgeIntersection(P, Q)" with EdgeIntersection returning the polyhedron in front;
  * drawn back to front, P may go first exactly when Q is the one in front, which is what
- * this function does.  Where no projected edges cross, the projections are either
- * disjoint (any order) or nested; nested projections are settled by a ray through a
- * vertex of the inner one, which gives the paper's answer in the cases its argument
- * covers and the right one in all others.
+ * this function does.  Where no projected edges cross at different Z, the projections are
+ * apart (any order), nested, or meet only along shared edges; one viewing ray through the
+ * middle of their overlap then settles the order.  In the nested case the paper's argument
+ * (Figure 5(b)) gives the same answer; the ray also covers the cases it does not.
  */
 NNSVOLUMESORTING_EXPORT bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view,
   vtkIdType p, vtkIdType q, PairStatistics* statistics);

@@ -133,8 +133,9 @@ public:
   ///@{
   /**
    * Statistics of the last sort.  test is 1 to 5, the paper's tests: how many cell pairs
-   * reached the test, and how many it decided.  Test 6 is the ray probe through a vertex
-   * of nested projections, test 7 the EXACT method's exact comparison of silhouettes.
+   * reached the test, and how many it decided.  Test 6 is the viewing ray through the
+   * middle of two overlapping projections that settles pairs test 5 leaves open, test 7
+   * the EXACT method's exact comparison of silhouettes.
    */
   vtkIdType GetNumberOfPairsTested(int test) const;
   vtkIdType GetNumberOfPairsDecided(int test) const;

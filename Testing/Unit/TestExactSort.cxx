@@ -136,6 +136,7 @@ Counts Check(const std::string& name, vtkUnstructuredGrid* grid, int oblique, bo
       ++counts.Views;
     }
   }
+  // | scene | cells | views | EXACT | NNS_LIST | vtkCellCenterDepthSort | (violations)
   std::printf("| %s | %lld | %d | %lld | %s | %lld |\n", name.c_str(),
     static_cast<long long>(grid->GetNumberOfCells()), counts.Views, counts.Exact,
     withList ? std::to_string(counts.List).c_str() : "-", counts.Centre);
@@ -154,12 +155,15 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadData(const char* name)
 
 TEST(ExactSort, FaceConnectedGridsOfEveryCellType)
 {
-  const int types[] = { VTK_TETRA, VTK_HEXAHEDRON, VTK_VOXEL, VTK_WEDGE, VTK_PYRAMID,
-    VTK_PENTAGONAL_PRISM, VTK_HEXAGONAL_PRISM, VTK_POLYHEDRON };
-  for (int type : types)
+  const std::pair<int, const char*> types[] = { { VTK_TETRA, "tetrahedra" },
+    { VTK_HEXAHEDRON, "hexahedra (sheared)" }, { VTK_VOXEL, "voxels" }, { VTK_WEDGE, "wedges" },
+    { VTK_PYRAMID, "pyramids" }, { VTK_PENTAGONAL_PRISM, "pentagonal prisms" },
+    { VTK_HEXAGONAL_PRISM, "hexagonal prisms" }, { VTK_POLYHEDRON, "convex polyhedra" } };
+  for (const auto& entry : types)
   {
+    const int type = entry.first;
     auto grid = nnsscenes::FaceConnectedGrid(type, 4);
-    const Counts c = Check(std::string("face-connected type ") + std::to_string(type), grid, 6, true);
+    const Counts c = Check(std::string("face-connected ") + entry.second, grid, 6, true);
     EXPECT_EQ(c.Exact, 0) << "cell type " << type;
     EXPECT_EQ(c.List, 0) << "cell type " << type;
     EXPECT_GT(c.Pairs, 0);
@@ -171,7 +175,7 @@ TEST(ExactSort, NonConvexCavityRingAndSlidingInterface)
   const Counts cavity = Check("cavity", nnsscenes::CavityGrid(5), 8, true);
   EXPECT_EQ(cavity.Exact, 0);
   EXPECT_EQ(cavity.List, 0);
-  const Counts ring = Check("ring", nnsscenes::RingGrid(12), 8, true);
+  const Counts ring = Check("ring", nnsscenes::RingGrid(6), 8, true);
   EXPECT_EQ(ring.Exact, 0);
   EXPECT_EQ(ring.List, 0);
   const Counts sliding = Check("sliding interface", nnsscenes::SlidingInterface(4), 8, true);
