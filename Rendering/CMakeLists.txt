@@ -1,3 +1,8 @@
 vtk_module_add_module(NNSVolume::Rendering
   CLASSES
-    vtkNNSProjectedTetrahedraMapper)
+    vtkNNSProjectedTetrahedraMapper
+  SOURCES
+    vtkNNSCellTetrahedra.cxx
+  PRIVATE_HEADERS
+    vtkNNSCellTetrahedra.h
+    vtkNNSRayIntegral.h)

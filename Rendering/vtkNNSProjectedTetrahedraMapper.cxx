@@ -1,26 +1,1004 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
+#include "vtkNNSCellTetrahedra.h"
+#include "vtkNNSRayIntegral.h"
 #include "vtkNNSVisibilitySort.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkOpenGLVertexBufferObject.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtkUnstructuredGridBase.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace
+{
+// A corner of a tetrahedron (or of a piece of one cut by the near plane).
+struct Corner
+{
+  double Eye[3];  // eye coordinates
+  double Clip[4]; // clip coordinates
+  double Colour[3];
+  double Tau; // extinction per world unit
+};
+
+Corner Lerp(const Corner& a, const Corner& b, double t)
+{
+  Corner c;
+  for (int k = 0; k < 3; ++k)
+  {
+    c.Eye[k] = a.Eye[k] + t * (b.Eye[k] - a.Eye[k]);
+    c.Colour[k] = a.Colour[k] + t * (b.Colour[k] - a.Colour[k]);
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    c.Clip[k] = a.Clip[k] + t * (b.Clip[k] - a.Clip[k]);
+  }
+  c.Tau = a.Tau + t * (b.Tau - a.Tau);
+  return c;
+}
+
+// Shaders.  The thick vertex's position is its front point A0, so fragments are depth
+// tested against opaque geometry at the front of the volume, as with VTK's mapper.
+const char* PaperVertexShader = R"glsl(//VTK::System::Dec
+in vec4 vertexClip;
+in vec3 vertexColour;
+in vec3 vertexOpacity;
+out vec3 fColour;
+out vec3 fOpacity;
+void main()
+{
+  fColour = vertexColour;
+  fOpacity = vertexOpacity;
+  gl_Position = vertexClip;
+}
+)glsl";
+
+// Section "Volume Rendering": LINEAR interpolates the opacity (Shirley-Tuckman); TEXTURE
+// looks 1 - exp(-u) up with u = tau l (1-D table, constant tau) or 1 - exp(-tau l) with
+// the interpolated tau and l (2-D table); EXACT takes the exponential per fragment.
+const char* PaperFragmentShader = R"glsl(//VTK::System::Dec
+//VTK::Output::Dec
+in vec3 fColour;
+in vec3 fOpacity; // LINEAR: (alpha, -, -); TEXTURE and EXACT: (tau, l, tau constant)
+#if NNS_OPACITY == 1
+// Declared only when used: an unused sampler left on a unit holding a depth texture
+// makes the draw invalid on some drivers.
+uniform sampler2D table1D;
+uniform sampler2D table2D;
+uniform vec4 tableScales; // range of u, of tau, of l; unused
+uniform vec2 tableSizes;  // entries of the 1-D table, of the 2-D table per axis
+// Table entry t holds the value at x = R t / (1 - t): the whole half-line is covered.
+float warp(float x, float range) { return x / (x + range); }
+float texel(float t, float size) { return (t * (size - 1.0) + 0.5) / size; }
+#endif
+void main()
+{
+  float alpha;
+#if NNS_OPACITY == 0
+  alpha = fOpacity.x;
+#elif NNS_OPACITY == 1
+  if (fOpacity.z > 0.5)
+  {
+    float t = warp(max(fOpacity.x * fOpacity.y, 0.0), tableScales.x);
+    alpha = texture(table1D, vec2(texel(t, tableSizes.x), 0.5)).r;
+  }
+  else
+  {
+    float s = warp(max(fOpacity.x, 0.0), tableScales.y);
+    float t = warp(max(fOpacity.y, 0.0), tableScales.z);
+    alpha = texture(table2D, vec2(texel(s, tableSizes.y), texel(t, tableSizes.y))).r;
+  }
+#else
+  alpha = 1.0 - exp(-max(fOpacity.x * fOpacity.y, 0.0));
+#endif
+  if (alpha <= 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = vec4(fColour, alpha);
+}
+)glsl";
+
+// Beyond the paper: the front and back colour and extinction and the front and back points
+// are interpolated perspective-correctly (attributes over w, noperspective) and the segment
+// integral of vtkNNSRayIntegral.h is evaluated per fragment.
+const char* FragmentVertexShader = R"glsl(//VTK::System::Dec
+in vec4 vertexClip;
+in vec4 vertexFront;    // colour, tau of the front point, over its w
+in vec4 vertexBack;     // the same at the back point
+in vec3 vertexFrontEye; // eye coordinates of the front point, over its w
+in vec3 vertexBackEye;
+in vec2 vertexInverseW; // 1 / w at the front and the back
+noperspective out vec4 fFront;
+noperspective out vec4 fBack;
+noperspective out vec3 fFrontEye;
+noperspective out vec3 fBackEye;
+noperspective out vec2 fInverseW;
+void main()
+{
+  fFront = vertexFront;
+  fBack = vertexBack;
+  fFrontEye = vertexFrontEye;
+  fBackEye = vertexBackEye;
+  fInverseW = vertexInverseW;
+  gl_Position = vertexClip;
+}
+)glsl";
+
+const char* FragmentFragmentShader = R"glsl(//VTK::System::Dec
+//VTK::Output::Dec
+noperspective in vec4 fFront;
+noperspective in vec4 fBack;
+noperspective in vec3 fFrontEye;
+noperspective in vec3 fBackEye;
+noperspective in vec2 fInverseW;
+// zeta = (1/l) int T: substitution x = -ln(1 - y (1 - e^-c)) / c leaves exp(b x (1 - x)).
+float averageTransparency(float a, float d)
+{
+  float c = 0.5 * (a + d);
+  float b = 0.5 * (d - a);
+  float nodes[4] = float[4](0.1834346425, 0.5255324099, 0.7966664774, 0.9602898565);
+  float weights[4] = float[4](0.3626837834, 0.3137066459, 0.2223810345, 0.1012285363);
+  float scale = 1.0 - exp(-c);
+  float sum = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      float y = 0.5 + (k == 0 ? -0.5 : 0.5) * nodes[i];
+      float x = -log(1.0 - y * scale) / c;
+      sum += 0.5 * weights[i] * exp(b * x * (1.0 - x));
+    }
+  }
+  return scale / c * sum;
+}
+void main()
+{
+  vec4 front = fFront / fInverseW.x;
+  vec4 back = fBack / fInverseW.y;
+  float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
+  float a = max(front.w, 0.0) * l;
+  float d = max(back.w, 0.0) * l;
+  float depth = 0.5 * (a + d);
+  float alpha = 1.0 - exp(-depth);
+  if (alpha <= 0.0)
+  {
+    discard;
+  }
+  float w0;
+  float w1;
+  if (depth < 1e-3)
+  {
+    w0 = 2.0 * a + d;
+    w1 = a + 2.0 * d;
+  }
+  else
+  {
+    float zeta = averageTransparency(a, d);
+    w0 = max(0.0, 1.0 - zeta);
+    w1 = max(0.0, zeta - exp(-depth));
+  }
+  vec3 colour = (w0 + w1) > 0.0 ? (w0 * front.rgb + w1 * back.rgb) / (w0 + w1) : front.rgb;
+  gl_FragData[0] = vec4(colour, alpha);
+}
+)glsl";
+
+double Orientation(const double* a, const double* b, const double* c, const double* d)
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+    u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+}
+
+//------------------------------------------------------------------------------
+struct vtkNNSProjectedTetrahedraMapper::vtkInternals
+{
+  nnsvolume::CellTetrahedra Tetrahedra;
+  std::vector<double> ModelPoints; // the input's points, 3 doubles each
+  vtkNew<vtkFloatArray> Colours;   // RGBA per point or cell; A = scalar opacity
+  std::vector<double> Tau;         // extinction per point or cell
+  double TauScale = 1;
+
+  // Per frame.
+  std::vector<double> EyePoints;  // 3 per point
+  std::vector<double> ClipPoints; // 4 per point
+  std::vector<float> Vertices;
+  std::vector<unsigned int> Indices;
+  vtkIdType Rendered = 0, Clipped = 0;
+
+  // Opacity tables.
+  vtkNew<vtkTextureObject> Table1D;
+  vtkNew<vtkTextureObject> Table2D;
+  int TableSize = 0;
+  double TableRange = 0, TableTau = 0, TableLength = 0;
+
+  int ProgramKey = -1;
+  bool WarnedNoCells = false;
+
+  int Stride() const { return this->ProgramKey % 3 == PER_FRAGMENT_COLOR ? 20 : 10; }
+};
 
 //------------------------------------------------------------------------------
 vtkStandardNewMacro(vtkNNSProjectedTetrahedraMapper);
 
 //------------------------------------------------------------------------------
 vtkNNSProjectedTetrahedraMapper::vtkNNSProjectedTetrahedraMapper()
+  : Internals(new vtkInternals)
 {
   vtkNew<vtkNNSVisibilitySort> sort;
   this->SetVisibilitySort(sort);
 }
 
 //------------------------------------------------------------------------------
-vtkNNSProjectedTetrahedraMapper::~vtkNNSProjectedTetrahedraMapper() = default;
+vtkNNSProjectedTetrahedraMapper::~vtkNNSProjectedTetrahedraMapper()
+{
+  this->ReleaseGraphicsResources(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkNNSProjectedTetrahedraMapper::GetOpacityMethodAsString()
+{
+  switch (this->OpacityMethod)
+  {
+    case LINEAR_OPACITY:
+      return "LINEAR_OPACITY";
+    case EXACT_OPACITY:
+      return "EXACT_OPACITY";
+    default:
+      return "TEXTURE_OPACITY";
+  }
+}
+
+//------------------------------------------------------------------------------
+const char* vtkNNSProjectedTetrahedraMapper::GetColorMethodAsString()
+{
+  switch (this->ColorMethod)
+  {
+    case AVERAGE_COLOR:
+      return "AVERAGE_COLOR";
+    case PER_FRAGMENT_COLOR:
+      return "PER_FRAGMENT_COLOR";
+    default:
+      return "WILLIAMS_MAX_COLOR";
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSProjectedTetrahedraMapper::GetNumberOfRenderedTetrahedra() const
+{
+  return this->Internals->Rendered;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSProjectedTetrahedraMapper::GetNumberOfClippedTetrahedra() const
+{
+  return this->Internals->Clipped;
+}
+
+//------------------------------------------------------------------------------
+void vtkNNSProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Internals)
+  {
+    this->Internals->Table1D->ReleaseGraphicsResources(window);
+    this->Internals->Table2D->ReleaseGraphicsResources(window);
+    this->Internals->TableSize = 0;
+    this->Internals->ProgramKey = -1;
+  }
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  vtkInternals& internals = *this->Internals;
+  this->Initialize(renderer);
+  if (!this->HasHardwareSupport)
+  {
+    return;
+  }
+  vtkOpenGLRenderWindow* window =
+    vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  vtkUnstructuredGridBase* input = this->GetInput();
+  vtkVolumeProperty* property = volume->GetProperty();
+  if (!window || !input || !property)
+  {
+    vtkErrorMacro(<< "Nothing to render: no OpenGL window, input or volume property.");
+    return;
+  }
+
+  // Split the cells into tetrahedra when the input changes.
+  if (this->InputAnalyzedTime < this->MTime || this->InputAnalyzedTime < input->GetMTime())
+  {
+    internals.Tetrahedra.Build(input);
+    const vtkIdType n = input->GetNumberOfPoints();
+    internals.ModelPoints.resize(3 * static_cast<size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      input->GetPoint(i, internals.ModelPoints.data() + 3 * i);
+    }
+    internals.WarnedNoCells = false;
+    this->InputAnalyzedTime.Modified();
+  }
+  if (internals.Tetrahedra.GetNumberOfTetrahedra() == 0)
+  {
+    if (!internals.WarnedNoCells)
+    {
+      vtkErrorMacro(<< "The input has no 3-D cells to render.");
+      internals.WarnedNoCells = true;
+    }
+    return;
+  }
+
+  // Colours and extinctions, in floating point, when the data or the transfer functions
+  // change.
+  if (this->ColorsMappedTime < this->MTime || this->ColorsMappedTime < input->GetMTime() ||
+    this->LastProperty != property || this->ColorsMappedTime < property->GetMTime())
+  {
+    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+      this->ArrayAccessMode, this->ArrayId, this->ArrayName, this->UsingCellColors);
+    if (!scalars)
+    {
+      vtkErrorMacro(<< "Can't use projected tetrahedra without scalars!");
+      return;
+    }
+    vtkProjectedTetrahedraMapper::MapScalarsToColors(internals.Colours, property, scalars);
+    // Four dependent unsigned char components are colours in 0..255.
+    const bool bytes = !property->GetIndependentComponents() &&
+      scalars->GetNumberOfComponents() == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR;
+    const vtkIdType count = internals.Colours->GetNumberOfTuples();
+    float* c = internals.Colours->GetPointer(0);
+    const double unit = property->GetScalarOpacityUnitDistance() > 0
+      ? property->GetScalarOpacityUnitDistance()
+      : 1.0;
+    internals.Tau.resize(count);
+    internals.TauScale = 0;
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      if (bytes)
+      {
+        for (int k = 0; k < 4; ++k)
+        {
+          c[4 * i + k] /= 255.0f;
+        }
+      }
+      const double tau = std::max(0.0, static_cast<double>(c[4 * i + 3])) / unit;
+      internals.Tau[i] = std::isfinite(tau) ? tau : 0.0;
+      internals.TauScale = std::max(internals.TauScale, internals.Tau[i]);
+    }
+    this->ColorsMappedTime.Modified();
+    this->LastProperty = property;
+  }
+  if (window->CheckAbortStatus())
+  {
+    return;
+  }
+
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  this->ProjectTetrahedra(renderer, volume, window);
+  timer->StopTimer();
+  this->TimeToDraw = timer->GetElapsedTime();
+}
+
+//------------------------------------------------------------------------------
+void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
+  vtkRenderer* renderer, vtkVolume* volume, vtkOpenGLRenderWindow* window)
+{
+  vtkInternals& internals = *this->Internals;
+  vtkUnstructuredGridBase* input = this->GetInput();
+  vtkOpenGLState* state = window->GetState();
+
+  // Draw into the floating-point framebuffer when it can, over a copy of the scene so far.
+  this->AllocateFOResources(renderer);
+  vtkOpenGLFramebufferObject* framebuffer = nullptr;
+  if (this->UseFloatingPointFrameBuffer && this->CanDoFloatingPointFrameBuffer)
+  {
+    framebuffer = this->Framebuffer;
+    state->PushFramebufferBindings();
+    framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
+    framebuffer->ActivateDrawBuffer(0);
+    state->vtkglBlitFramebuffer(0, 0, this->CurrentFBOWidth, this->CurrentFBOHeight, 0, 0,
+      this->CurrentFBOWidth, this->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    window->TextureDepthBlit(window->GetRenderFramebuffer()->GetDepthAttachmentAsTextureObject());
+  }
+
+  // The shader program of the methods.
+  const int key = 3 * this->OpacityMethod + this->ColorMethod;
+  if (!this->Tris.Program || internals.ProgramKey != key)
+  {
+    const bool perFragment = this->ColorMethod == PER_FRAGMENT_COLOR;
+    std::string vs = perFragment ? FragmentVertexShader : PaperVertexShader;
+    std::string fs = perFragment ? FragmentFragmentShader : PaperFragmentShader;
+    const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) + "\n";
+    fs.insert(fs.find('\n'), defines);
+    vtkShaderProgram* program =
+      window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+    if (program != this->Tris.Program)
+    {
+      this->Tris.Program = program;
+      this->Tris.VAO->ShaderProgramChanged();
+    }
+    this->Tris.ShaderSourceTime.Modified();
+    internals.ProgramKey = key;
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(this->Tris.Program);
+  }
+  vtkShaderProgram* program = this->Tris.Program;
+  if (!program)
+  {
+    vtkErrorMacro(<< "The projected-tetrahedra shaders did not compile.");
+    if (framebuffer)
+    {
+      state->PopFramebufferBindings();
+    }
+    return;
+  }
+
+  // The opacity tables, covering every optical depth (entry t at u = R t / (1 - t)).
+  // The tables are bound for every method: without textures bound while drawing into the
+  // floating-point framebuffer, Mesa's llvmpipe draws nothing (seen with VTK 9.2 / Mesa
+  // 22.3); binding them costs nothing.
+  const bool textures = true;
+  const bool sampled =
+    this->OpacityMethod == TEXTURE_OPACITY && this->ColorMethod != PER_FRAGMENT_COLOR;
+  const double tauScale = internals.TauScale > 0 ? internals.TauScale : 1.0;
+  const double lengthScale = internals.Tetrahedra.GetMaximumEdgeLength() > 0
+    ? internals.Tetrahedra.GetMaximumEdgeLength()
+    : 1.0;
+  const int size2 = std::max(16, std::min(512, this->OpacityTableSize / 2));
+  if (textures &&
+    (internals.TableSize != this->OpacityTableSize ||
+      internals.TableRange != this->OpacityTableRange || internals.TableTau != tauScale ||
+      internals.TableLength != lengthScale))
+  {
+    const int size = this->OpacityTableSize;
+    std::vector<float> table(size);
+    for (int i = 0; i < size; ++i)
+    {
+      const double t = static_cast<double>(i) / (size - 1);
+      table[i] = t >= 1 ? 1.0f
+                        : static_cast<float>(-std::expm1(-this->OpacityTableRange * t / (1 - t)));
+    }
+    std::vector<float> table2(static_cast<size_t>(size2) * size2);
+    for (int j = 0; j < size2; ++j)
+    {
+      const double tl = static_cast<double>(j) / (size2 - 1);
+      for (int i = 0; i < size2; ++i)
+      {
+        const double tt = static_cast<double>(i) / (size2 - 1);
+        const double tau = tt >= 1 ? VTK_DOUBLE_MAX : tauScale * tt / (1 - tt);
+        const double l = tl >= 1 ? VTK_DOUBLE_MAX : lengthScale * tl / (1 - tl);
+        const double u = (tt <= 0 || tl <= 0) ? 0.0 : tau * l;
+        table2[static_cast<size_t>(j) * size2 + i] =
+          std::isfinite(u) ? static_cast<float>(-std::expm1(-u)) : 1.0f;
+      }
+    }
+    for (vtkTextureObject* texture : { internals.Table1D.Get(), internals.Table2D.Get() })
+    {
+      texture->SetContext(window);
+      texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      texture->SetWrapT(vtkTextureObject::ClampToEdge);
+      texture->SetMinificationFilter(vtkTextureObject::Linear);
+      texture->SetMagnificationFilter(vtkTextureObject::Linear);
+    }
+    internals.Table1D->Create2DFromRaw(size, 1, 1, VTK_FLOAT, table.data());
+    internals.Table2D->Create2DFromRaw(size2, size2, 1, VTK_FLOAT, table2.data());
+    internals.TableSize = size;
+    internals.TableRange = this->OpacityTableRange;
+    internals.TableTau = tauScale;
+    internals.TableLength = lengthScale;
+  }
+  if (textures)
+  {
+    internals.Table1D->Activate();
+    internals.Table2D->Activate();
+  }
+  if (sampled)
+  {
+    program->SetUniformi("table1D", internals.Table1D->GetTextureUnit());
+    program->SetUniformi("table2D", internals.Table2D->GetTextureUnit());
+    const float scales[4] = { static_cast<float>(this->OpacityTableRange),
+      static_cast<float>(tauScale), static_cast<float>(lengthScale), 0.0f };
+    program->SetUniform4f("tableScales", scales);
+    const float sizes[2] = { static_cast<float>(this->OpacityTableSize),
+      static_cast<float>(size2) };
+    program->SetUniform2f("tableSizes", sizes);
+  }
+
+  // The cells back to front.
+  vtkMatrix4x4* model = volume->GetMatrix();
+  this->VisibilitySort->SetInput(input);
+  this->VisibilitySort->SetDirectionToBackToFront();
+  this->VisibilitySort->SetModelTransform(model);
+  this->VisibilitySort->SetCamera(renderer->GetActiveCamera());
+  this->VisibilitySort->SetMaxCellsReturned(1000);
+  this->VisibilitySort->InitTraversal();
+
+  // Eye and clip coordinates of every point.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> toEye, toClip, fromEye;
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), model, toEye);
+  int width, height, left, bottom;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &left, &bottom);
+  const double aspect = height > 0 ? static_cast<double>(width) / height : 1.0;
+  vtkMatrix4x4::Multiply4x4(
+    camera->GetProjectionTransformMatrix(aspect, -1, 1), toEye, toClip);
+  vtkMatrix4x4::Invert(toEye, fromEye);
+  const bool parallel = camera->GetParallelProjection() != 0;
+  double eye[3], direction[3];
+  {
+    const double origin[4] = { 0, 0, 0, 1 }, forward[4] = { 0, 0, -1, 0 };
+    double e[4], d[4];
+    fromEye->MultiplyPoint(origin, e);
+    fromEye->MultiplyPoint(forward, d);
+    for (int k = 0; k < 3; ++k)
+    {
+      eye[k] = e[3] != 0 ? e[k] / e[3] : e[k];
+      direction[k] = d[k];
+    }
+  }
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  internals.EyePoints.resize(3 * static_cast<size_t>(numberOfPoints));
+  internals.ClipPoints.resize(4 * static_cast<size_t>(numberOfPoints));
+  {
+    const double* e = toEye->GetData();
+    const double* m = toClip->GetData();
+    for (vtkIdType i = 0; i < numberOfPoints; ++i)
+    {
+      const double* p = internals.ModelPoints.data() + 3 * i;
+      double* eo = internals.EyePoints.data() + 3 * i;
+      double* co = internals.ClipPoints.data() + 4 * i;
+      for (int r = 0; r < 3; ++r)
+      {
+        eo[r] = e[4 * r] * p[0] + e[4 * r + 1] * p[1] + e[4 * r + 2] * p[2] + e[4 * r + 3];
+      }
+      for (int r = 0; r < 4; ++r)
+      {
+        co[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+      }
+    }
+  }
+
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_CULL_FACE);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendSaver(state);
+  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  const int stride = internals.Stride();
+  const bool perFragment = this->ColorMethod == PER_FRAGMENT_COLOR;
+  const int opacityMethod = this->OpacityMethod;
+  const int colourMethod = this->ColorMethod;
+  const float* colours = internals.Colours->GetPointer(0);
+  const bool cellColours = this->UsingCellColors != 0;
+  internals.Rendered = internals.Clipped = 0;
+
+  // One tetrahedron's triangles (Shirley-Tuckman), appended to the vertex and index lists.
+  std::vector<float>& vertices = internals.Vertices;
+  std::vector<unsigned int>& indices = internals.Indices;
+  auto emitVertex = [&](const Corner& front, const Corner& back, const double colour[3],
+                      const double opacity[3]) {
+    const size_t base = vertices.size();
+    vertices.resize(base + stride);
+    float* v = vertices.data() + base;
+    for (int k = 0; k < 4; ++k)
+    {
+      v[k] = static_cast<float>(front.Clip[k]);
+    }
+    if (!perFragment)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        v[4 + k] = static_cast<float>(colour[k]);
+        v[7 + k] = static_cast<float>(opacity[k]);
+      }
+      return;
+    }
+    const double wf = 1.0 / front.Clip[3], wb = 1.0 / back.Clip[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      v[4 + k] = static_cast<float>(front.Colour[k] * wf);
+      v[8 + k] = static_cast<float>(back.Colour[k] * wb);
+      v[12 + k] = static_cast<float>(front.Eye[k] * wf);
+      v[15 + k] = static_cast<float>(back.Eye[k] * wb);
+    }
+    v[7] = static_cast<float>(front.Tau * wf);
+    v[11] = static_cast<float>(back.Tau * wb);
+    v[18] = static_cast<float>(wf);
+    v[19] = static_cast<float>(wb);
+  };
+  auto emitTetrahedron = [&](const Corner* c[4], bool constantTau) {
+    double x[4], y[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      x[i] = c[i]->Clip[0] / c[i]->Clip[3];
+      y[i] = c[i]->Clip[1] / c[i]->Clip[3];
+    }
+    // Class 1 of Shirley and Tuckman: one vertex projects inside the triangle of the
+    // others; it is the thick vertex, and A1 lies on the opposite face.  Class 2: two
+    // opposite edges cross; the thick vertex is the crossing.
+    Corner front, back;
+    int thin[4];
+    int thinCount = 0;
+    for (int i = 0; i < 4 && thinCount == 0; ++i)
+    {
+      const int j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
+      const double area = (x[k] - x[j]) * (y[m] - y[j]) - (x[m] - x[j]) * (y[k] - y[j]);
+      if (!(std::abs(area) > 1e-300))
+      {
+        continue;
+      }
+      const double bj = ((x[k] - x[i]) * (y[m] - y[i]) - (x[m] - x[i]) * (y[k] - y[i])) / area;
+      const double bk = ((x[m] - x[i]) * (y[j] - y[i]) - (x[j] - x[i]) * (y[m] - y[i])) / area;
+      const double bm = 1 - bj - bk;
+      if (bj < 0 || bk < 0 || bm < 0)
+      {
+        continue;
+      }
+      // Perspective-correct: screen weights over w are the weights in space.
+      double lj = bj / c[j]->Clip[3], lk = bk / c[k]->Clip[3], lm = bm / c[m]->Clip[3];
+      const double sum = lj + lk + lm;
+      lj /= sum;
+      lk /= sum;
+      lm /= sum;
+      Corner face = Lerp(*c[j], *c[k], lk / std::max(lj + lk, 1e-300));
+      face = Lerp(face, *c[m], lm);
+      const bool vertexInFront = c[i]->Eye[2] >= face.Eye[2];
+      front = vertexInFront ? *c[i] : face;
+      back = vertexInFront ? face : *c[i];
+      thin[0] = j;
+      thin[1] = k;
+      thin[2] = m;
+      thinCount = 3;
+    }
+    if (thinCount == 0)
+    {
+      static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
+      for (const auto& p : pairs)
+      {
+        const int a = p[0], b = p[1], cc = p[2], d = p[3];
+        const double rx = x[b] - x[a], ry = y[b] - y[a], sx = x[d] - x[cc], sy = y[d] - y[cc];
+        const double denominator = rx * sy - ry * sx;
+        if (!(std::abs(denominator) > 1e-300))
+        {
+          continue;
+        }
+        const double qx = x[cc] - x[a], qy = y[cc] - y[a];
+        const double s = (qx * sy - qy * sx) / denominator;
+        const double t = (qx * ry - qy * rx) / denominator;
+        if (!(s >= 0 && s <= 1 && t >= 0 && t <= 1))
+        {
+          continue;
+        }
+        // Screen parameters to parameters in space: s w_a / ((1 - s) w_b + s w_a).
+        const double wa = c[a]->Clip[3], wb = c[b]->Clip[3], wc = c[cc]->Clip[3], wd = c[d]->Clip[3];
+        const Corner first = Lerp(*c[a], *c[b], s * wa / ((1 - s) * wb + s * wa));
+        const Corner second = Lerp(*c[cc], *c[d], t * wc / ((1 - t) * wd + t * wc));
+        const bool firstInFront = first.Eye[2] >= second.Eye[2];
+        front = firstInFront ? first : second;
+        back = firstInFront ? second : first;
+        thin[0] = a;
+        thin[1] = cc;
+        thin[2] = b;
+        thin[3] = d;
+        thinCount = 4;
+        break;
+      }
+    }
+    if (thinCount == 0)
+    {
+      return; // seen edge-on: no area
+    }
+    const double l = std::sqrt((front.Eye[0] - back.Eye[0]) * (front.Eye[0] - back.Eye[0]) +
+      (front.Eye[1] - back.Eye[1]) * (front.Eye[1] - back.Eye[1]) +
+      (front.Eye[2] - back.Eye[2]) * (front.Eye[2] - back.Eye[2]));
+    const double meanTau = 0.5 * (front.Tau + back.Tau);
+    double thickColour[3], thickOpacity[3] = { 0, 0, 0 };
+    if (colourMethod == AVERAGE_COLOR)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        thickColour[k] = 0.5 * (front.Colour[k] + back.Colour[k]);
+      }
+    }
+    else if (colourMethod == WILLIAMS_MAX_COLOR)
+    {
+      double alpha;
+      nnsvolume::SegmentColour(front.Colour, front.Tau, back.Colour, back.Tau, l, thickColour, alpha);
+    }
+    if (opacityMethod == LINEAR_OPACITY)
+    {
+      thickOpacity[0] = -std::expm1(-meanTau * l);
+    }
+    else
+    {
+      thickOpacity[0] = meanTau;
+      thickOpacity[1] = l;
+      thickOpacity[2] = constantTau ? 1 : 0;
+    }
+    const unsigned int base = static_cast<unsigned int>(vertices.size() / stride);
+    emitVertex(front, back, thickColour, thickOpacity);
+    for (int i = 0; i < thinCount; ++i)
+    {
+      const Corner& v = *c[thin[i]];
+      double opacity[3] = { 0, 0, 0 };
+      if (opacityMethod != LINEAR_OPACITY)
+      {
+        opacity[0] = v.Tau;
+        opacity[2] = constantTau ? 1 : 0;
+      }
+      emitVertex(v, v, v.Colour, opacity);
+    }
+    for (int i = 0; i < thinCount; ++i)
+    {
+      indices.push_back(base);
+      indices.push_back(base + 1 + i);
+      indices.push_back(base + 1 + (i + 1) % thinCount);
+    }
+    ++internals.Rendered;
+  };
+
+  // The near plane: clip z + w >= 0 is in front of it.  A tetrahedron crossing it is cut
+  // there and its part beyond the plane drawn as up to three tetrahedra.
+  auto drawTetrahedron = [&](const Corner* c[4]) {
+    const bool constantTau =
+      c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
+    double h[4];
+    int inside = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      h[i] = c[i]->Clip[2] + c[i]->Clip[3];
+      inside += h[i] >= 0 ? 1 : 0;
+    }
+    if (inside == 4)
+    {
+      emitTetrahedron(c, constantTau);
+      return;
+    }
+    if (inside == 0)
+    {
+      return;
+    }
+    ++internals.Clipped;
+    int in[4], out[4], ni = 0, no = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      (h[i] >= 0 ? in[ni++] : out[no++]) = i;
+    }
+    auto cut = [&](int a, int b) { return Lerp(*c[a], *c[b], h[a] / (h[a] - h[b])); };
+    std::vector<Corner> corners;
+    std::vector<std::array<int, 4>> pieces;
+    if (ni == 1)
+    {
+      corners = { *c[in[0]], cut(in[0], out[0]), cut(in[0], out[1]), cut(in[0], out[2]) };
+      pieces = { { 0, 1, 2, 3 } };
+    }
+    else if (ni == 3)
+    {
+      // A wedge: the three inside corners and the cuts towards the outside one.
+      corners = { *c[in[0]], *c[in[1]], *c[in[2]], cut(in[0], out[0]), cut(in[1], out[0]),
+        cut(in[2], out[0]) };
+      pieces = { { 0, 1, 2, 5 }, { 0, 1, 5, 4 }, { 0, 4, 5, 3 } };
+    }
+    else
+    {
+      // Two inside: a wedge with triangles (in0, cut00, cut01) and (in1, cut10, cut11).
+      corners = { *c[in[0]], cut(in[0], out[0]), cut(in[0], out[1]), *c[in[1]],
+        cut(in[1], out[0]), cut(in[1], out[1]) };
+      pieces = { { 0, 1, 2, 5 }, { 0, 1, 5, 4 }, { 0, 4, 5, 3 } };
+    }
+    // The pieces meet face to face: draw them back to front by their shared faces.
+    std::vector<int> order(pieces.size());
+    for (size_t i = 0; i < order.size(); ++i)
+    {
+      order[i] = static_cast<int>(i);
+    }
+    const double origin[3] = { 0, 0, 0 };
+    auto behind = [&](int p, int q) {
+      // Is piece p behind piece q (across their shared face)?
+      int shared[3], apex = -1, count = 0;
+      for (int a : pieces[p])
+      {
+        if (std::find(pieces[q].begin(), pieces[q].end(), a) != pieces[q].end())
+        {
+          if (count < 3)
+          {
+            shared[count] = a;
+          }
+          ++count;
+        }
+        else
+        {
+          apex = a;
+        }
+      }
+      if (count != 3 || apex < 0)
+      {
+        return false;
+      }
+      const double* a = corners[shared[0]].Eye;
+      const double* b = corners[shared[1]].Eye;
+      const double* d = corners[shared[2]].Eye;
+      const double towardsEye[3] = { a[0], a[1], a[2] + 1 };
+      const double eyeSide = Orientation(a, b, d, parallel ? towardsEye : origin);
+      const double pSide = Orientation(a, b, d, corners[apex].Eye);
+      return (eyeSide > 0) != (pSide > 0);
+    };
+    // At most three pieces: take the first permutation that puts no piece after one it
+    // is behind.
+    do
+    {
+      bool consistent = true;
+      for (size_t i = 0; consistent && i < order.size(); ++i)
+      {
+        for (size_t j = i + 1; consistent && j < order.size(); ++j)
+        {
+          consistent = !behind(order[j], order[i]);
+        }
+      }
+      if (consistent)
+      {
+        break;
+      }
+    } while (std::next_permutation(order.begin(), order.end()));
+    for (int p : order)
+    {
+      const Corner* piece[4] = { &corners[pieces[p][0]], &corners[pieces[p][1]],
+        &corners[pieces[p][2]], &corners[pieces[p][3]] };
+      emitTetrahedron(piece, constantTau);
+    }
+  };
+
+  auto flush = [&]() {
+    if (indices.empty())
+    {
+      vertices.clear();
+      return;
+    }
+    this->VBO->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer);
+    this->VBO->Bind();
+    this->Tris.VAO->Bind();
+    if (this->Tris.ShaderSourceTime > this->Tris.AttributeUpdateTime)
+    {
+      const int bytes = static_cast<int>(stride * sizeof(float));
+      struct Attribute
+      {
+        const char* Name;
+        int Offset, Components;
+      };
+      const std::vector<Attribute> attributes = perFragment
+        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
+            { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
+            { "vertexInverseW", 18, 2 } }
+        : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColour", 4, 3 },
+            { "vertexOpacity", 7, 3 } };
+      for (const Attribute& a : attributes)
+      {
+        if (!this->Tris.VAO->AddAttributeArray(program, this->VBO, a.Name,
+              static_cast<int>(a.Offset * sizeof(float)), bytes, VTK_FLOAT, a.Components, false))
+        {
+          vtkErrorMacro(<< "Error setting '" << a.Name << "' in the shader's vertex array.");
+        }
+      }
+      this->Tris.AttributeUpdateTime.Modified();
+    }
+    this->Tris.IBO->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+    this->Tris.IBO->IndexCount = indices.size();
+    this->Tris.IBO->Bind();
+    glDrawRangeElements(GL_TRIANGLES, 0, static_cast<GLuint>(vertices.size() / stride - 1),
+      static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
+    this->Tris.IBO->Release();
+    this->Tris.VAO->Release();
+    this->VBO->Release();
+    vertices.clear();
+    indices.clear();
+  };
+
+  std::vector<vtkIdType> pieces;
+  Corner corners[4];
+  const vtkIdType totalCells = input->GetNumberOfCells();
+  vtkIdType cellsDone = 0;
+  double nextProgress = 0;
+  for (vtkIdTypeArray* ids = this->VisibilitySort->GetNextCells(); ids;
+       ids = this->VisibilitySort->GetNextCells())
+  {
+    if (window->CheckAbortStatus())
+    {
+      break;
+    }
+    const double progress = static_cast<double>(cellsDone) / std::max<vtkIdType>(totalCells, 1);
+    if (progress >= nextProgress)
+    {
+      this->GLSafeUpdateProgress(progress, window);
+      nextProgress += 0.1;
+    }
+    const vtkIdType count = ids->GetNumberOfTuples();
+    for (vtkIdType n = 0; n < count; ++n)
+    {
+      const vtkIdType cell = ids->GetValue(n);
+      internals.Tetrahedra.Order(
+        cell, internals.ModelPoints.data(), parallel, eye, direction, pieces);
+      for (vtkIdType t : pieces)
+      {
+        const auto& tet = internals.Tetrahedra.Tetrahedron(t);
+        const Corner* c[4];
+        for (int i = 0; i < 4; ++i)
+        {
+          Corner& k = corners[i];
+          const vtkIdType p = tet[i];
+          const vtkIdType colourIndex = cellColours ? cell : p;
+          std::copy_n(internals.EyePoints.data() + 3 * p, 3, k.Eye);
+          std::copy_n(internals.ClipPoints.data() + 4 * p, 4, k.Clip);
+          for (int j = 0; j < 3; ++j)
+          {
+            k.Colour[j] = colours[4 * colourIndex + j];
+          }
+          k.Tau = internals.Tau[colourIndex];
+          c[i] = &k;
+        }
+        drawTetrahedron(c);
+      }
+    }
+    cellsDone += count;
+    flush();
+  }
+  flush();
+
+  if (textures)
+  {
+    internals.Table1D->Deactivate();
+    internals.Table2D->Deactivate();
+  }
+  if (framebuffer)
+  {
+    framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
+    state->PopDrawFramebufferBinding();
+    state->vtkglBlitFramebuffer(0, 0, this->CurrentFBOWidth, this->CurrentFBOHeight, 0, 0,
+      this->CurrentFBOWidth, this->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    state->PopReadFramebufferBinding();
+  }
+  state->vtkglDepthMask(GL_TRUE);
+  this->GLSafeUpdateProgress(1.0, window);
+}
 
 //------------------------------------------------------------------------------
 void vtkNNSProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   // The superclass prints the visibility sort and the floating-point framebuffer flag.
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "OpacityMethod: " << this->GetOpacityMethodAsString() << "\n";
+  os << indent << "ColorMethod: " << this->GetColorMethodAsString() << "\n";
+  os << indent << "OpacityTableSize: " << this->OpacityTableSize << "\n";
+  os << indent << "OpacityTableRange: " << this->OpacityTableRange << "\n";
+  os << indent << "NumberOfRenderedTetrahedra: " << this->GetNumberOfRenderedTetrahedra() << "\n";
+  os << indent << "NumberOfClippedTetrahedra: " << this->GetNumberOfClippedTetrahedra() << "\n";
 }

@@ -1,19 +1,41 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkNNSProjectedTetrahedraMapper
- * @brief   Projected-tetrahedra volume mapper ordered by the exact NNS visibility sort.
+ * @brief   Projected tetrahedra with texture-lookup opacity and Williams-Max colours.
  *
- * vtkNNSProjectedTetrahedraMapper renders the tetrahedra of a vtkUnstructuredGrid by the
- * Projected Tetrahedra algorithm of Shirley and Tuckman, as extended by Stein, Becker & Max
- * (1994), section "Volume Rendering".  Its cells are composited in the order of a
- * vtkNNSVisibilitySort (section "The Sorting Algorithm"), which needs no cell adjacency and
- * so orders grids with cavities and sliding interfaces as well as convex ones; any other
- * vtkVisibilitySort can be set with SetVisibilitySort().
+ * vtkNNSProjectedTetrahedraMapper volume-renders the convex cells of a vtkUnstructuredGrid
+ * (tetrahedra, pyramids, wedges, hexahedra, voxels, prisms, convex polyhedra; no
+ * tetrahedralising filter needed) by the Projected Tetrahedra algorithm of Shirley and
+ * Tuckman as extended by Stein, Becker & Max (1994), section "Volume Rendering":
  *
- * This first version composites each tetrahedron with the projection, classification and
- * compositing of vtkOpenGLProjectedTetrahedraMapper.  The paper's texture-lookup opacity
- * and Williams-Max thick-vertex colour, and cells other than tetrahedra, are added by
- * overriding ProjectTetrahedra().
+ * - the cells are ordered whole by a visibility sort (vtkNNSVisibilitySort, exact, by
+ *   default; section "The Sorting Algorithm"), then each is split into tetrahedra drawn
+ *   back to front among themselves;
+ * - each tetrahedron projects to one to four triangles around a "thick" vertex, the
+ *   projection of the segment A0A1 where a viewing ray crosses it;
+ * - opacity: TEXTURE_OPACITY (default) looks 1 - exp(-u) up in a 1-D table, u = tau l
+ *   interpolated from 0 at the thin vertices, where the extinction tau is constant over the
+ *   tetrahedron, and 1 - exp(-tau l) in a 2-D table indexed by the interpolated tau and l
+ *   where it varies; LINEAR_OPACITY interpolates the opacity itself (Shirley-Tuckman, with
+ *   the Mach bands of the paper's Figure 2); EXACT_OPACITY evaluates the exponential per
+ *   fragment;
+ * - colour: WILLIAMS_MAX_COLOR (default) gives the thick vertex the exact colour of the ray
+ *   segment A0A1 with colour and extinction linear along it (Williams and Max 1992) instead
+ *   of AVERAGE_COLOR's (C0 + C1) / 2; PER_FRAGMENT_COLOR, beyond the paper, evaluates that
+ *   integral (colour and opacity) in the fragment shader from the interpolated front and
+ *   back values, so each pixel is the ray integral through the tetrahedron.
+ *
+ * The optical model is VTK's: per point (or cell) colour from the colour transfer function
+ * and extinction tau = scalar opacity / ScalarOpacityUnitDistance per world unit, source
+ * C tau, fragments blended back to front.  Colours and extinctions are kept in floating
+ * point; values at the thick vertex and across triangles are perspective-correct; cells
+ * crossing the near plane are clipped to it rather than dropped.  Scalar mode, array
+ * selection, point and cell scalars, dependent components, the floating-point framebuffer,
+ * the volume's model transform and opaque geometry in the scene (depth test) work as with
+ * vtkOpenGLProjectedTetrahedraMapper.
+ *
+ * The opacity tables cover every optical depth: a table entry t holds the opacity at
+ * u = R t / (1 - t), R = OpacityTableRange, so no value is ever clamped below its opacity.
  *
  * @sa vtkNNSVisibilitySort vtkOpenGLProjectedTetrahedraMapper
  */
@@ -24,6 +46,8 @@
 #include "NNSVolumeRenderingModule.h" // For export macro
 #include "vtkOpenGLProjectedTetrahedraMapper.h"
 
+#include <memory> // For std::unique_ptr
+
 class NNSVOLUMERENDERING_EXPORT vtkNNSProjectedTetrahedraMapper
   : public vtkOpenGLProjectedTetrahedraMapper
 {
@@ -32,6 +56,71 @@ public:
   vtkTypeMacro(vtkNNSProjectedTetrahedraMapper, vtkOpenGLProjectedTetrahedraMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  enum OpacityMethods
+  {
+    LINEAR_OPACITY = 0,
+    TEXTURE_OPACITY = 1,
+    EXACT_OPACITY = 2
+  };
+  enum ColorMethods
+  {
+    AVERAGE_COLOR = 0,
+    WILLIAMS_MAX_COLOR = 1,
+    PER_FRAGMENT_COLOR = 2
+  };
+
+  ///@{
+  /**
+   * How opacity is computed across each projected tetrahedron.  Default TEXTURE_OPACITY.
+   * (PER_FRAGMENT_COLOR integrates opacity with the colour and ignores this.)
+   */
+  vtkSetClampMacro(OpacityMethod, int, LINEAR_OPACITY, EXACT_OPACITY);
+  vtkGetMacro(OpacityMethod, int);
+  void SetOpacityMethodToLinear() { this->SetOpacityMethod(LINEAR_OPACITY); }
+  void SetOpacityMethodToTexture() { this->SetOpacityMethod(TEXTURE_OPACITY); }
+  void SetOpacityMethodToExact() { this->SetOpacityMethod(EXACT_OPACITY); }
+  const char* GetOpacityMethodAsString();
+  ///@}
+
+  ///@{
+  /**
+   * How colour is computed.  Default WILLIAMS_MAX_COLOR.
+   */
+  vtkSetClampMacro(ColorMethod, int, AVERAGE_COLOR, PER_FRAGMENT_COLOR);
+  vtkGetMacro(ColorMethod, int);
+  void SetColorMethodToAverage() { this->SetColorMethod(AVERAGE_COLOR); }
+  void SetColorMethodToWilliamsMax() { this->SetColorMethod(WILLIAMS_MAX_COLOR); }
+  void SetColorMethodToPerFragment() { this->SetColorMethod(PER_FRAGMENT_COLOR); }
+  const char* GetColorMethodAsString();
+  ///@}
+
+  ///@{
+  /**
+   * Entries of the 1-D opacity table (the 2-D table has half as many along each axis).
+   * Default 1024.
+   */
+  vtkSetClampMacro(OpacityTableSize, int, 16, 16384);
+  vtkGetMacro(OpacityTableSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * The optical depth u = tau l at the middle of the opacity tables (entry t holds
+   * u = R t / (1 - t)).  Default 4.
+   */
+  vtkSetClampMacro(OpacityTableRange, double, 1e-6, 1e6);
+  vtkGetMacro(OpacityTableRange, double);
+  ///@}
+
+  /**
+   * Tetrahedra drawn in the last render, and how many of them the near plane clipped.
+   */
+  vtkIdType GetNumberOfRenderedTetrahedra() const;
+  vtkIdType GetNumberOfClippedTetrahedra() const;
+
+  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
 protected:
   /**
    * The visibility sort defaults to a vtkNNSVisibilitySort.
@@ -39,9 +128,23 @@ protected:
   vtkNNSProjectedTetrahedraMapper();
   ~vtkNNSProjectedTetrahedraMapper() override;
 
+  /**
+   * Sort the cells, split them into tetrahedra and draw those back to front.
+   */
+  void ProjectTetrahedra(
+    vtkRenderer* renderer, vtkVolume* volume, vtkOpenGLRenderWindow* window) override;
+
+  int OpacityMethod = TEXTURE_OPACITY;
+  int ColorMethod = WILLIAMS_MAX_COLOR;
+  int OpacityTableSize = 1024;
+  double OpacityTableRange = 4.0;
+
 private:
   vtkNNSProjectedTetrahedraMapper(const vtkNNSProjectedTetrahedraMapper&) = delete;
   void operator=(const vtkNNSProjectedTetrahedraMapper&) = delete;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
 };
 
 #endif

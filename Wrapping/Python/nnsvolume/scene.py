@@ -3,8 +3,7 @@
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdTypeArray
-from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkPiecewiseFunction
-from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (
     vtkColorTransferFunction,
     vtkRenderer,
@@ -48,17 +47,6 @@ def visibility_order(grid, camera, front_to_back=False):
     return vtk_to_numpy(ids).copy() if ids.GetNumberOfTuples() else np.zeros(0, np.int64)
 
 
-def _tetrahedra(grid):
-    """The grid itself when it holds only tetrahedra, else its tetrahedralisation."""
-    cells = grid.GetNumberOfCells()
-    if cells and all(grid.GetCellType(i) == VTK_TETRA for i in range(cells)):
-        return grid
-    tetrahedralise = vtkDataSetTriangleFilter()
-    tetrahedralise.SetInputData(grid)
-    tetrahedralise.Update()
-    return tetrahedralise.GetOutput()
-
-
 def default_transfer_functions(scalar_range, opacity=(0.08, 0.6)):
     """A black-body colour map and a linear opacity ramp over ``scalar_range``."""
     low, high = scalar_range
@@ -79,16 +67,15 @@ def make_volume(grid, array=None, unit_distance=0.3, scalar_range=None):
     ``array`` names the point array to colour by (default: the active point scalars).
     """
     mapper = vtkNNSProjectedTetrahedraMapper()
-    tets = _tetrahedra(grid)
-    mapper.SetInputData(tets)
+    mapper.SetInputData(grid)
     if array:
-        data = tets.GetPointData().GetArray(array)
+        data = grid.GetPointData().GetArray(array)
         if data is None:
             raise KeyError(f"no point array named {array!r}")
         mapper.SetScalarModeToUsePointFieldData()
         mapper.SelectScalarArray(array)
     else:
-        data = tets.GetPointData().GetScalars()
+        data = grid.GetPointData().GetScalars()
         if data is None:
             raise KeyError("the grid has no active point scalars; name an array")
     colour, ramp = default_transfer_functions(scalar_range or data.GetRange())

@@ -1,0 +1,276 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkNNSCellTetrahedra.h"
+
+#include "vtkNNSConvexCells.h" // CellShape: the face tables of the sort
+
+#include "vtkCellType.h"
+#include "vtkDataSet.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nnsvolume
+{
+namespace
+{
+double Orientation(const double* a, const double* b, const double* c, const double* d)
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+    u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+}
+
+//------------------------------------------------------------------------------
+void CellTetrahedra::Build(vtkDataSet* input)
+{
+  const vtkIdType cells = input->GetNumberOfCells();
+  const vtkIdType points = input->GetNumberOfPoints();
+  this->Offsets.assign(1, 0);
+  this->Offsets.reserve(cells + 1);
+  this->Tetrahedra.clear();
+  this->InnerOffsets.assign(1, 0);
+  this->InnerFaces.clear();
+  this->MaximumEdgeLength = 0;
+  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(input);
+  vtkNew<vtkIdList> idList;
+  std::vector<std::vector<vtkIdType>> faces;
+  std::vector<vtkIdType> face;
+
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    const int type = input->GetCellType(c);
+    const CellShape* shape = CellShape::ForType(type);
+    faces.clear();
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    if (shape || (type == VTK_POLYHEDRON && grid))
+    {
+      if (grid)
+      {
+        grid->GetCellPoints(c, npts, pts);
+      }
+      else
+      {
+        input->GetCellPoints(c, idList);
+        npts = idList->GetNumberOfIds();
+        pts = idList->GetPointer(0);
+      }
+    }
+    const bool valid = npts >= 4 && (!shape || npts == shape->NumberOfPoints) &&
+      std::all_of(pts, pts + npts, [=](vtkIdType id) { return id >= 0 && id < points; });
+    if (valid && shape)
+    {
+      for (int f = 0; f < shape->NumberOfFaces; ++f)
+      {
+        face.clear();
+        for (int k = shape->FaceOffsets[f]; k < shape->FaceOffsets[f + 1]; ++k)
+        {
+          face.push_back(pts[shape->FaceVertices[k]]);
+        }
+        faces.push_back(face);
+      }
+    }
+    else if (valid)
+    {
+      vtkIdType nfaces = 0;
+      const vtkIdType* stream = nullptr;
+      grid->GetFaceStream(c, nfaces, stream);
+      for (vtkIdType f = 0; stream && f < nfaces; ++f)
+      {
+        const vtkIdType nv = *stream++;
+        faces.emplace_back(stream, stream + nv);
+        stream += nv;
+      }
+    }
+
+    const vtkIdType firstTetrahedron = static_cast<vtkIdType>(this->Tetrahedra.size());
+    if (!faces.empty())
+    {
+      // The star from the smallest-id vertex over the fans of the faces away from it.
+      const vtkIdType apex = *std::min_element(pts, pts + npts);
+      for (const auto& f : faces)
+      {
+        if (f.size() < 3 || std::find(f.begin(), f.end(), apex) != f.end() ||
+          std::any_of(f.begin(), f.end(), [=](vtkIdType id) { return id < 0 || id >= points; }))
+        {
+          continue;
+        }
+        const size_t start = std::min_element(f.begin(), f.end()) - f.begin();
+        for (size_t k = 1; k + 1 < f.size(); ++k)
+        {
+          this->Tetrahedra.push_back({ apex, f[start], f[(start + k) % f.size()],
+            f[(start + k + 1) % f.size()] });
+        }
+      }
+    }
+    const vtkIdType lastTetrahedron = static_cast<vtkIdType>(this->Tetrahedra.size());
+    this->Offsets.push_back(lastTetrahedron);
+
+    // Faces shared by two pieces of this cell.
+    for (vtkIdType t = firstTetrahedron; t < lastTetrahedron; ++t)
+    {
+      for (vtkIdType u = t + 1; u < lastTetrahedron; ++u)
+      {
+        const auto& a = this->Tetrahedra[t];
+        const auto& b = this->Tetrahedra[u];
+        InnerFace shared{ static_cast<std::int32_t>(t), static_cast<std::int32_t>(u), { 0, 0, 0 },
+          -1 };
+        int common = 0;
+        for (vtkIdType id : a)
+        {
+          if (std::find(b.begin(), b.end(), id) != b.end())
+          {
+            if (common < 3)
+            {
+              shared.Face[common] = id;
+            }
+            ++common;
+          }
+          else
+          {
+            shared.Apex = id;
+          }
+        }
+        if (common == 3 && shared.Apex >= 0)
+        {
+          this->InnerFaces.push_back(shared);
+        }
+      }
+    }
+    this->InnerOffsets.push_back(static_cast<vtkIdType>(this->InnerFaces.size()));
+  }
+
+  double p[4][3];
+  for (const auto& t : this->Tetrahedra)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      input->GetPoint(t[i], p[i]);
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const double d = std::sqrt((p[i][0] - p[j][0]) * (p[i][0] - p[j][0]) +
+          (p[i][1] - p[j][1]) * (p[i][1] - p[j][1]) + (p[i][2] - p[j][2]) * (p[i][2] - p[j][2]));
+        if (std::isfinite(d))
+        {
+          this->MaximumEdgeLength = std::max(this->MaximumEdgeLength, d);
+        }
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void CellTetrahedra::Order(vtkIdType c, const double* points, bool parallel, const double eye[3],
+  const double direction[3], std::vector<vtkIdType>& order) const
+{
+  const vtkIdType first = this->Offsets[c], last = this->Offsets[c + 1];
+  order.clear();
+  if (last - first <= 1)
+  {
+    if (last > first)
+    {
+      order.push_back(first);
+    }
+    return;
+  }
+  // Kahn's algorithm over "drawn before" from the shared faces: the piece on the eye's
+  // side of a shared face is in front.
+  const int n = static_cast<int>(last - first);
+  int before[64] = { 0 };
+  std::vector<std::pair<int, int>> edges;
+  for (vtkIdType k = this->InnerOffsets[c]; k < this->InnerOffsets[c + 1]; ++k)
+  {
+    const InnerFace& f = this->InnerFaces[k];
+    const double* a = points + 3 * f.Face[0];
+    const double* b = points + 3 * f.Face[1];
+    const double* d = points + 3 * f.Face[2];
+    const double apexSide = Orientation(a, b, d, points + 3 * f.Apex);
+    double eyeSide;
+    if (parallel)
+    {
+      const double far[3] = { a[0] - direction[0], a[1] - direction[1], a[2] - direction[2] };
+      eyeSide = Orientation(a, b, d, far);
+    }
+    else
+    {
+      eyeSide = Orientation(a, b, d, eye);
+    }
+    if (apexSide == 0 || eyeSide == 0)
+    {
+      continue;
+    }
+    const int firstLocal = static_cast<int>(f.First - first);
+    const int secondLocal = static_cast<int>(f.Second - first);
+    // Eye on First's side: First in front, Second drawn before it.
+    if ((apexSide > 0) == (eyeSide > 0))
+    {
+      edges.emplace_back(secondLocal, firstLocal);
+    }
+    else
+    {
+      edges.emplace_back(firstLocal, secondLocal);
+    }
+  }
+  if (n > 64)
+  {
+    for (vtkIdType t = first; t < last; ++t)
+    {
+      order.push_back(t);
+    }
+    return;
+  }
+  for (const auto& e : edges)
+  {
+    ++before[e.second];
+  }
+  std::vector<int> ready;
+  for (int i = 0; i < n; ++i)
+  {
+    if (before[i] == 0)
+    {
+      ready.push_back(i);
+    }
+  }
+  std::vector<std::uint8_t> done(n, 0);
+  while (static_cast<int>(order.size()) < n)
+  {
+    if (ready.empty())
+    {
+      // A cycle can only come from a cell that is not convex: draw the rest as they come.
+      for (int i = 0; i < n; ++i)
+      {
+        if (!done[i])
+        {
+          ready.push_back(i);
+          break;
+        }
+      }
+    }
+    const int i = ready.back();
+    ready.pop_back();
+    if (done[i])
+    {
+      continue;
+    }
+    done[i] = 1;
+    order.push_back(first + i);
+    for (const auto& e : edges)
+    {
+      if (e.first == i && !done[e.second] && --before[e.second] == 0)
+      {
+        ready.push_back(e.second);
+      }
+    }
+  }
+}
+
+}

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkNNSCellTetrahedra.h
+ * @brief  Each convex cell split into tetrahedra, drawn back to front among themselves (private).
+ *
+ * Stein, Becker & Max (1994), "The Sorting Algorithm": the polyhedra are sorted whole and
+ * "each polyhedron can then be subdivided into a set of tetrahedra for rendering".  A cell
+ * is split as a star from its vertex of smallest point id over the triangles of the faces
+ * not touching it, each face fanned from its own smallest-id vertex, so that two cells
+ * sharing a face split it along the same diagonal: a hexahedron or voxel gives 6
+ * tetrahedra, a wedge 3, a pyramid 2, prisms and convex polyhedra a fan.  The pieces of one
+ * cell meet face to face, so their order for a view follows from the faces they share.
+ *
+ * Not part of the public API.
+ */
+
+#ifndef vtkNNSCellTetrahedra_h
+#define vtkNNSCellTetrahedra_h
+
+#include "vtkType.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+class vtkDataSet;
+
+namespace nnsvolume
+{
+
+class CellTetrahedra
+{
+public:
+  /// Split every cell of input that is a linear 3-D cell; other cells get no tetrahedra.
+  void Build(vtkDataSet* input);
+
+  vtkIdType GetNumberOfTetrahedra() const
+  {
+    return static_cast<vtkIdType>(this->Tetrahedra.size());
+  }
+  /// The tetrahedra of input cell c are [First(c), First(c + 1)).
+  vtkIdType First(vtkIdType c) const { return this->Offsets[c]; }
+  const std::array<vtkIdType, 4>& Tetrahedron(vtkIdType t) const { return this->Tetrahedra[t]; }
+
+  /**
+   * The tetrahedra of cell c back to front for an eye at `eye` (perspective) or looking
+   * along `direction` (parallel), model coordinates; `points` holds 3 doubles per point.
+   */
+  void Order(vtkIdType c, const double* points, bool parallel, const double eye[3],
+    const double direction[3], std::vector<vtkIdType>& order) const;
+
+  /// The largest edge length of any tetrahedron (for the opacity tables' ranges).
+  double GetMaximumEdgeLength() const { return this->MaximumEdgeLength; }
+
+private:
+  std::vector<vtkIdType> Offsets;
+  std::vector<std::array<vtkIdType, 4>> Tetrahedra;
+  // Faces shared by two tetrahedra of one cell, for ordering them.
+  struct InnerFace
+  {
+    std::int32_t First, Second;  // tetrahedra (global indices)
+    vtkIdType Face[3];           // the shared face's points
+    vtkIdType Apex;              // First's vertex off the face
+  };
+  std::vector<vtkIdType> InnerOffsets; // per cell
+  std::vector<InnerFace> InnerFaces;
+  double MaximumEdgeLength = 0;
+};
+
+}
+
+#endif
