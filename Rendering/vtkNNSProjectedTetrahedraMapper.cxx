@@ -6,6 +6,7 @@
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
@@ -938,7 +939,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     const double progress = static_cast<double>(cellsDone) / std::max<vtkIdType>(totalCells, 1);
     if (progress >= nextProgress)
     {
-      this->GLSafeUpdateProgress(progress, window);
+      this->ReportProgress(progress, window);
       nextProgress += 0.1;
     }
     const vtkIdType count = ids->GetNumberOfTuples();
@@ -987,7 +988,22 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     state->PopReadFramebufferBinding();
   }
   state->vtkglDepthMask(GL_TRUE);
-  this->GLSafeUpdateProgress(1.0, window);
+  this->ReportProgress(1.0, window);
+}
+
+//------------------------------------------------------------------------------
+void vtkNNSProjectedTetrahedraMapper::ReportProgress(double value, vtkOpenGLRenderWindow* window)
+{
+  // Observers may render or change the context: keep the framebuffer bindings and the
+  // current context as they were.
+  if (!this->HasObserver(vtkCommand::ProgressEvent))
+  {
+    return;
+  }
+  window->GetState()->PushFramebufferBindings();
+  this->UpdateProgress(value);
+  window->MakeCurrent();
+  window->GetState()->PopFramebufferBindings();
 }
 
 //------------------------------------------------------------------------------

@@ -134,6 +134,11 @@ protected:
   void ProjectTetrahedra(
     vtkRenderer* renderer, vtkVolume* volume, vtkOpenGLRenderWindow* window) override;
 
+  /**
+   * Fire a progress event (every tenth of the cells), keeping the OpenGL state.
+   */
+  void ReportProgress(double value, vtkOpenGLRenderWindow* window);
+
   int OpacityMethod = TEXTURE_OPACITY;
   int ColorMethod = WILLIAMS_MAX_COLOR;
   int OpacityTableSize = 1024;

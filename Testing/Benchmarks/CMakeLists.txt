@@ -9,3 +9,19 @@ target_link_libraries(NNSVolumeBenchmarkSort
     VTK::FiltersGeneral
     VTK::ImagingCore
     VTK::RenderingCore)
+
+add_executable(NNSVolumeBenchmarkRender BenchmarkRender.cxx)
+target_link_libraries(NNSVolumeBenchmarkRender
+  PRIVATE
+    NNSVolume::Rendering
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonSystem
+    VTK::FiltersGeneral
+    VTK::ImagingCore
+    VTK::RenderingCore
+    VTK::RenderingOpenGL2
+    VTK::RenderingVolume
+    VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS NNSVolumeBenchmarkRender
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

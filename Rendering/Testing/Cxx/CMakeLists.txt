@@ -1,4 +1,5 @@
 vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
   NO_DATA
-  TestNNSProjectedTetrahedraMapper.cxx)
+  TestNNSProjectedTetrahedraMapper.cxx
+  TestNNSProjectedTetrahedraFeatures.cxx,NO_VALID)
 vtk_test_cxx_executable(NNSVolumeRenderingCxxTests tests RENDERING_FACTORY)

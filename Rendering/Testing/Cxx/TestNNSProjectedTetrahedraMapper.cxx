@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Image test: the built-in piston mesh, tetrahedralised, volume-rendered by
-// vtkNNSProjectedTetrahedraMapper with its default vtkNNSVisibilitySort.
+// Image test: the built-in piston mesh (hexahedra, no tetrahedralising filter) volume-rendered
+// by vtkNNSProjectedTetrahedraMapper with its defaults: exact vtkNNSVisibilitySort, texture
+// opacity, Williams-Max colour.
 #include "vtkNNSPistonSource.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
@@ -9,7 +10,6 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
-#include "vtkDataSetTriangleFilter.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
@@ -23,11 +23,8 @@
 int TestNNSProjectedTetrahedraMapper(int argc, char* argv[])
 {
   vtkNew<vtkNNSPistonSource> piston;
-  vtkNew<vtkDataSetTriangleFilter> tetrahedra;
-  tetrahedra->SetInputConnection(piston->GetOutputPort());
-
   vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
-  mapper->SetInputConnection(tetrahedra->GetOutputPort());
+  mapper->SetInputConnection(piston->GetOutputPort());
   if (!vtkNNSVisibilitySort::SafeDownCast(mapper->GetVisibilitySort()))
   {
     std::printf("The default visibility sort is not a vtkNNSVisibilitySort\n");

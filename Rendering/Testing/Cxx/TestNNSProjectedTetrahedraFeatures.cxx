@@ -1,0 +1,355 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What vtkOpenGLProjectedTetrahedraMapper does keeps working in vtkNNSProjectedTetrahedraMapper:
+// every cell type without a tetrahedralising filter, point and cell scalars, array selection,
+// dependent components, the floating-point framebuffer on and off, the model transform,
+// opaque geometry in the scene, several volumes, progress events, ReleaseGraphicsResources,
+// every method combination.  Pictures are read back and compared numerically.
+#include "vtkNNSPistonSource.h"
+#include "vtkNNSProjectedTetrahedraMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkCommand.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkTransform.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+namespace
+{
+int Failures = 0;
+void Check(bool condition, const char* what)
+{
+  if (!condition)
+  {
+    std::printf("FAILED: %s\n", what);
+    ++Failures;
+  }
+}
+
+constexpr int Size = 160;
+const double Background[3] = { 0, 0, 0 };
+
+vtkSmartPointer<vtkVolumeProperty> Property(double low, double high)
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(low, 0.2, 0.3, 1.0);
+  colour->AddRGBPoint(high, 1.0, 0.6, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(low, 0.2);
+  opacity->AddPoint(high, 0.8);
+  property->SetColor(colour);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(0.5);
+  return property;
+}
+
+struct Scene
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  Scene()
+  {
+    this->Renderer->SetBackground(Background[0], Background[1], Background[2]);
+    this->Window->SetSize(Size, Size);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+  }
+  vtkVolume* Add(vtkDataSet* grid, vtkVolumeProperty* property,
+    vtkSmartPointer<vtkNNSProjectedTetrahedraMapper> mapper = nullptr)
+  {
+    if (!mapper)
+    {
+      mapper = vtkSmartPointer<vtkNNSProjectedTetrahedraMapper>::New();
+    }
+    mapper->SetInputData(grid);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(property);
+    this->Renderer->AddVolume(volume);
+    return volume;
+  }
+  std::vector<double> Picture(bool resetCamera = true)
+  {
+    if (resetCamera)
+    {
+      vtkCamera* camera = this->Renderer->GetActiveCamera();
+      camera->SetFocalPoint(0, 0, 0);
+      camera->SetPosition(0, -1, 0.4);
+      camera->SetViewUp(0, 0, 1);
+      this->Renderer->ResetCamera();
+    }
+    this->Window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    auto* data = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+    std::vector<double> pixels(data->GetNumberOfValues());
+    for (vtkIdType i = 0; i < data->GetNumberOfValues(); ++i)
+    {
+      pixels[i] = data->GetValue(i);
+    }
+    return pixels;
+  }
+};
+
+double RMS(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double sum = 0;
+  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+  {
+    sum += (a[i] - b[i]) * (a[i] - b[i]);
+  }
+  return a.size() == b.size() && !a.empty() ? std::sqrt(sum / a.size()) : 1e9;
+}
+
+// The fraction of pixels the volume covers (differs from the black background).
+double Covered(const std::vector<double>& p)
+{
+  size_t covered = 0;
+  for (size_t i = 0; i + 2 < p.size(); i += 3)
+  {
+    covered += (p[i] + p[i + 1] + p[i + 2]) > 6 ? 1 : 0;
+  }
+  return 3.0 * covered / p.size();
+}
+}
+
+int TestNNSProjectedTetrahedraFeatures(int, char*[])
+{
+  vtkNew<vtkNNSPistonSource> piston;
+  piston->SetResolution(2);
+  piston->Update();
+  vtkUnstructuredGrid* hexahedra = piston->GetOutput();
+  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
+  tetrahedralise->SetInputData(hexahedra);
+  tetrahedralise->Update();
+  auto property = Property(350, 1200);
+
+  // Hexahedra directly, and the default picture every other case is compared with.
+  std::vector<double> reference;
+  {
+    Scene scene;
+    scene.Add(hexahedra, property);
+    reference = scene.Picture();
+    std::printf("hexahedra cover %.3f of the picture\n", Covered(reference));
+    Check(Covered(reference) > 0.2 && Covered(reference) < 0.9, "the hexahedra are drawn");
+  }
+  // The same grid tetrahedralised by VTK looks nearly the same (other diagonals).
+  {
+    Scene scene;
+    scene.Add(tetrahedralise->GetOutput(), property);
+    const double rms = RMS(scene.Picture(), reference);
+    std::printf("tetrahedralised vs hexahedra: RMS %.2f\n", rms);
+    Check(rms < 6, "tetrahedralised by VTK gives nearly the same picture");
+  }
+  // Every method combination draws, and they differ from each other only modestly.
+  for (int opacity = 0; opacity < 3; ++opacity)
+  {
+    for (int colour = 0; colour < 3; ++colour)
+    {
+      Scene scene;
+      vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+      mapper->SetOpacityMethod(opacity);
+      mapper->SetColorMethod(colour);
+      scene.Add(hexahedra, property, mapper.Get());
+      const auto picture = scene.Picture();
+      const double rms = RMS(picture, reference);
+      std::printf("%s + %s: RMS %.2f against the default\n", mapper->GetOpacityMethodAsString(),
+        mapper->GetColorMethodAsString(), rms);
+      Check(Covered(picture) > 0.2, "every method draws");
+      Check(rms < 25, "every method gives a similar picture");
+    }
+  }
+  // The floating-point framebuffer off.
+  {
+    Scene scene;
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    mapper->UseFloatingPointFrameBufferOff();
+    scene.Add(hexahedra, property, mapper.Get());
+    const double rms = RMS(scene.Picture(), reference);
+    std::printf("8-bit framebuffer: RMS %.2f\n", rms);
+    Check(rms < 3, "without the floating-point framebuffer the picture is the same");
+  }
+  // Cell scalars, selected by name: the Part array, 0 / 1 / 2.
+  {
+    Scene scene;
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    mapper->SetScalarModeToUseCellFieldData();
+    mapper->SelectScalarArray("Part");
+    scene.Add(hexahedra, Property(0, 2), mapper.Get());
+    const auto picture = scene.Picture();
+    Check(Covered(picture) > 0.2, "cell scalars draw");
+    Check(RMS(picture, reference) > 5, "cell scalars are used");
+  }
+  // A point array selected by name equals the active scalars.
+  {
+    vtkNew<vtkUnstructuredGrid> copy;
+    copy->DeepCopy(hexahedra);
+    vtkNew<vtkDoubleArray> other;
+    other->SetName("Other");
+    other->SetNumberOfTuples(copy->GetNumberOfPoints());
+    other->FillValue(700);
+    copy->GetPointData()->AddArray(other);
+    copy->GetPointData()->SetActiveScalars("Other");
+    Scene scene;
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectScalarArray("Temperature");
+    scene.Add(copy, property, mapper.Get());
+    Check(RMS(scene.Picture(), reference) < 1, "array selection by name");
+  }
+  // Four dependent unsigned char components are colours and opacity themselves.
+  {
+    vtkNew<vtkUnstructuredGrid> copy;
+    copy->DeepCopy(hexahedra);
+    vtkNew<vtkUnsignedCharArray> rgba;
+    rgba->SetName("RGBA");
+    rgba->SetNumberOfComponents(4);
+    rgba->SetNumberOfTuples(copy->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
+    {
+      rgba->SetTypedTuple(i, std::vector<unsigned char>{ 255, 40, 40, 128 }.data());
+    }
+    copy->GetPointData()->SetScalars(rgba);
+    auto dependent = Property(0, 1);
+    dependent->IndependentComponentsOff();
+    Scene scene;
+    scene.Add(copy, dependent);
+    const auto picture = scene.Picture();
+    double red = 0, green = 0;
+    for (size_t i = 0; i + 2 < picture.size(); i += 3)
+    {
+      red += picture[i];
+      green += picture[i + 1];
+    }
+    Check(Covered(picture) > 0.2 && red > 3 * green, "dependent RGBA components colour it red");
+  }
+  // The model transform: turning the volume equals turning the camera the other way.
+  {
+    Scene turned;
+    vtkVolume* volume = turned.Add(hexahedra, property);
+    volume->RotateZ(40);
+    vtkCamera* camera = turned.Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0, 0, 1.7);
+    camera->SetPosition(0, -9, 4);
+    camera->SetViewUp(0, 0, 1);
+    turned.Renderer->ResetCameraClippingRange();
+    const auto a = turned.Picture(false);
+    Scene still;
+    still.Add(hexahedra, property);
+    vtkCamera* other = still.Renderer->GetActiveCamera();
+    other->SetFocalPoint(0, 0, 1.7);
+    other->SetPosition(0, -9, 4);
+    other->SetViewUp(0, 0, 1);
+    other->Azimuth(-40);
+    still.Renderer->ResetCameraClippingRange();
+    const auto b = still.Picture(false);
+    const double rms = RMS(a, b);
+    std::printf("model transform vs camera: RMS %.2f\n", rms);
+    Check(rms < 2, "the model transform is honoured");
+  }
+  // Opaque geometry: a white sphere in front of the volume stays white where it is drawn.
+  {
+    auto addSphere = [](Scene& scene) {
+      vtkNew<vtkSphereSource> sphere;
+      sphere->SetCenter(0, -2.5, 1.7);
+      sphere->SetRadius(0.5);
+      vtkNew<vtkPolyDataMapper> sphereMapper;
+      sphereMapper->SetInputConnection(sphere->GetOutputPort());
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(sphereMapper);
+      actor->GetProperty()->SetColor(1, 1, 1);
+      actor->GetProperty()->SetAmbient(1);
+      actor->GetProperty()->SetDiffuse(0);
+      scene.Renderer->AddActor(actor);
+    };
+    auto view = [](Scene& scene) {
+      vtkCamera* camera = scene.Renderer->GetActiveCamera();
+      camera->SetFocalPoint(0, 0, 1.7);
+      camera->SetPosition(0, -9, 3);
+      camera->SetViewUp(0, 0, 1);
+      scene.Renderer->ResetCameraClippingRange();
+    };
+    Scene alone;
+    addSphere(alone);
+    view(alone);
+    const auto sphereOnly = alone.Picture(false);
+    Scene both;
+    addSphere(both);
+    both.Add(hexahedra, property);
+    view(both);
+    const auto picture = both.Picture(false);
+    size_t white = 0, kept = 0;
+    for (size_t i = 0; i + 2 < picture.size(); i += 3)
+    {
+      if (sphereOnly[i] > 250 && sphereOnly[i + 1] > 250 && sphereOnly[i + 2] > 250)
+      {
+        ++white;
+        kept += picture[i] > 250 && picture[i + 1] > 250 && picture[i + 2] > 250 ? 1 : 0;
+      }
+    }
+    std::printf("sphere pixels %zu, still white with the volume behind %zu\n", white, kept);
+    Check(white > 200 && kept == white, "opaque geometry in front is not covered by the volume");
+  }
+  // Several volumes; progress events; ReleaseGraphicsResources.
+  {
+    auto view = [](Scene& scene) {
+      vtkCamera* camera = scene.Renderer->GetActiveCamera();
+      camera->SetFocalPoint(1.75, 0, 1.7);
+      camera->SetPosition(1.75, -14, 5);
+      camera->SetViewUp(0, 0, 1);
+      scene.Renderer->ResetCameraClippingRange();
+    };
+    Scene one;
+    one.Add(hexahedra, property);
+    view(one);
+    const auto single = one.Picture(false);
+    Scene scene;
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    int progress = 0;
+    vtkNew<vtkCallbackCommand> counter;
+    counter->SetClientData(&progress);
+    counter->SetCallback(
+      [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+    mapper->AddObserver(vtkCommand::ProgressEvent, counter);
+    scene.Add(hexahedra, property, mapper.Get());
+    vtkVolume* second = scene.Add(hexahedra, property);
+    second->SetPosition(3.5, 0, 0);
+    view(scene);
+    const auto two = scene.Picture(false);
+    std::printf("one volume covers %.3f, two cover %.3f\n", Covered(single), Covered(two));
+    Check(Covered(two) > Covered(single) * 1.6, "two volumes cover about twice as much");
+    Check(progress >= 2, "progress events are fired");
+    mapper->ReleaseGraphicsResources(scene.Window);
+    Check(RMS(scene.Picture(false), two) < 1, "the same picture after ReleaseGraphicsResources");
+  }
+
+  std::printf("%d failures\n", Failures);
+  return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Frame time (sort + render, the camera moving every frame) of vtkNNSProjectedTetrahedraMapper
+// with its defaults (exact sort, texture opacity, Williams-Max colour) against VTK's stock
+// vtkOpenGLProjectedTetrahedraMapper (vtkCellCenterDepthSort), on the same tetrahedralised
+// wavelets and window, side by side in one run.  Prints a table of median frame seconds.
+// Needs an X display (xvfb-run -a).
+//
+//   NNSVolumeBenchmarkRender [max-tetrahedra] [frames] [window-size]
+#include "vtkNNSProjectedTetrahedraMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkNew.h"
+#include "vtkOpenGLProjectedTetrahedraMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRTAnalyticSource.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTimerLog.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace
+{
+vtkSmartPointer<vtkUnstructuredGrid> MakeWavelet(int m)
+{
+  vtkNew<vtkRTAnalyticSource> wavelet;
+  wavelet->SetWholeExtent(0, m, 0, m, 0, m);
+  wavelet->SetCenter(m / 2.0, m / 2.0, m / 2.0);
+  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
+  tetrahedralise->SetInputConnection(wavelet->GetOutputPort());
+  tetrahedralise->Update();
+  return tetrahedralise->GetOutput();
+}
+
+double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, int frames,
+  int size)
+{
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(37, 0.1, 0.2, 0.8);
+  colour->AddRGBPoint(160, 0.9, 0.4, 0.1);
+  colour->AddRGBPoint(277, 1.0, 1.0, 0.6);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(37, 0.0);
+  opacity->AddPoint(277, 0.4);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetColor(colour);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(2.0);
+  mapper->SetInputData(grid);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(size, size);
+  window->AddRenderer(renderer);
+  renderer->ResetCamera();
+  window->Render(); // warm-up: preparation, shaders
+  std::vector<double> seconds;
+  for (int f = 0; f < frames; ++f)
+  {
+    renderer->GetActiveCamera()->Azimuth(23);
+    renderer->GetActiveCamera()->Elevation(7);
+    renderer->GetActiveCamera()->OrthogonalizeViewUp();
+    renderer->ResetCameraClippingRange();
+    const double start = vtkTimerLog::GetUniversalTime();
+    window->Render();
+    seconds.push_back(vtkTimerLog::GetUniversalTime() - start);
+  }
+  std::sort(seconds.begin(), seconds.end());
+  return seconds[seconds.size() / 2];
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const double maxCells = argc > 1 ? std::atof(argv[1]) : 1.0e6;
+  const int frames = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  const int size = argc > 3 ? std::max(64, std::atoi(argv[3])) : 512;
+  std::printf("| tetrahedra | mapper | median frame s | ratio to stock |\n");
+  std::printf("|---:|---|---:|---:|\n");
+  for (int m : { 13, 22, 29, 37, 46, 58 })
+  {
+    if (5.0 * m * m * m > maxCells * 1.01)
+    {
+      break;
+    }
+    auto grid = MakeWavelet(m);
+    const long long cells = grid->GetNumberOfCells();
+    vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
+    const double reference = MedianFrame(stock, grid, frames, size);
+    vtkNew<vtkNNSProjectedTetrahedraMapper> nns;
+    const double ours = MedianFrame(nns, grid, frames, size);
+    std::printf("| %lld | vtkOpenGLProjectedTetrahedraMapper | %.4f | 1.00 |\n", cells, reference);
+    std::printf("| %lld | vtkNNSProjectedTetrahedraMapper | %.4f | %.2f |\n", cells, ours,
+      ours / reference);
+    std::fflush(stdout);
+  }
+  return 0;
+}
