@@ -132,8 +132,8 @@ inline double DepthToParameter(double a, double b, double depth)
  * segment's parameter u in [0, 1] of non-negative integrands, with f(u) = a u + b u^2 the
  * optical depth from the entry (a = tau0 l, b = (tau1 - tau0) l / 2):
  *
- *   Front = 1 - zeta     = int_0^1 (1 - e^-f(u)) du                  = int -expm1(-f)
- *   Back  = zeta - T(l)  = int_0^1 (e^-f(u) - e^-f(1)) du            = int e^-f (-expm1(-(f(1) - f)))
+ *   Front = 1 - zeta     = int_0^1 (1 - e^-f(u)) du          = int -expm1(-f)
+ *   Back  = zeta - T(l)  = int_0^1 (e^-f(u) - e^-f(1)) du = int e^-f (-expm1(-(f(1) - f)))
  *
  * with f(1) - f(u) = (1 - u) (a + b (1 + u)).  Relative accuracy is about 1e-13 in every regime.
  */
@@ -301,6 +301,160 @@ inline bool ClipRay(const Tetrahedron& tet, const double* points, const Ray& ray
   }
   return true;
 }
+
+/**
+ * The rays of tiles [begin, end) of TileSize x TileSize rays, for vtkSMPTools::For: each ray's
+ * segments through the tetrahedra binned to its tile, sorted by depth and composited back to
+ * front over the background.  Tiles write disjoint parts of RGB and OpticalDepth.
+ */
+struct TileRenderer
+{
+  const std::vector<Tetrahedron>* Tets = nullptr;
+  const std::vector<std::vector<int>>* Bins = nullptr;
+  const double* Points = nullptr;
+  const double* Colours = nullptr;
+  const double* Taus = nullptr;
+  vtkMatrix4x4* NDCToWorld = nullptr;
+  const double* Background = nullptr;
+  int RaysX = 0;
+  int RaysY = 0;
+  int TilesX = 0;
+  std::vector<double> RGB;          // 3 per ray
+  std::vector<double> OpticalDepth; // total, per ray
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    Ray rays[TileSize * TileSize];
+    std::vector<Segment> segments;
+    std::vector<Segment> sorted;
+    std::vector<int> start(TileSize * TileSize + 1);
+    std::vector<int> next(TileSize * TileSize);
+    for (vtkIdType tile = begin; tile < end; ++tile)
+    {
+      const int x0 = static_cast<int>(tile % this->TilesX) * TileSize;
+      const int y0 = static_cast<int>(tile / this->TilesX) * TileSize;
+      const int x1 = std::min(x0 + TileSize, this->RaysX) - 1;
+      const int y1 = std::min(y0 + TileSize, this->RaysY) - 1;
+      for (int j = y0; j <= y1; ++j)
+      {
+        for (int i = x0; i <= x1; ++i)
+        {
+          this->MakeRay(i, j, rays[(j - y0) * TileSize + (i - x0)]);
+        }
+      }
+      segments.clear();
+      for (int t : (*this->Bins)[tile])
+      {
+        const Tetrahedron& tet = (*this->Tets)[t];
+        for (int j = std::max(y0, tet.Box[2]); j <= std::min(y1, tet.Box[3]); ++j)
+        {
+          for (int i = std::max(x0, tet.Box[0]); i <= std::min(x1, tet.Box[1]); ++i)
+          {
+            const int local = (j - y0) * TileSize + (i - x0);
+            Segment segment;
+            if (this->Intersect(tet, rays[local], segment))
+            {
+              segment.Pixel = local;
+              segments.push_back(segment);
+            }
+          }
+        }
+      }
+      // Counting sort by ray, then by depth along each ray.
+      std::fill(start.begin(), start.end(), 0);
+      for (const Segment& s : segments)
+      {
+        ++start[s.Pixel + 1];
+      }
+      std::partial_sum(start.begin(), start.end(), start.begin());
+      std::copy(start.begin(), start.end() - 1, next.begin());
+      sorted.resize(segments.size());
+      for (const Segment& s : segments)
+      {
+        sorted[next[s.Pixel]++] = s;
+      }
+      for (int j = y0; j <= y1; ++j)
+      {
+        for (int i = x0; i <= x1; ++i)
+        {
+          const int local = (j - y0) * TileSize + (i - x0);
+          this->Composite(sorted.data() + start[local], sorted.data() + start[local + 1],
+            static_cast<std::size_t>(j) * this->RaysX + i);
+        }
+      }
+    }
+  }
+
+  // Ray (i, j) samples NDC ((i + 0.5) / RaysX * 2 - 1, (j + 0.5) / RaysY * 2 - 1).
+  void MakeRay(int i, int j, Ray& ray) const
+  {
+    const double x = (i + 0.5) / this->RaysX * 2.0 - 1.0;
+    const double y = (j + 0.5) / this->RaysY * 2.0 - 1.0;
+    const double nearNDC[4] = { x, y, -1.0, 1.0 };
+    const double farNDC[4] = { x, y, 1.0, 1.0 };
+    double nearWorld[4], farWorld[4];
+    this->NDCToWorld->MultiplyPoint(nearNDC, nearWorld);
+    this->NDCToWorld->MultiplyPoint(farNDC, farWorld);
+    for (int c = 0; c < 3; ++c)
+    {
+      ray.Origin[c] = nearWorld[c] / nearWorld[3];
+      ray.Direction[c] = farWorld[c] / farWorld[3] - ray.Origin[c];
+    }
+    ray.Length = vtkMath::Norm(ray.Direction);
+  }
+
+  // The segment of `ray` in `tet`, with its intensity and opacity.
+  bool Intersect(const Tetrahedron& tet, const Ray& ray, Segment& segment) const
+  {
+    double entry, exit, atEntry[4], atExit[4];
+    if (!ClipRay(tet, this->Points, ray, entry, exit, atEntry, atExit))
+    {
+      return false;
+    }
+    double c0[3] = { 0.0, 0.0, 0.0 }, c1[3] = { 0.0, 0.0, 0.0 };
+    double tau0 = 0.0, tau1 = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const vtkIdType id = tet.Ids[k];
+      tau0 += atEntry[k] * this->Taus[id];
+      tau1 += atExit[k] * this->Taus[id];
+      for (int c = 0; c < 3; ++c)
+      {
+        c0[c] += atEntry[k] * this->Colours[3 * id + c];
+        c1[c] += atExit[k] * this->Colours[3 * id + c];
+      }
+    }
+    const SegmentWeights w = IntegrateSegment(tau0, tau1, (exit - entry) * ray.Length);
+    segment.Entry = entry;
+    segment.OpticalDepth = w.OpticalDepth;
+    segment.Opacity = w.Opacity;
+    for (int c = 0; c < 3; ++c)
+    {
+      segment.Intensity[c] = w.Front * c0[c] + w.Back * c1[c];
+    }
+    return true;
+  }
+
+  // C = I + (1 - alpha) C_behind from the rearmost segment forward, over the background.
+  void Composite(Segment* first, Segment* last, std::size_t ray)
+  {
+    std::sort(first, last, [](const Segment& l, const Segment& r) { return l.Entry < r.Entry; });
+    double rgb[3] = { this->Background[0], this->Background[1], this->Background[2] };
+    double depth = 0.0;
+    for (Segment* s = last; s != first;)
+    {
+      --s;
+      const double transmittance = 1.0 - s->Opacity;
+      for (int c = 0; c < 3; ++c)
+      {
+        rgb[c] = s->Intensity[c] + transmittance * rgb[c];
+      }
+      depth += s->OpticalDepth;
+    }
+    std::copy(rgb, rgb + 3, this->RGB.begin() + 3 * ray);
+    this->OpticalDepth[ray] = depth;
+  }
+};
 }
 
 /**
@@ -334,14 +488,13 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
       image.RGB[3 * p + c] = background[c];
     }
   }
-  if (!tetrahedra || !colour || !opacity || !camera || pixels == 0 ||
-    !tetrahedra->GetPoints() || !(unitDistance > 0.0))
+  if (!tetrahedra || !colour || !opacity || !camera || pixels == 0 || !tetrahedra->GetPoints() ||
+    !(unitDistance > 0.0))
   {
     return image;
   }
-  vtkDataArray* scalars = scalarArrayName
-    ? tetrahedra->GetPointData()->GetArray(scalarArrayName)
-    : tetrahedra->GetPointData()->GetScalars();
+  vtkDataArray* scalars = scalarArrayName ? tetrahedra->GetPointData()->GetArray(scalarArrayName)
+                                          : tetrahedra->GetPointData()->GetScalars();
   if (!scalars)
   {
     return image;
@@ -477,127 +630,22 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
   }
 
   // Every ray, composited per tile.
-  std::vector<double> rayRGB(3 * static_cast<std::size_t>(raysX) * raysY);
-  std::vector<double> rayDepth(static_cast<std::size_t>(raysX) * raysY, 0.0);
-  const double* points = world.data();
-  vtkSMPTools::For(0, static_cast<vtkIdType>(bins.size()), [&](vtkIdType begin, vtkIdType end) {
-    constexpr int tileRays = detail::TileSize * detail::TileSize;
-    detail::Ray rays[tileRays];
-    std::vector<detail::Segment> segments;
-    std::vector<detail::Segment> sorted;
-    std::vector<int> start(tileRays + 1);
-    for (vtkIdType tile = begin; tile < end; ++tile)
-    {
-      const int x0 = static_cast<int>(tile % tilesX) * detail::TileSize;
-      const int y0 = static_cast<int>(tile / tilesX) * detail::TileSize;
-      const int x1 = std::min(x0 + detail::TileSize, raysX) - 1;
-      const int y1 = std::min(y0 + detail::TileSize, raysY) - 1;
-      for (int j = y0; j <= y1; ++j)
-      {
-        for (int i = x0; i <= x1; ++i)
-        {
-          const double x = (i + 0.5) / raysX * 2.0 - 1.0;
-          const double y = (j + 0.5) / raysY * 2.0 - 1.0;
-          const double nearNDC[4] = { x, y, -1.0, 1.0 };
-          const double farNDC[4] = { x, y, 1.0, 1.0 };
-          double nearWorld[4], farWorld[4];
-          ndcToWorld->MultiplyPoint(nearNDC, nearWorld);
-          ndcToWorld->MultiplyPoint(farNDC, farWorld);
-          detail::Ray& ray = rays[(j - y0) * detail::TileSize + (i - x0)];
-          for (int c = 0; c < 3; ++c)
-          {
-            ray.Origin[c] = nearWorld[c] / nearWorld[3];
-            ray.Direction[c] = farWorld[c] / farWorld[3] - ray.Origin[c];
-          }
-          ray.Length = vtkMath::Norm(ray.Direction);
-        }
-      }
-      segments.clear();
-      for (int t : bins[tile])
-      {
-        const detail::Tetrahedron& tet = tets[t];
-        for (int j = std::max(y0, tet.Box[2]); j <= std::min(y1, tet.Box[3]); ++j)
-        {
-          for (int i = std::max(x0, tet.Box[0]); i <= std::min(x1, tet.Box[1]); ++i)
-          {
-            const int local = (j - y0) * detail::TileSize + (i - x0);
-            double entry, exit, we[4], wx[4];
-            if (!detail::ClipRay(tet, points, rays[local], entry, exit, we, wx))
-            {
-              continue;
-            }
-            double c0[3] = { 0.0, 0.0, 0.0 }, c1[3] = { 0.0, 0.0, 0.0 };
-            double tau0 = 0.0, tau1 = 0.0;
-            for (int k = 0; k < 4; ++k)
-            {
-              const vtkIdType id = tet.Ids[k];
-              tau0 += we[k] * taus[id];
-              tau1 += wx[k] * taus[id];
-              for (int c = 0; c < 3; ++c)
-              {
-                c0[c] += we[k] * colours[3 * id + c];
-                c1[c] += wx[k] * colours[3 * id + c];
-              }
-            }
-            const SegmentWeights w =
-              IntegrateSegment(tau0, tau1, (exit - entry) * rays[local].Length);
-            detail::Segment segment;
-            segment.Pixel = local;
-            segment.Entry = entry;
-            segment.OpticalDepth = w.OpticalDepth;
-            segment.Opacity = w.Opacity;
-            for (int c = 0; c < 3; ++c)
-            {
-              segment.Intensity[c] = w.Front * c0[c] + w.Back * c1[c];
-            }
-            segments.push_back(segment);
-          }
-        }
-      }
-      // Counting sort by ray, then by depth along each ray.
-      std::fill(start.begin(), start.end(), 0);
-      for (const detail::Segment& s : segments)
-      {
-        ++start[s.Pixel + 1];
-      }
-      std::partial_sum(start.begin(), start.end(), start.begin());
-      sorted.resize(segments.size());
-      {
-        std::vector<int> next(start.begin(), start.end() - 1);
-        for (const detail::Segment& s : segments)
-        {
-          sorted[next[s.Pixel]++] = s;
-        }
-      }
-      for (int j = y0; j <= y1; ++j)
-      {
-        for (int i = x0; i <= x1; ++i)
-        {
-          const int local = (j - y0) * detail::TileSize + (i - x0);
-          auto first = sorted.begin() + start[local];
-          auto last = sorted.begin() + start[local + 1];
-          std::sort(first, last, [](const detail::Segment& l, const detail::Segment& r) {
-            return l.Entry < r.Entry;
-          });
-          double rgb[3] = { background[0], background[1], background[2] };
-          double depth = 0.0;
-          for (auto s = last; s != first;)
-          {
-            --s;
-            const double transmittance = 1.0 - s->Opacity;
-            for (int c = 0; c < 3; ++c)
-            {
-              rgb[c] = s->Intensity[c] + transmittance * rgb[c];
-            }
-            depth += s->OpticalDepth;
-          }
-          const std::size_t r = static_cast<std::size_t>(j) * raysX + i;
-          std::copy(rgb, rgb + 3, rayRGB.begin() + 3 * r);
-          rayDepth[r] = depth;
-        }
-      }
-    }
-  });
+  detail::TileRenderer tiles;
+  tiles.Tets = &tets;
+  tiles.Bins = &bins;
+  tiles.Points = world.data();
+  tiles.Colours = colours.data();
+  tiles.Taus = taus.data();
+  tiles.NDCToWorld = ndcToWorld;
+  tiles.Background = background;
+  tiles.RaysX = raysX;
+  tiles.RaysY = raysY;
+  tiles.TilesX = tilesX;
+  tiles.RGB.resize(3 * static_cast<std::size_t>(raysX) * raysY);
+  tiles.OpticalDepth.assign(static_cast<std::size_t>(raysX) * raysY, 0.0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(bins.size()), tiles);
+  const std::vector<double>& rayRGB = tiles.RGB;
+  const std::vector<double>& rayDepth = tiles.OpticalDepth;
 
   // Average the rays of each pixel.
   const double share = 1.0 / (static_cast<double>(samples) * samples);
@@ -639,8 +687,8 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
   const double background[3], int samplesPerAxis = 1)
 {
   return Render(tetrahedra, scalarArrayName, property->GetRGBTransferFunction(0),
-    property->GetScalarOpacity(0), property->GetScalarOpacityUnitDistance(0), camera, model,
-    width, height, background, samplesPerAxis);
+    property->GetScalarOpacity(0), property->GetScalarOpacityUnitDistance(0), camera, model, width,
+    height, background, samplesPerAxis);
 }
 
 /**
@@ -684,7 +732,8 @@ inline double RMSError(
     }
     ++count;
   }
-  return count ? std::sqrt(sum / (3.0 * count)) : std::numeric_limits<double>::quiet_NaN();
+  return count ? std::sqrt(sum / (3.0 * static_cast<double>(count)))
+               : std::numeric_limits<double>::quiet_NaN();
 }
 
 /**
@@ -701,7 +750,8 @@ inline vtkSmartPointer<vtkImageData> ToImage(const ReferenceImage& reference)
   for (std::size_t v = 0; v < reference.RGB.size(); ++v)
   {
     const double x = std::min(1.0, std::max(0.0, reference.RGB[v]));
-    rgb->SetValue(static_cast<vtkIdType>(v), static_cast<unsigned char>(std::floor(255.0 * x + 0.5)));
+    rgb->SetValue(
+      static_cast<vtkIdType>(v), static_cast<unsigned char>(std::floor(255.0 * x + 0.5)));
   }
   image->GetPointData()->SetScalars(rgb);
   return image;

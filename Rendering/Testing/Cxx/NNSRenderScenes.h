@@ -248,11 +248,10 @@ inline vtkSmartPointer<vtkUnstructuredGrid> CubeArray(
       {
         // Corner c of the cube is (i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1)).
         auto corner = [&](int c) { return index(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2 & 1)); };
-        auto even = [&](int c) { return (i + j + k + (c & 1) + (c >> 1 & 1) + (c >> 2 & 1)) % 2 == 0; };
         std::vector<vtkIdType> central;
         for (int c = 0; c < 8; ++c)
         {
-          if (even(c))
+          if ((i + j + k + (c & 1) + (c >> 1 & 1) + (c >> 2 & 1)) % 2 == 0)
           {
             central.push_back(corner(c));
           }
