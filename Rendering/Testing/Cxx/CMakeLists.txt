@@ -6,6 +6,7 @@ endforeach ()
 vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
   NO_DATA
   TestNNSProjectedTetrahedraMapper.cxx
+  TestNNSExactness.cxx,NO_VALID
   TestNNSProjectedTetrahedraFeatures.cxx,NO_VALID
   TestNNSFigure7_a,TestNNSFigure7.cxx
   TestNNSFigure7_b,TestNNSFigure7.cxx

@@ -5,7 +5,7 @@
  * projected-tetrahedra mapper.
  *
  * The optical model is the one that VTK's projected-tetrahedra mappers approximate, and that
- * the paper's section 2 ("Rendering") computes with texture tables: at each point the colour C
+ * the paper's "Volume Rendering" section computes with texture tables: at each point the colour C
  * is the colour transfer function at the point's scalar and the extinction tau is the scalar
  * opacity there divided by the ScalarOpacityUnitDistance (per world unit).  Inside a
  * tetrahedron C and tau are the barycentric interpolation of those vertex values (the
@@ -135,7 +135,8 @@ inline double DepthToParameter(double a, double b, double depth)
  *   Front = 1 - zeta     = int_0^1 (1 - e^-f(u)) du          = int -expm1(-f)
  *   Back  = zeta - T(l)  = int_0^1 (e^-f(u) - e^-f(1)) du = int e^-f (-expm1(-(f(1) - f)))
  *
- * with f(1) - f(u) = (1 - u) (a + b (1 + u)).  Relative accuracy is about 1e-13 in every regime.
+ * with f(1) - f(u) = (1 - u) (a + b (1 + u)).  Relative accuracy is 1e-12 or better from
+ * tau l = 1e-8 to beyond 1e4, with tau0 and tau1 as different as one likes.
  */
 inline SegmentWeights IntegrateSegment(double tau0, double tau1, double length)
 {

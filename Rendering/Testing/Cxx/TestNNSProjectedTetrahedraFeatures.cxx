@@ -22,6 +22,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
+#include "vtkRendererCollection.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
@@ -67,17 +68,31 @@ vtkSmartPointer<vtkVolumeProperty> Property(double low, double high)
   return property;
 }
 
+// One window for every scene: opening and closing many X windows in a row sometimes loses
+// the connection to a busy Xvfb.
+vtkRenderWindow* SharedWindow()
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetSize(Size, Size);
+    window->SetMultiSamples(0);
+  }
+  return window;
+}
+
 struct Scene
 {
   vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
+  vtkRenderWindow* Window = SharedWindow();
   Scene()
   {
     this->Renderer->SetBackground(Background[0], Background[1], Background[2]);
-    this->Window->SetSize(Size, Size);
-    this->Window->SetMultiSamples(0);
+    this->Window->GetRenderers()->RemoveAllItems();
     this->Window->AddRenderer(this->Renderer);
   }
+  ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
   vtkVolume* Add(vtkDataSet* grid, vtkVolumeProperty* property,
     vtkSmartPointer<vtkNNSProjectedTetrahedraMapper> mapper = nullptr)
   {

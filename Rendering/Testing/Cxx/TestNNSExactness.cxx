@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Every colour and opacity method, and VTK's stock projected-tetrahedra mapper, against the
+// exact CPU reference (NNSReferenceImage.h: for each pixel ray the emission-absorption
+// integral through the tetrahedra with linear colour and extinction, composited in depth
+// order).  RMS differences in 8-bit units over the volume's footprint, printed as a table.
+// Asserts: PER_FRAGMENT_COLOR within 1.5 on every scene and view; the default (texture
+// opacity, Williams-Max colour) at most half the stock mapper's error on the thick scene;
+// linear opacity worse than texture opacity; a mixed-cell grid within 3 of the reference
+// built on the same tetrahedra.
+#include "vtkNNSCellTetrahedra.h"
+#include "vtkNNSProjectedTetrahedraMapper.h"
+
+#include "NNSReferenceImage.h"
+#include "NNSRenderScenes.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkOpenGLProjectedTetrahedraMapper.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLUnstructuredGridReader.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int Size = 200;
+int Failures = 0;
+void Check(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::printf("FAILED: %s\n", what.c_str());
+    ++Failures;
+  }
+}
+
+vtkRenderWindow* Window()
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetSize(Size, Size);
+    window->SetMultiSamples(0);
+  }
+  return window;
+}
+
+// Renders grid with mapper and returns the RMS error against the reference.
+double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
+  vtkVolumeProperty* property, vtkCamera* camera, const nnsreference::ReferenceImage& reference)
+{
+  mapper->SetInputData(grid);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0, 0, 0);
+  renderer->AddVolume(volume);
+  renderer->SetActiveCamera(camera);
+  vtkRenderWindow* window = Window();
+  window->GetRenderers()->RemoveAllItems();
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  const double error = nnsreference::RMSError(grab->GetOutput(), reference);
+  window->RemoveRenderer(renderer);
+  return error;
+}
+
+struct SceneCase
+{
+  std::string Name;
+  vtkSmartPointer<vtkUnstructuredGrid> Grid;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+};
+}
+
+int TestNNSExactness(int, char*[])
+{
+  std::vector<SceneCase> scenes;
+  scenes.push_back({ "smooth", nnsrenderscenes::CubeArray(4),
+    nnsrenderscenes::MakeProperty(
+      nnsrenderscenes::SmoothColours(), nnsrenderscenes::LinearOpacity(0.2, 0.6), 1.0) });
+  // Optically thick, strongly varying vertex colours.
+  scenes.push_back({ "thick", nnsrenderscenes::CubeArray(2, true, 3),
+    nnsrenderscenes::MakeProperty(
+      nnsrenderscenes::RandomColourTF(4, 40), nnsrenderscenes::LinearOpacity(0.6, 1.0), 0.15) });
+
+  const double background[3] = { 0, 0, 0 };
+  const char* methods[3][3] = { { "linear+average", "linear+WM", "linear+per-fragment" },
+    { "texture+average", "texture+WM (default)", "texture+per-fragment" },
+    { "exact+average", "exact+WM", "exact+per-fragment" } };
+  std::printf("| scene | view | stock | ");
+  for (int o = 0; o < 3; ++o)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      std::printf("%s | ", methods[o][c]);
+    }
+  }
+  std::printf("\n");
+
+  for (const SceneCase& scene : scenes)
+  {
+    vtkColorTransferFunction* colour = scene.Property->GetRGBTransferFunction();
+    vtkPiecewiseFunction* opacity = scene.Property->GetScalarOpacity();
+    for (int parallel = 0; parallel < 2; ++parallel)
+    {
+      for (int view = 0; view < 2; ++view)
+      {
+        auto camera = nnsrenderscenes::SceneCamera(
+          scene.Grid, view == 0 ? 30 : -55, view == 0 ? 20 : 35, parallel != 0);
+        const auto reference = nnsreference::Render(scene.Grid, nullptr, colour, opacity,
+          scene.Property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
+        vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
+        const double stockError = Error(stock, scene.Grid, scene.Property, camera, reference);
+        double errors[3][3];
+        for (int o = 0; o < 3; ++o)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+            mapper->SetOpacityMethod(o);
+            mapper->SetColorMethod(c);
+            errors[o][c] = Error(mapper, scene.Grid, scene.Property, camera, reference);
+          }
+        }
+        const std::string label = scene.Name + (parallel ? " parallel" : " perspective") +
+          " view " + std::to_string(view);
+        std::printf("| %s | %s %d | %.2f | ", scene.Name.c_str(),
+          parallel ? "parallel" : "perspective", view, stockError);
+        for (int o = 0; o < 3; ++o)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            std::printf("%.2f | ", errors[o][c]);
+          }
+        }
+        std::printf("\n");
+        std::fflush(stdout);
+
+        for (int o = 0; o < 3; ++o)
+        {
+          Check(errors[o][2] <= 1.5, label + ": per-fragment colour within 1.5/255");
+        }
+        Check(errors[0][1] > errors[1][1], label + ": linear opacity worse than texture opacity");
+        if (scene.Name == "thick")
+        {
+          Check(errors[1][1] <= 0.5 * stockError,
+            label + ": the default at most half the stock mapper's error");
+        }
+      }
+    }
+  }
+
+  // A mixed-cell grid (hexahedra, wedges, pyramids, tetrahedra) against the reference built
+  // on the tetrahedra the mapper splits it into.
+  {
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(NNSVOLUME_TEST_DATA "/gmsh/part-mixed.vtu");
+    reader->Update();
+    vtkUnstructuredGrid* mixed = reader->GetOutput();
+    nnsvolume::CellTetrahedra split;
+    split.Build(mixed);
+    vtkNew<vtkCellArray> tetrahedra;
+    for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
+    {
+      tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
+    }
+    vtkNew<vtkUnstructuredGrid> tetrahedral;
+    tetrahedral->SetPoints(mixed->GetPoints());
+    tetrahedral->SetCells(VTK_TETRA, tetrahedra);
+    tetrahedral->GetPointData()->SetScalars(mixed->GetPointData()->GetScalars());
+    double range[2];
+    mixed->GetPointData()->GetScalars()->GetRange(range);
+    auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+    colour->AddRGBPoint(range[0], 0.1, 0.2, 0.7);
+    colour->AddRGBPoint(range[1], 0.9, 0.5, 0.1);
+    auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+    opacity->AddPoint(range[0], 0.6);
+    opacity->AddPoint(range[1], 0.2);
+    double bounds[6];
+    mixed->GetBounds(bounds);
+    auto property = nnsrenderscenes::MakeProperty(colour, opacity, 0.05 * (bounds[1] - bounds[0]));
+    for (int parallel = 0; parallel < 2; ++parallel)
+    {
+      auto camera = nnsrenderscenes::SceneCamera(mixed, 30, 40, parallel != 0);
+      const auto reference = nnsreference::Render(tetrahedral, nullptr, colour, opacity,
+        property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
+      vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+      const double error = Error(mapper, mixed, property, camera, reference);
+      std::printf("mixed cells (%lld cells, %lld tetrahedra), %s: RMS %.2f\n",
+        static_cast<long long>(mixed->GetNumberOfCells()),
+        static_cast<long long>(split.GetNumberOfTetrahedra()),
+        parallel ? "parallel" : "perspective", error);
+      Check(error <= 3.0, "mixed cells within 3/255 of the reference on the same tetrahedra");
+    }
+  }
+
+  std::printf("%d failures\n", Failures);
+  return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
