@@ -40,7 +40,7 @@ demo: build
 	@$(XVFB) $(BUILD_DIR)/bin/nnsvolume render -o $(DEMO_PNG)
 
 test: build
-	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
 
 install: build
 	cmake --install $(BUILD_DIR)

@@ -62,13 +62,17 @@ Corner Lerp(const Corner& a, const Corner& b, double t)
 }
 
 // Shaders.  The thick vertex's position is its front point A0, so fragments are depth
-// tested against opaque geometry at the front of the volume, as with VTK's mapper.
+// tested against opaque geometry at the front of the volume, as with VTK's mapper.  The
+// thick vertex's values are found in space (perspective-correct); across a triangle the
+// ray-segment quantities (thickness, mean extinction, segment colour) are interpolated in
+// screen space: they belong to the ray, not to a surface, and the exactness test measures
+// this closer to the exact integral than interpolating them over the front surface.
 const char* PaperVertexShader = R"glsl(//VTK::System::Dec
 in vec4 vertexClip;
 in vec3 vertexColour;
 in vec3 vertexOpacity;
-out vec3 fColour;
-out vec3 fOpacity;
+noperspective out vec3 fColour;
+noperspective out vec3 fOpacity;
 void main()
 {
   fColour = vertexColour;
@@ -82,8 +86,8 @@ void main()
 // the interpolated tau and l (2-D table); EXACT takes the exponential per fragment.
 const char* PaperFragmentShader = R"glsl(//VTK::System::Dec
 //VTK::Output::Dec
-in vec3 fColour;
-in vec3 fOpacity; // LINEAR: (alpha, -, -); TEXTURE and EXACT: (tau, l, tau constant)
+noperspective in vec3 fColour;
+noperspective in vec3 fOpacity; // LINEAR: (alpha, -, -); TEXTURE and EXACT: (tau, l, tau constant)
 #if NNS_OPACITY == 1
 // Declared only when used: an unused sampler left on a unit holding a depth texture
 // makes the draw invalid on some drivers.
@@ -475,7 +479,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   const double lengthScale = internals.Tetrahedra.GetMaximumEdgeLength() > 0
     ? internals.Tetrahedra.GetMaximumEdgeLength()
     : 1.0;
-  const int size2 = std::max(16, std::min(512, this->OpacityTableSize / 2));
+  const int size2 = std::max(16, std::min(1024, this->OpacityTableSize));
   if (textures &&
     (internals.TableSize != this->OpacityTableSize ||
       internals.TableRange != this->OpacityTableRange || internals.TableTau != tauScale ||
@@ -508,8 +512,9 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       texture->SetContext(window);
       texture->SetWrapS(vtkTextureObject::ClampToEdge);
       texture->SetWrapT(vtkTextureObject::ClampToEdge);
-      texture->SetMinificationFilter(vtkTextureObject::Linear);
-      texture->SetMagnificationFilter(vtkTextureObject::Linear);
+      // Nearest entries: bilinear filtering costs llvmpipe more than the whole exponential.
+      texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
     }
     internals.Table1D->Create2DFromRaw(size, 1, 1, VTK_FLOAT, table.data());
     internals.Table2D->Create2DFromRaw(size2, size2, 1, VTK_FLOAT, table2.data());

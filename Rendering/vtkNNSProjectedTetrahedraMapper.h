@@ -96,8 +96,9 @@ public:
 
   ///@{
   /**
-   * Entries of the 1-D opacity table (the 2-D table has half as many along each axis).
-   * Default 1024.
+   * Entries of the 1-D opacity table, and of the 2-D table along each axis (at most 1024).
+   * The tables are sampled without filtering (fast on every OpenGL, llvmpipe included): at
+   * the default 1024 the opacity is off by less than 2e-4.  Default 1024.
    */
   vtkSetClampMacro(OpacityTableSize, int, 16, 16384);
   vtkGetMacro(OpacityTableSize, int);

@@ -17,7 +17,8 @@
  *
  * zeta is computed with the substitution x = -ln(1 - y (1 - e^-c)) / c, c = (tau0 + tau1) l / 2,
  * which takes out the exponential decay and leaves the bounded, smooth integrand
- * exp(b x (1 - x)), b = (tau1 - tau0) l / 2, for Gauss-Legendre quadrature.
+ * exp(b x (1 - x)), b = (tau1 - tau0) l / 2, for 8-point Gauss-Legendre quadrature (exact
+ * when tau is constant: zeta = (1 - e^-c) / c).
  */
 
 #ifndef vtkNNSRayIntegral_h
@@ -37,16 +38,18 @@ inline double AverageTransparency(double a, double d)
   d = std::max(d, 0.0);
   const double c = 0.5 * (a + d);
   const double b = 0.5 * (d - a);
-  // 16-point Gauss-Legendre on [0, 1].
-  static const double nodes[8] = { 0.0950125098376374, 0.2816035507792589, 0.4580167776572274,
-    0.6178762444026438, 0.7554044083550030, 0.8656312023878318, 0.9445750230732326,
-    0.9894009349916499 };
-  static const double weights[8] = { 0.1894506104550685, 0.1826034150449236,
-    0.1691565193950025, 0.1495959888165767, 0.1246289712555339, 0.0951585116824928,
-    0.0622535239386479, 0.0271524594117541 };
   const double scale = c > 1e-9 ? -std::expm1(-c) : c; // 1 - e^-c
+  if (std::abs(b) < 1e-9)
+  {
+    return c > 1e-9 ? scale / c : 1.0 - 0.5 * c; // constant extinction: (1 - e^-c) / c
+  }
+  // 8-point Gauss-Legendre on [0, 1]: the integrand is smooth and bounded by e^(|b|/4).
+  static const double nodes[4] = { 0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+    0.9602898564975363 };
+  static const double weights[4] = { 0.3626837833783620, 0.3137066458778873,
+    0.2223810344533745, 0.1012285362903763 };
   double sum = 0;
-  for (int i = 0; i < 8; ++i)
+  for (int i = 0; i < 4; ++i)
   {
     for (int sign = -1; sign <= 1; sign += 2)
     {

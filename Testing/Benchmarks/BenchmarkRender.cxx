@@ -16,6 +16,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkRTAnalyticSource.h"
 #include "vtkRenderWindow.h"
+#include "vtkRendererCollection.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
@@ -41,6 +42,19 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeWavelet(int m)
   return tetrahedralise->GetOutput();
 }
 
+// One window for the whole run: opening many X windows in a row can lose a busy Xvfb.
+vtkRenderWindow* Window(int size)
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetSize(size, size);
+  }
+  return window;
+}
+
 double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, int frames,
   int size)
 {
@@ -61,9 +75,8 @@ double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid*
   volume->SetProperty(property);
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(size, size);
+  vtkRenderWindow* window = Window(size);
+  window->GetRenderers()->RemoveAllItems();
   window->AddRenderer(renderer);
   renderer->ResetCamera();
   window->Render(); // warm-up: preparation, shaders
@@ -78,6 +91,7 @@ double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid*
     window->Render();
     seconds.push_back(vtkTimerLog::GetUniversalTime() - start);
   }
+  window->RemoveRenderer(renderer);
   std::sort(seconds.begin(), seconds.end());
   return seconds[seconds.size() / 2];
 }
