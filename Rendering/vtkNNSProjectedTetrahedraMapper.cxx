@@ -71,8 +71,8 @@ const char* PaperVertexShader = R"glsl(//VTK::System::Dec
 in vec4 vertexClip;
 in vec3 vertexColour;
 in vec3 vertexOpacity;
-noperspective out vec3 fColour;
-noperspective out vec3 fOpacity;
+out vec3 fColour;
+out vec3 fOpacity;
 void main()
 {
   fColour = vertexColour;
@@ -86,8 +86,8 @@ void main()
 // the interpolated tau and l (2-D table); EXACT takes the exponential per fragment.
 const char* PaperFragmentShader = R"glsl(//VTK::System::Dec
 //VTK::Output::Dec
-noperspective in vec3 fColour;
-noperspective in vec3 fOpacity; // LINEAR: (alpha, -, -); TEXTURE and EXACT: (tau, l, tau constant)
+in vec3 fColour;
+in vec3 fOpacity; // LINEAR: (alpha, -, -); TEXTURE and EXACT: (tau, l, tau constant)
 #if NNS_OPACITY == 1
 // Declared only when used: an unused sampler left on a unit holding a depth texture
 // makes the draw invalid on some drivers.
@@ -128,8 +128,9 @@ void main()
 )glsl";
 
 // Beyond the paper: the front and back colour and extinction and the front and back points
-// are interpolated perspective-correctly (attributes over w, noperspective) and the segment
-// integral of vtkNNSRayIntegral.h is evaluated per fragment.
+// are interpolated perspective-correctly (attributes over w and 1 / w, linear in screen
+// space, divided per fragment) and the segment integral of vtkNNSRayIntegral.h is evaluated
+// per fragment.
 const char* FragmentVertexShader = R"glsl(//VTK::System::Dec
 in vec4 vertexClip;
 in vec4 vertexFront;    // colour, tau of the front point, over its w
@@ -137,11 +138,11 @@ in vec4 vertexBack;     // the same at the back point
 in vec3 vertexFrontEye; // eye coordinates of the front point, over its w
 in vec3 vertexBackEye;
 in vec2 vertexInverseW; // 1 / w at the front and the back
-noperspective out vec4 fFront;
-noperspective out vec4 fBack;
-noperspective out vec3 fFrontEye;
-noperspective out vec3 fBackEye;
-noperspective out vec2 fInverseW;
+out vec4 fFront;
+out vec4 fBack;
+out vec3 fFrontEye;
+out vec3 fBackEye;
+out vec2 fInverseW;
 void main()
 {
   fFront = vertexFront;
@@ -155,11 +156,11 @@ void main()
 
 const char* FragmentFragmentShader = R"glsl(//VTK::System::Dec
 //VTK::Output::Dec
-noperspective in vec4 fFront;
-noperspective in vec4 fBack;
-noperspective in vec3 fFrontEye;
-noperspective in vec3 fBackEye;
-noperspective in vec2 fInverseW;
+in vec4 fFront;
+in vec4 fBack;
+in vec3 fFrontEye;
+in vec3 fBackEye;
+in vec2 fInverseW;
 // zeta = (1/l) int T: substitution x = -ln(1 - y (1 - e^-c)) / c leaves exp(b x (1 - x)).
 float averageTransparency(float a, float d)
 {
@@ -616,10 +617,15 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     const size_t base = vertices.size();
     vertices.resize(base + stride);
     float* v = vertices.data() + base;
-    for (int k = 0; k < 4; ++k)
-    {
-      v[k] = static_cast<float>(front.Clip[k]);
-    }
+    // Normalised device coordinates with w = 1: every varying is then interpolated linearly
+    // in screen space, also where OpenGL clips a triangle to the viewport (Mesa's clipper
+    // gets noperspective varyings wrong there); the per-fragment method divides by the
+    // interpolated 1 / w itself.
+    const double inverse = 1.0 / front.Clip[3];
+    v[0] = static_cast<float>(front.Clip[0] * inverse);
+    v[1] = static_cast<float>(front.Clip[1] * inverse);
+    v[2] = static_cast<float>(front.Clip[2] * inverse);
+    v[3] = 1.0f;
     if (!perFragment)
     {
       for (int k = 0; k < 3; ++k)

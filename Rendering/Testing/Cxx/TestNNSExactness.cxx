@@ -122,10 +122,23 @@ int TestNNSExactness(int, char*[])
     vtkPiecewiseFunction* opacity = scene.Property->GetScalarOpacity();
     for (int parallel = 0; parallel < 2; ++parallel)
     {
-      for (int view = 0; view < 2; ++view)
+      // Views 0 and 1 from outside; view 2 (perspective) from inside the grid, where the
+      // near plane cuts cells.
+      for (int view = 0; view < (parallel ? 2 : 3); ++view)
       {
         auto camera = nnsrenderscenes::SceneCamera(
           scene.Grid, view == 0 ? 30 : -55, view == 0 ? 20 : 35, parallel != 0);
+        if (view == 2)
+        {
+          double bounds[6];
+          scene.Grid->GetBounds(bounds);
+          const double size = bounds[1] - bounds[0];
+          camera->SetPosition(bounds[0] + 0.33 * size, bounds[2] + 0.18 * size, bounds[4] + 0.52 * size);
+          camera->SetFocalPoint(bounds[0] + 0.9 * size, bounds[2] + 0.8 * size, bounds[4] + 0.6 * size);
+          camera->SetViewUp(0, 0, 1);
+          camera->SetViewAngle(70);
+          camera->SetClippingRange(0.01 * size, 3 * size);
+        }
         const auto reference = nnsreference::Render(scene.Grid, nullptr, colour, opacity,
           scene.Property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
         vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
@@ -143,8 +156,9 @@ int TestNNSExactness(int, char*[])
         }
         const std::string label = scene.Name + (parallel ? " parallel" : " perspective") +
           " view " + std::to_string(view);
-        std::printf("| %s | %s %d | %.2f | ", scene.Name.c_str(),
-          parallel ? "parallel" : "perspective", view, stockError);
+        std::printf("| %s | %s %s | %.2f | ", scene.Name.c_str(),
+          parallel ? "parallel" : "perspective", view == 2 ? "inside" : std::to_string(view).c_str(),
+          stockError);
         for (int o = 0; o < 3; ++o)
         {
           for (int c = 0; c < 3; ++c)
@@ -159,8 +173,11 @@ int TestNNSExactness(int, char*[])
         {
           Check(errors[o][2] <= 1.5, label + ": per-fragment colour within 1.5/255");
         }
-        Check(errors[0][1] > errors[1][1], label + ": linear opacity worse than texture opacity");
-        if (scene.Name == "thick")
+        if (view < 2)
+        {
+          Check(errors[0][1] > errors[1][1], label + ": linear opacity worse than texture opacity");
+        }
+        if (scene.Name == "thick" && view < 2)
         {
           Check(errors[1][1] <= 0.5 * stockError,
             label + ": the default at most half the stock mapper's error");
