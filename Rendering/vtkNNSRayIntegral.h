@@ -15,10 +15,10 @@
  * place of the average (C0 + C1)/2.  Blended as C_new = alpha C + (1 - alpha) C_old, the
  * segment's colour is C = I / alpha.
  *
- * zeta is computed with the substitution x = -ln(1 - y (1 - e^-c)) / c, c = (tau0 + tau1) l / 2,
- * which takes out the exponential decay and leaves the bounded, smooth integrand
- * exp(b x (1 - x)), b = (tau1 - tau0) l / 2, for 8-point Gauss-Legendre quadrature (exact
- * when tau is constant: zeta = (1 - e^-c) / c).
+ * zeta is integrated piecewise: the segment is cut where the optical depth from the front
+ * reaches 2, 4, ... (the depth is a monotone quadratic, inverted in closed form), and each
+ * piece takes 4-point Gauss-Legendre; constant extinction has the closed form
+ * zeta = (1 - e^-c) / c, c = tau l.
  */
 
 #ifndef vtkNNSRayIntegral_h
@@ -36,29 +36,41 @@ inline double AverageTransparency(double a, double d)
 {
   a = std::max(a, 0.0);
   d = std::max(d, 0.0);
-  const double c = 0.5 * (a + d);
+  // phi(x) = a x + b x^2 is the optical depth from the front, x in [0, 1]; it rises
+  // monotonically from 0 to c.
   const double b = 0.5 * (d - a);
-  const double scale = c > 1e-9 ? -std::expm1(-c) : c; // 1 - e^-c
-  if (std::abs(b) < 1e-9)
+  const double c = 0.5 * (a + d);
+  if (std::abs(b) <= 1e-9 * (1 + c))
   {
-    return c > 1e-9 ? scale / c : 1.0 - 0.5 * c; // constant extinction: (1 - e^-c) / c
+    return c > 1e-9 ? -std::expm1(-c) / c : 1.0 - 0.5 * c; // constant extinction
   }
-  // 8-point Gauss-Legendre on [0, 1]: the integrand is smooth and bounded by e^(|b|/4).
-  static const double nodes[4] = { 0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-    0.9602898564975363 };
-  static const double weights[4] = { 0.3626837833783620, 0.3137066458778873,
-    0.2223810344533745, 0.1012285362903763 };
+  // Pieces over which phi grows by at most 2, so exp(-phi) is smooth on each; 4-point
+  // Gauss-Legendre on each piece; beyond an optical depth of 40 nothing is left.
+  static const double nodes[2] = { 0.3399810435848563, 0.8611363115940526 };
+  static const double weights[2] = { 0.6521451548625461, 0.3478548451374538 };
+  auto inverse = [a, b](double p) {
+    // x with phi(x) = p, in the form without cancellation.
+    return 2 * p / (a + std::sqrt(std::max(0.0, a * a + 4 * b * p)));
+  };
+  const double end = std::min(c, 40.0);
+  const int pieces = std::max(1, static_cast<int>(std::ceil(end / 2)));
   double sum = 0;
-  for (int i = 0; i < 4; ++i)
+  double x0 = 0;
+  for (int k = 1; k <= pieces; ++k)
   {
-    for (int sign = -1; sign <= 1; sign += 2)
+    const double x1 = k == pieces && end == c ? 1.0 : inverse(end * k / pieces);
+    const double half = 0.5 * (x1 - x0), middle = 0.5 * (x1 + x0);
+    for (int i = 0; i < 2; ++i)
     {
-      const double y = 0.5 + 0.5 * sign * nodes[i];
-      const double x = c > 1e-9 ? -std::log1p(-y * scale) / c : y;
-      sum += 0.5 * weights[i] * std::exp(b * x * (1 - x));
+      for (int sign = -1; sign <= 1; sign += 2)
+      {
+        const double x = middle + sign * half * nodes[i];
+        sum += half * weights[i] * std::exp(-(a * x + b * x * x));
+      }
     }
+    x0 = x1;
   }
-  return (c > 1e-9 ? scale / c : 1.0 - 0.5 * c) * sum;
+  return sum;
 }
 
 /**

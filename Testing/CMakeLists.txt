@@ -6,6 +6,7 @@ add_executable(NNSVolumeUnitTests
   Unit/TestExactSort.cxx
   Unit/TestOracle.cxx
   Unit/TestPairTests.cxx
+  Unit/TestRayIntegral.cxx
   Unit/TestRoughSort.cxx)
 target_link_libraries(NNSVolumeUnitTests
   PRIVATE
@@ -17,6 +18,8 @@ target_link_libraries(NNSVolumeUnitTests
     VTK::IOXML
     VTK::RenderingCore
     GTest::gtest_main)
+# The renderer's private header-only pieces are tested here too.
+target_include_directories(NNSVolumeUnitTests PRIVATE "${PROJECT_SOURCE_DIR}/Rendering")
 target_compile_definitions(NNSVolumeUnitTests
   PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 gtest_discover_tests(NNSVolumeUnitTests
