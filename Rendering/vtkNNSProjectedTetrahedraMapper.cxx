@@ -7,6 +7,7 @@
 
 #include "vtkCamera.h"
 #include "vtkCommand.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
@@ -21,6 +22,7 @@
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGridBase.h"
@@ -391,7 +393,36 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
       vtkErrorMacro(<< "Can't use projected tetrahedra without scalars!");
       return;
     }
-    vtkProjectedTetrahedraMapper::MapScalarsToColors(internals.Colours, property, scalars);
+    vtkSmartPointer<vtkDataArray> mapped = scalars;
+    if (this->VectorMode != FIRST_COMPONENT && scalars->GetNumberOfComponents() > 1 &&
+      property->GetIndependentComponents())
+    {
+      // The vector's magnitude or one component, as a scalar.
+      const int components = scalars->GetNumberOfComponents();
+      const int component = std::min(this->VectorComponent, components - 1);
+      vtkNew<vtkDoubleArray> single;
+      single->SetNumberOfTuples(scalars->GetNumberOfTuples());
+      for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+      {
+        double value = 0;
+        if (this->VectorMode == MAGNITUDE)
+        {
+          for (int k = 0; k < components; ++k)
+          {
+            const double x = scalars->GetComponent(i, k);
+            value += x * x;
+          }
+          value = std::sqrt(value);
+        }
+        else
+        {
+          value = scalars->GetComponent(i, component);
+        }
+        single->SetValue(i, value);
+      }
+      mapped = single;
+    }
+    vtkProjectedTetrahedraMapper::MapScalarsToColors(internals.Colours, property, mapped);
     // Four dependent unsigned char components are colours in 0..255.
     const bool bytes = !property->GetIndependentComponents() &&
       scalars->GetNumberOfComponents() == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR;
@@ -1043,6 +1074,8 @@ void vtkNNSProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ColorMethod: " << this->GetColorMethodAsString() << "\n";
   os << indent << "OpacityTableSize: " << this->OpacityTableSize << "\n";
   os << indent << "OpacityTableRange: " << this->OpacityTableRange << "\n";
+  os << indent << "VectorMode: " << this->VectorMode << "\n";
+  os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   os << indent << "NumberOfRenderedTetrahedra: " << this->GetNumberOfRenderedTetrahedra() << "\n";
   os << indent << "NumberOfClippedTetrahedra: " << this->GetNumberOfClippedTetrahedra() << "\n";
 }

@@ -94,6 +94,28 @@ public:
   const char* GetColorMethodAsString();
   ///@}
 
+  enum VectorModes
+  {
+    FIRST_COMPONENT = -1,
+    MAGNITUDE = 0,
+    COMPONENT = 1
+  };
+
+  ///@{
+  /**
+   * How scalars of several independent components are mapped: FIRST_COMPONENT (default, as
+   * vtkOpenGLProjectedTetrahedraMapper does), MAGNITUDE (the vector's length) or COMPONENT
+   * (component VectorComponent, default 0).  Dependent components (2 or 4, with
+   * IndependentComponents off on the volume property) are not affected.
+   */
+  vtkSetClampMacro(VectorMode, int, FIRST_COMPONENT, COMPONENT);
+  vtkGetMacro(VectorMode, int);
+  void SetVectorModeToMagnitude() { this->SetVectorMode(MAGNITUDE); }
+  void SetVectorModeToComponent() { this->SetVectorMode(COMPONENT); }
+  vtkSetClampMacro(VectorComponent, int, 0, VTK_INT_MAX);
+  vtkGetMacro(VectorComponent, int);
+  ///@}
+
   ///@{
   /**
    * Entries of the 1-D opacity table, and of the 2-D table along each axis (at most 1024).
@@ -144,6 +166,8 @@ protected:
   int ColorMethod = WILLIAMS_MAX_COLOR;
   int OpacityTableSize = 1024;
   double OpacityTableRange = 4.0;
+  int VectorMode = FIRST_COMPONENT;
+  int VectorComponent = 0;
 
 private:
   vtkNNSProjectedTetrahedraMapper(const vtkNNSProjectedTetrahedraMapper&) = delete;

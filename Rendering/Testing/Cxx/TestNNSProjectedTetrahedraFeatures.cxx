@@ -239,6 +239,34 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
     scene.Add(copy, property, mapper.Get());
     Check(RMS(scene.Picture(), reference) < 1, "array selection by name");
   }
+  // Vector mode: a 3-component array (Temperature, 0, 0) by magnitude, or its component 0,
+  // gives the Temperature picture; component 1 (all zero) does not.
+  {
+    vtkNew<vtkUnstructuredGrid> copy;
+    copy->DeepCopy(hexahedra);
+    vtkDataArray* temperature = copy->GetPointData()->GetArray("Temperature");
+    vtkNew<vtkDoubleArray> vectors;
+    vectors->SetName("Vectors");
+    vectors->SetNumberOfComponents(3);
+    vectors->SetNumberOfTuples(copy->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
+    {
+      vectors->SetTuple3(i, temperature->GetTuple1(i), 0, 0);
+    }
+    copy->GetPointData()->SetScalars(vectors);
+    for (int mode = 0; mode < 3; ++mode)
+    {
+      Scene scene;
+      vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+      mapper->SetVectorMode(mode == 0 ? vtkNNSProjectedTetrahedraMapper::MAGNITUDE
+                                      : vtkNNSProjectedTetrahedraMapper::COMPONENT);
+      mapper->SetVectorComponent(mode == 2 ? 1 : 0);
+      scene.Add(copy, property, mapper.Get());
+      const double rms = RMS(scene.Picture(), reference);
+      std::printf("vector mode %d: RMS %.2f\n", mode, rms);
+      Check(mode < 2 ? rms < 1 : rms > 5, "vector magnitude and components");
+    }
+  }
   // Four dependent unsigned char components are colours and opacity themselves.
   {
     vtkNew<vtkUnstructuredGrid> copy;

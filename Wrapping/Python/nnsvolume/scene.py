@@ -64,7 +64,9 @@ def default_transfer_functions(scalar_range, opacity=(0.08, 0.6)):
 def make_volume(grid, array=None, unit_distance=0.3, scalar_range=None):
     """A ``vtkVolume`` of ``grid`` mapped by vtkNNSProjectedTetrahedraMapper.
 
-    ``array`` names the point array to colour by (default: the active point scalars).
+    Every convex linear cell type is rendered directly (tetrahedra, pyramids, wedges,
+    hexahedra, voxels, prisms, convex polyhedra).  ``array`` names the point array to colour
+    by (default: the active point scalars).
     """
     mapper = vtkNNSProjectedTetrahedraMapper()
     mapper.SetInputData(grid)
