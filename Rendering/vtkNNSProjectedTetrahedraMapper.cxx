@@ -470,9 +470,17 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   vtkOpenGLState* state = window->GetState();
 
   // Draw into the floating-point framebuffer when it can, over a copy of the scene so far.
-  this->AllocateFOResources(renderer);
+  // Not in a multisampled window: there the multisampled float framebuffer came out about
+  // 10% too dark on llvmpipe (VTK 9.2, Mesa 22.3) while the window's own buffer is right.
+  GLint sampleBuffers = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
+  const bool floatBuffer = this->UseFloatingPointFrameBuffer && sampleBuffers == 0;
+  if (floatBuffer)
+  {
+    this->AllocateFOResources(renderer);
+  }
   vtkOpenGLFramebufferObject* framebuffer = nullptr;
-  if (this->UseFloatingPointFrameBuffer && this->CanDoFloatingPointFrameBuffer)
+  if (floatBuffer && this->CanDoFloatingPointFrameBuffer)
   {
     framebuffer = this->Framebuffer;
     state->PushFramebufferBindings();

@@ -46,3 +46,8 @@ install(PROGRAMS "${CMAKE_CURRENT_SOURCE_DIR}/nnsvolume-launcher"
 configure_file(nnsvolume-build-launcher.in "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/nnsvolume"
   @ONLY FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
   WORLD_READ WORLD_EXECUTE)
+
+if (BUILD_TESTING)
+  nnsvolume_add_python_test(NNSVolume::Python-TestCommandLine
+    "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestCommandLine.py")
+endif ()

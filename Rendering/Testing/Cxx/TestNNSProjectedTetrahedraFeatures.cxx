@@ -211,6 +211,41 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
     std::printf("8-bit framebuffer: RMS %.2f\n", rms);
     Check(rms < 3, "without the floating-point framebuffer the picture is the same");
   }
+  // A multisampled window gives the same picture.
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetSize(Size, Size);
+    window->SetMultiSamples(8);
+    vtkNew<vtkRenderer> renderer;
+    renderer->SetBackground(Background[0], Background[1], Background[2]);
+    window->AddRenderer(renderer);
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    mapper->SetInputData(hexahedra);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(property);
+    renderer->AddVolume(volume);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetPosition(0, -1, 0.4);
+    camera->SetViewUp(0, 0, 1);
+    renderer->ResetCamera();
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    auto* data = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+    std::vector<double> pixels(data->GetNumberOfValues());
+    for (vtkIdType i = 0; i < data->GetNumberOfValues(); ++i)
+    {
+      pixels[i] = data->GetValue(i);
+    }
+    const double rms = RMS(pixels, reference);
+    std::printf("multisampled window: RMS %.2f\n", rms);
+    Check(rms < 3, "a multisampled window gives the same picture");
+  }
   // Cell scalars, selected by name: the Part array, 0 / 1 / 2.
   {
     Scene scene;

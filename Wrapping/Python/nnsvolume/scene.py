@@ -3,7 +3,7 @@
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdTypeArray
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (
     vtkColorTransferFunction,
     vtkRenderer,
@@ -105,6 +105,7 @@ def render(grid, size=(400, 400), array=None, azimuth=30.0, elevation=25.0, zoom
     renderer.AddVolume(make_volume(grid, array=array, unit_distance=unit_distance))
     window = vtkRenderWindow()
     window.SetOffScreenRendering(1 if offscreen else 0)
+    window.SetMultiSamples(0)
     window.SetSize(int(size[0]), int(size[1]))
     window.AddRenderer(renderer)
     if camera is not None:
@@ -133,3 +134,178 @@ def render(grid, size=(400, 400), array=None, azimuth=30.0, elevation=25.0, zoom
     result = np.ascontiguousarray(pixels[::-1, :, :3])
     window.Finalize()
     return result
+
+
+# ----------------------------------------------------------------------------- reference
+# Gauss-Legendre nodes and weights on [0, 1], 4 points.
+_GL_NODES = np.array([0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+                      0.9305681557970263])
+_GL_WEIGHTS = np.array([0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+                        0.1739274225687269])
+
+
+def _average_transparency(a, d, pieces=16):
+    """zeta = int_0^1 exp(-(a x + (d - a) x^2 / 2)) dx per element, composite Gauss-Legendre."""
+    b = 0.5 * (d - a)
+    edges = np.linspace(0.0, 1.0, pieces + 1)
+    total = np.zeros_like(a)
+    for k in range(pieces):
+        x = edges[k] + (edges[k + 1] - edges[k]) * _GL_NODES[:, None]
+        total += ((edges[k + 1] - edges[k]) * _GL_WEIGHTS[:, None] *
+                  np.exp(-(a[None, :] * x + b[None, :] * x * x))).sum(axis=0)
+    return total
+
+
+def reference_image(grid, volume_property, camera, size=(400, 400), background=(0, 0, 0),
+                    array=None, cell_data=False, with_coverage=False):
+    """The exact picture of ``grid``'s tetrahedra, computed on the CPU with numpy.
+
+    For each pixel-centre ray: the emission-absorption integral through every tetrahedron
+    it crosses, with colour and extinction linear inside each (the vertex values of the
+    transfer functions), composited in depth order over ``background`` -- the optical
+    model of vtkNNSProjectedTetrahedraMapper and VTK's projected-tetrahedra mappers.  Only
+    VTK_TETRA cells are used (tetrahedralise other cells first).  Returns a
+    ``(height, width, 3)`` uint8 array (and the per-pixel coverage 1 - transmittance when
+    ``with_coverage``).  Meant for comparisons: it is slow for large grids.
+    """
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    width, height = int(size[0]), int(size[1])
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    types = np.array([grid.GetCellType(i) for i in range(grid.GetNumberOfCells())])
+    cells = grid.GetCells()
+    offsets = vtk_to_numpy(cells.GetOffsetsArray()).astype(np.int64)
+    connectivity = vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64)
+    keep = np.nonzero((types == VTK_TETRA) & (np.diff(offsets) == 4))[0]
+    tets = np.stack([connectivity[offsets[keep] + k] for k in range(4)], axis=1)
+
+    data = grid.GetCellData() if cell_data else grid.GetPointData()
+    scalars = data.GetArray(array) if array else data.GetScalars()
+    if scalars is None:
+        raise KeyError(f"no {'cell' if cell_data else 'point'} array {array!r}")
+    values = vtk_to_numpy(scalars).astype(float)
+    values = values if values.ndim == 1 else values[:, 0]
+    colour_tf = volume_property.GetRGBTransferFunction()
+    opacity_tf = volume_property.GetScalarOpacity()
+    unit = volume_property.GetScalarOpacityUnitDistance() or 1.0
+    colours = np.array([colour_tf.GetColor(v) for v in values])
+    tau = np.array([max(opacity_tf.GetValue(v), 0.0) for v in values]) / unit
+
+    # Rays through pixel centres from the inverse of the composite projection.
+    matrix = camera.GetCompositeProjectionTransformMatrix(width / height, -1, 1)
+    m = np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
+    inverse = np.linalg.inv(m)
+    xs = (np.arange(width) + 0.5) / width * 2 - 1
+    ys = (np.arange(height) + 0.5) / height * 2 - 1
+    gx, gy = np.meshgrid(xs, ys)
+    def unproject(z):
+        h = np.stack([gx.ravel(), gy.ravel(), np.full(gx.size, z), np.ones(gx.size)]) 
+        w = inverse @ h
+        return (w[:3] / w[3]).T
+    near, far = unproject(-1.0), unproject(1.0)
+    direction = far - near  # the ray from the near plane (t = 0) to the far plane (t = 1)
+    length = np.linalg.norm(direction, axis=1)
+
+    # Projected bounding boxes of the tetrahedra, in pixels.
+    homogeneous = np.c_[points, np.ones(len(points))] @ m.T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ndc = homogeneous[:, :2] / homogeneous[:, 3:4]
+    pixel_x = (ndc[:, 0] + 1) / 2 * width - 0.5
+    pixel_y = (ndc[:, 1] + 1) / 2 * height - 0.5
+    segments = []
+    for t_index, tet in enumerate(tets):
+        if np.any(homogeneous[tet, 3] <= 0):
+            x0, x1, y0, y1 = 0, width - 1, 0, height - 1  # crosses the eye plane
+        else:
+            x0 = max(int(np.floor(pixel_x[tet].min())), 0)
+            x1 = min(int(np.ceil(pixel_x[tet].max())), width - 1)
+            y0 = max(int(np.floor(pixel_y[tet].min())), 0)
+            y1 = min(int(np.ceil(pixel_y[tet].max())), height - 1)
+        if x0 > x1 or y0 > y1:
+            continue
+        px, py = np.meshgrid(np.arange(x0, x1 + 1), np.arange(y0, y1 + 1))
+        pixel = (py * width + px).ravel()
+        p = points[tet]
+        origin, ray = near[pixel], direction[pixel]
+        entry = np.zeros(len(pixel))
+        leave = np.ones(len(pixel))
+        centre = p.mean(axis=0)
+        for face in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)):
+            a, b, c = p[face[0]], p[face[1]], p[face[2]]
+            normal = np.cross(b - a, c - a)
+            if np.dot(normal, centre - a) > 0:
+                normal = -normal
+            distance = (origin - a) @ normal
+            rate = ray @ normal
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t = -distance / rate
+            entering = rate < 0
+            leaving = rate > 0
+            entry = np.where(entering, np.maximum(entry, t), entry)
+            leave = np.where(leaving, np.minimum(leave, t), leave)
+            outside = (rate == 0) & (distance > 0)
+            leave = np.where(outside, -1.0, leave)
+        hit = leave > entry
+        if not np.any(hit):
+            continue
+        pixel, entry, leave = pixel[hit], entry[hit], leave[hit]
+        origin, ray = near[pixel], direction[pixel]
+        # Barycentric coordinates of the entry and exit points.
+        basis = np.linalg.inv(np.c_[p[1] - p[0], p[2] - p[0], p[3] - p[0]])
+        def weights(t):
+            local = (origin + t[:, None] * ray - p[0]) @ basis.T
+            return np.c_[1 - local.sum(axis=1), local]
+        ids = t_index if cell_data else tet
+        cols = colours[keep[t_index]][None, :].repeat(4, 0) if cell_data else colours[tet]
+        taus = np.full(4, tau[keep[t_index]]) if cell_data else tau[tet]
+        w0, w1 = weights(entry), weights(leave)
+        segments.append((pixel, entry, leave - entry, w0 @ cols, w0 @ taus, w1 @ cols, w1 @ taus))
+        del ids
+
+    image = np.tile(np.asarray(background, float), (width * height, 1))
+    coverage = np.zeros(width * height)
+    if segments:
+        pixel = np.concatenate([s[0] for s in segments])
+        entry = np.concatenate([s[1] for s in segments])
+        span = np.concatenate([s[2] for s in segments]) * length[pixel]
+        c0 = np.concatenate([s[3] for s in segments])
+        t0 = np.concatenate([s[4] for s in segments])
+        c1 = np.concatenate([s[5] for s in segments])
+        t1 = np.concatenate([s[6] for s in segments])
+        a, d = t0 * span, t1 * span
+        depth = 0.5 * (a + d)
+        alpha = -np.expm1(-depth)
+        zeta = _average_transparency(a, d)
+        front_weight = np.maximum(0.0, 1.0 - zeta)
+        back_weight = np.maximum(0.0, zeta - np.exp(-depth))
+        intensity = front_weight[:, None] * c0 + back_weight[:, None] * c1
+        # Front to back per pixel: transmittance in front of each segment.
+        order = np.lexsort((entry, pixel))
+        pixel, intensity, depth = pixel[order], intensity[order], depth[order]
+        cumulative = np.cumsum(depth)
+        first = np.r_[True, pixel[1:] != pixel[:-1]]
+        start = np.maximum.accumulate(np.where(first, np.arange(len(pixel)), 0))
+        before = cumulative - depth - (cumulative[start] - depth[start])
+        transmittance = np.exp(-before)
+        contribution = transmittance[:, None] * intensity
+        summed = np.zeros((width * height, 3))
+        np.add.at(summed, pixel, contribution)
+        total = np.zeros(width * height)
+        np.add.at(total, pixel, depth)
+        coverage = -np.expm1(-total)
+        image = summed + np.exp(-total)[:, None] * image
+    pixels = np.clip(np.rint(image * 255), 0, 255).astype(np.uint8).reshape(height, width, 3)[::-1]
+    pixels = np.ascontiguousarray(pixels)
+    if with_coverage:
+        return pixels, np.ascontiguousarray(coverage.reshape(height, width)[::-1])
+    return pixels
+
+
+def rms_error(pixels, reference, coverage=None, threshold=0.01):
+    """RMS difference in 8-bit units between two pictures, over the pixels a volume covers
+    (``coverage`` > ``threshold``, from ``reference_image(..., with_coverage=True)``)."""
+    difference = pixels.astype(float) - reference.astype(float)
+    mask = coverage > threshold if coverage is not None else np.ones(pixels.shape[:2], bool)
+    if not mask.any():
+        return float("nan")
+    return float(np.sqrt(np.mean(difference[mask] ** 2)))

@@ -1,0 +1,206 @@
+"""The ``nnsvolume`` command line and the Python helpers, run as a user would."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import nnsvolume
+
+DATA = os.path.join(os.environ.get("NNSVOLUME_SOURCE_DIR", "."), "Testing", "Data", "gmsh")
+
+
+def run(*args, env=None):
+    """Run `python3 -m nnsvolume ARGS`; return (exit code, stdout, stderr)."""
+    # Run from a neutral folder: the build tree has a partial nnsvolume/ beside the tests.
+    process = subprocess.run([sys.executable, "-m", "nnsvolume", *args], capture_output=True,
+                             text=True, env=env or os.environ.copy(), timeout=300,
+                             cwd=tempfile.gettempdir())
+    return process.returncode, process.stdout, process.stderr
+
+
+def read_png(path):
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    width, height, _ = reader.GetOutput().GetDimensions()
+    return vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(height, width, -1)
+
+
+class CommandLine(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = tempfile.mkdtemp(prefix="nnsvolume-cli-")
+        reader = vtk.vtkXMLUnstructuredGridReader()
+        reader.SetFileName(os.path.join(DATA, "part-tetra.vtu"))
+        reader.Update()
+        cls.grid = reader.GetOutput()
+        writer = vtk.vtkUnstructuredGridWriter()
+        writer.SetFileName(cls.path("part.vtk"))
+        writer.SetInputData(cls.grid)
+        writer.Write()
+        blocks = vtk.vtkMultiBlockDataSet()
+        blocks.SetNumberOfBlocks(1)
+        blocks.SetBlock(0, cls.grid)
+        writer = vtk.vtkXMLMultiBlockDataWriter()
+        writer.SetFileName(cls.path("part.vtm"))
+        writer.SetInputData(blocks)
+        writer.Write()
+        writer = vtk.vtkXMLPUnstructuredGridWriter()
+        writer.SetFileName(cls.path("part.pvtu"))
+        writer.SetInputData(cls.grid)
+        writer.SetNumberOfPieces(2)
+        writer.Write()
+        with open(cls.path("noise.vtu"), "wb") as handle:
+            handle.write(bytes(range(256)) * 10)
+        with open(os.path.join(DATA, "part-tetra.vtu"), "rb") as handle:
+            data = handle.read()
+        with open(cls.path("truncated.vtu"), "wb") as handle:
+            handle.write(data[: len(data) // 2])
+
+    @classmethod
+    def path(cls, name):
+        return os.path.join(cls.folder, name)
+
+    def render(self, *args):
+        output = self.path("out.png")
+        code, out, err = run("render", *args, "-o", output, "--size", "160", "120", "-q")
+        return code, out, err, output
+
+    def assertPicture(self, output, width=160, height=120):
+        pixels = read_png(output)
+        self.assertEqual(pixels.shape[:2], (height, width))
+        background = np.array([0.08, 0.08, 0.12]) * 255
+        covered = (np.abs(pixels[:, :, :3] - background).max(axis=2) > 8).mean()
+        self.assertGreater(covered, 0.05)
+
+    def test_demo_without_input(self):
+        code, out, err, output = self.render()
+        self.assertEqual(code, 0, err)
+        self.assertEqual(out.strip(), os.path.abspath(output))
+        self.assertPicture(output)
+
+    def test_formats(self):
+        for name in ("part.vtk", "part.vtm", "part.pvtu"):
+            code, _out, err, output = self.render(self.path(name))
+            self.assertEqual(code, 0, f"{name}: {err}")
+            self.assertPicture(output)
+        for name in ("part-tetra.vtu", "part-mixed.vtu"):
+            code, _out, err, output = self.render(os.path.join(DATA, name))
+            self.assertEqual(code, 0, f"{name}: {err}")
+            self.assertPicture(output)
+
+    def test_errors_are_one_line(self):
+        cases = {
+            self.path("missing.vtu"): "no such file",
+            self.folder: "is a folder",
+            self.path("noise.vtu"): "not a valid",
+            self.path("truncated.vtu"): "could be read",
+        }
+        for name, message in cases.items():
+            code, _out, err, _output = self.render(name)
+            self.assertNotEqual(code, 0, name)
+            self.assertIn(message, err)
+            self.assertNotIn("Traceback", err)
+            self.assertEqual(len(err.strip().splitlines()), 1, err)
+        code, _out, err, _output = self.render(os.path.join(DATA, "part-tetra.vtu"), "--array", "Nope")
+        self.assertNotEqual(code, 0)
+        self.assertIn("no array named 'Nope'", err)
+        env = os.environ.copy()
+        env.pop("DISPLAY", None)
+        code, _out, err = run("render", "-o", self.path("x.png"), env=env)
+        self.assertNotEqual(code, 0)
+        self.assertIn("xvfb-run", err)
+
+    def test_two_dimensional_cells(self):
+        triangles = vtk.vtkUnstructuredGrid()
+        triangles.SetPoints(self.grid.GetPoints())
+        triangles.GetPointData().ShallowCopy(self.grid.GetPointData())
+        for i in range(50):
+            triangles.InsertNextCell(vtk.VTK_TRIANGLE, 3, [i, i + 1, i + 2])
+        writer = vtk.vtkXMLUnstructuredGridWriter()
+        writer.SetFileName(self.path("triangles.vtu"))
+        writer.SetInputData(triangles)
+        writer.Write()
+        code, _out, err, _output = self.render(self.path("triangles.vtu"))
+        self.assertNotEqual(code, 0)
+        self.assertIn("no 3-D cells", err)
+        mixed = vtk.vtkUnstructuredGrid()
+        mixed.DeepCopy(self.grid)
+        for i in range(20):
+            mixed.InsertNextCell(vtk.VTK_TRIANGLE, 3, [i, i + 1, i + 2])
+        writer.SetFileName(self.path("mixed2d.vtu"))
+        writer.SetInputData(mixed)
+        writer.Write()
+        output = self.path("mixed2d.png")
+        code, _out, err = run("render", self.path("mixed2d.vtu"), "-o", output, "--size", "160", "120")
+        self.assertEqual(code, 0, err)
+        self.assertIn("skipping 20 of", err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertPicture(output)
+
+    def test_camera_file_and_stats(self):
+        camera = self.path("camera.json")
+        code, out, err, first = self.render("--azimuth", "70", "--parallel", "--save-camera", camera, "--stats")
+        self.assertEqual(code, 0, err)
+        self.assertIn("cycles broken", out)
+        with open(camera) as handle:
+            self.assertTrue(json.load(handle)["parallel"])
+        one = read_png(first).copy()
+        code, _out, err, second = self.render("--camera", camera)
+        self.assertEqual(code, 0, err)
+        self.assertTrue(np.array_equal(one, read_png(second)))
+
+    def test_compare(self):
+        output = self.path("compare.png")
+        code, out, err = run("render", "--compare", "--size", "120", "100", "--unit-distance", "0.05",
+                             "-o", output, "-q")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(read_png(output).shape[:2], (100, 360))
+        errors = [float(line.split("RMS")[1].split("/")[0]) for line in out.splitlines() if "RMS" in line]
+        self.assertEqual(len(errors), 2)
+        self.assertLess(errors[1], errors[0])  # nnsvolume closer to the reference than VTK's stock
+
+
+class Helpers(unittest.TestCase):
+    def test_reference_matches_per_fragment_rendering(self):
+        wavelet = vtk.vtkRTAnalyticSource()
+        wavelet.SetWholeExtent(0, 5, 0, 5, 0, 5)
+        wavelet.SetCenter(2.5, 2.5, 2.5)
+        tetrahedra = vtk.vtkDataSetTriangleFilter()
+        tetrahedra.SetInputConnection(wavelet.GetOutputPort())
+        tetrahedra.Update()
+        grid = tetrahedra.GetOutput()
+        camera = vtk.vtkCamera()
+        camera.SetFocalPoint(2.5, 2.5, 2.5)
+        camera.SetPosition(2.5, -16, 7)
+        camera.SetViewUp(0, 0, 1)
+        camera.SetClippingRange(4, 40)
+        volume = nnsvolume.scene.make_volume(grid, unit_distance=1.0)
+        reference, coverage = nnsvolume.reference_image(grid, volume.GetProperty(), camera,
+                                                        size=(120, 120), with_coverage=True)
+        self.assertGreater((coverage > 0.01).mean(), 0.1)
+        import nnsvolume.scene as scene
+        original = scene.make_volume
+
+        def per_fragment(*args, **kwargs):
+            made = original(*args, **kwargs)
+            made.GetMapper().SetColorMethodToPerFragment()
+            return made
+        scene.make_volume = per_fragment
+        try:
+            pixels = nnsvolume.render(grid, size=(120, 120), camera=camera, background=(0, 0, 0),
+                                      unit_distance=1.0)
+        finally:
+            scene.make_volume = original
+        self.assertLess(nnsvolume.rms_error(pixels, reference, coverage), 1.5)
+        self.assertGreater(nnsvolume.rms_error(np.zeros_like(pixels), reference, coverage), 20)
+
+
+if __name__ == "__main__":
+    unittest.main()
