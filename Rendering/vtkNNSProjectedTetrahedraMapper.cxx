@@ -231,14 +231,6 @@ void main()
 }
 )glsl";
 
-double Orientation(const double* a, const double* b, const double* c, const double* d)
-{
-  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-    u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -917,8 +909,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       const double* b = corners[shared[1]].Eye;
       const double* d = corners[shared[2]].Eye;
       const double towardsEye[3] = { a[0], a[1], a[2] + 1 };
-      const double eyeSide = Orientation(a, b, d, parallel ? towardsEye : origin);
-      const double pSide = Orientation(a, b, d, corners[apex].Eye);
+      const double eyeSide = nnsvolume::Orientation(a, b, d, parallel ? towardsEye : origin);
+      const double pSide = nnsvolume::Orientation(a, b, d, corners[apex].Eye);
       return (eyeSide > 0) != (pSide > 0);
     };
     // At most three pieces: take the first permutation that puts no piece after one it

@@ -416,11 +416,10 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   // boxes overlap, the entry reaching behind the exit; they are found through a uniform
   // grid of screen bins.  A face with a vertex behind the eye has no screen box: its cell
   // is compared with every other boundary cell.
-  struct BoundaryFace
+  struct BoundaryFace : ScreenView::Extent
   {
-    double X[2], Y[2], Z[2];
-    std::int32_t Cell;
-    std::uint8_t Exit, Entry;
+    std::int32_t Cell = -1;
+    std::uint8_t Exit = 1, Entry = 1;
   };
   std::vector<BoundaryFace> faces;
   std::vector<std::int32_t> unboxed;
@@ -441,8 +440,8 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       {
         continue;
       }
-      BoundaryFace face{ { Infinity, -Infinity }, { Infinity, -Infinity },
-        { Infinity, -Infinity }, static_cast<std::int32_t>(c), 1, 1 };
+      BoundaryFace face;
+      face.Cell = static_cast<std::int32_t>(c);
       if (planes[f].Delta >= 0)
       {
         const double facing = view.Facing(planes[f]);
@@ -453,19 +452,9 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       const int nv = cells.FaceVertices(c, f, local);
       for (int k = 0; k < nv; ++k)
       {
-        const double* p = view.Point(ids[local[k]]);
-        if (!(p[2] > -Infinity) || !std::isfinite(p[0]) || !std::isfinite(p[1]) ||
-          std::isnan(p[2]))
-        {
-          behind = true;
-        }
-        face.X[0] = std::min(face.X[0], p[0]);
-        face.X[1] = std::max(face.X[1], p[0]);
-        face.Y[0] = std::min(face.Y[0], p[1]);
-        face.Y[1] = std::max(face.Y[1], p[1]);
-        face.Z[0] = std::min(face.Z[0], p[2]);
-        face.Z[1] = std::max(face.Z[1], p[2]);
+        face.Add(view.Point(ids[local[k]]));
       }
+      behind = behind || face.BehindEye;
       faces.push_back(face);
     }
     if (behind || view.Extents[c].BehindEye)

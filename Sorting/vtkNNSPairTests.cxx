@@ -325,24 +325,11 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
         continue;
       }
       Extent& e = this->Extents[c];
-      e.X[0] = e.Y[0] = e.Z[0] = Infinity;
-      e.X[1] = e.Y[1] = e.Z[1] = -Infinity;
-      e.BehindEye = false;
+      e = Extent();
       const vtkIdType* ids = cells.Points(c);
       for (int i = 0; i < cells.NumberOfPoints(c); ++i)
       {
-        const double* s = this->Point(ids[i]);
-        if (!(s[2] > -Infinity) || !std::isfinite(s[0]) || !std::isfinite(s[1]) ||
-          std::isnan(s[2]))
-        {
-          e.BehindEye = true;
-        }
-        e.X[0] = std::min(e.X[0], s[0]);
-        e.X[1] = std::max(e.X[1], s[0]);
-        e.Y[0] = std::min(e.Y[0], s[1]);
-        e.Y[1] = std::max(e.Y[1], s[1]);
-        e.Z[0] = std::min(e.Z[0], s[2]);
-        e.Z[1] = std::max(e.Z[1], s[2]);
+        e.Add(this->Point(ids[i]));
       }
     }
   });
@@ -360,18 +347,22 @@ double ScreenView::Facing(const FacePlane& plane) const
 }
 
 //------------------------------------------------------------------------------
-bool BehindBackPlane(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q)
+namespace
 {
-  // Test 3: all of P's vertices on the outer side (within delta) of one back-facing face
-  // plane of Q.  The eye and Q are then on one side of that plane and P on the other.
-  const FacePlane* planes = cells.Planes(q);
-  const int faces = cells.NumberOfFaces(q);
-  const vtkIdType* ids = cells.Points(p);
-  const int n = cells.NumberOfPoints(p);
+// Is there a face of `owner`, back-facing (or edge-on) when `backFacing`, front-facing (or
+// edge-on) otherwise, with every vertex of `other` on its outer side within its delta?
+bool SeparatedByFace(const ConvexCells& cells, const ScreenView& view, vtkIdType owner,
+  vtkIdType other, bool backFacing)
+{
+  const FacePlane* planes = cells.Planes(owner);
+  const int faces = cells.NumberOfFaces(owner);
+  const vtkIdType* ids = cells.Points(other);
+  const int n = cells.NumberOfPoints(other);
   for (int f = 0; f < faces; ++f)
   {
     const FacePlane& plane = planes[f];
-    if (plane.Delta < 0 || view.Facing(plane) > 0)
+    const double facing = view.Facing(plane);
+    if (plane.Delta < 0 || (backFacing ? facing > 0 : facing < 0))
     {
       continue;
     }
@@ -387,34 +378,22 @@ bool BehindBackPlane(const ConvexCells& cells, const ScreenView& view, vtkIdType
   }
   return false;
 }
+}
+
+//------------------------------------------------------------------------------
+bool BehindBackPlane(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q)
+{
+  // Test 3: all of P's vertices on the outer side (within delta) of one back-facing face
+  // plane of Q.  The eye and Q are then on one side of that plane and P on the other.
+  return SeparatedByFace(cells, view, q, p, true);
+}
 
 //------------------------------------------------------------------------------
 bool InFrontOfFrontPlane(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q)
 {
   // Test 4: all of Q's vertices on the outer side (within delta) of one front-facing face
   // plane of P.
-  const FacePlane* planes = cells.Planes(p);
-  const int faces = cells.NumberOfFaces(p);
-  const vtkIdType* ids = cells.Points(q);
-  const int n = cells.NumberOfPoints(q);
-  for (int f = 0; f < faces; ++f)
-  {
-    const FacePlane& plane = planes[f];
-    if (plane.Delta < 0 || view.Facing(plane) < 0)
-    {
-      continue;
-    }
-    int i = 0;
-    while (i < n && Evaluate(plane, view.ModelPoint(ids[i])) >= -plane.Delta)
-    {
-      ++i;
-    }
-    if (i == n)
-    {
-      return true;
-    }
-  }
-  return false;
+  return SeparatedByFace(cells, view, p, q, false);
 }
 
 //------------------------------------------------------------------------------

@@ -29,6 +29,7 @@
 #include "NNSVolumeSortingModule.h" // For export macro
 #include "vtkNNSConvexCells.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -84,8 +85,25 @@ public:
 
   struct Extent
   {
-    double X[2], Y[2], Z[2]; // Z[0]: frontmost, Z[1]: rearmost
-    bool BehindEye;          // a vertex on or behind the eye plane
+    // Z[0]: frontmost, Z[1]: rearmost
+    double X[2] = { HUGE_VAL, -HUGE_VAL }, Y[2] = { HUGE_VAL, -HUGE_VAL },
+           Z[2] = { HUGE_VAL, -HUGE_VAL };
+    bool BehindEye = false; // a vertex on or behind the eye plane (or not a number)
+
+    /// Grow by screen point p.
+    void Add(const double* p)
+    {
+      if (!(p[2] > -HUGE_VAL) || !std::isfinite(p[0]) || !std::isfinite(p[1]) || std::isnan(p[2]))
+      {
+        this->BehindEye = true;
+      }
+      this->X[0] = std::min(this->X[0], p[0]);
+      this->X[1] = std::max(this->X[1], p[0]);
+      this->Y[0] = std::min(this->Y[0], p[1]);
+      this->Y[1] = std::max(this->Y[1], p[1]);
+      this->Z[0] = std::min(this->Z[0], p[2]);
+      this->Z[1] = std::max(this->Z[1], p[2]);
+    }
   };
   std::vector<Extent> Extents; // per cell, filled by ComputeExtents
 

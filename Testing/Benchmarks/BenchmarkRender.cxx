@@ -8,6 +8,8 @@
 //   NNSVolumeBenchmarkRender [max-tetrahedra] [frames] [window-size]
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
+#include "NNSBenchmarkData.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataSetTriangleFilter.h"
@@ -31,16 +33,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkUnstructuredGrid> MakeWavelet(int m)
-{
-  vtkNew<vtkRTAnalyticSource> wavelet;
-  wavelet->SetWholeExtent(0, m, 0, m, 0, m);
-  wavelet->SetCenter(m / 2.0, m / 2.0, m / 2.0);
-  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
-  tetrahedralise->SetInputConnection(wavelet->GetOutputPort());
-  tetrahedralise->Update();
-  return tetrahedralise->GetOutput();
-}
 
 // One window for the whole run: opening many X windows in a row can lose a busy Xvfb.
 vtkRenderWindow* Window(int size)
@@ -110,7 +102,7 @@ int main(int argc, char* argv[])
     {
       break;
     }
-    auto grid = MakeWavelet(m);
+    auto grid = nnsbenchmark::MakeWavelet(m);
     const long long cells = grid->GetNumberOfCells();
     vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
     const double reference = MedianFrame(stock, grid, frames, size);

@@ -6,6 +6,8 @@
 //   NNSVolumeBenchmarkSort [max-cells] [views] [NNS_LIST seconds limit]
 #include "vtkNNSVisibilitySort.h"
 
+#include "NNSBenchmarkData.h"
+
 #include "vtkCamera.h"
 #include "vtkCellCenterDepthSort.h"
 #include "vtkDataSetTriangleFilter.h"
@@ -26,16 +28,6 @@
 namespace
 {
 // A tetrahedralised wavelet of m^3 voxels: 5 m^3 tetrahedra.
-vtkSmartPointer<vtkUnstructuredGrid> MakeWavelet(int m)
-{
-  vtkNew<vtkRTAnalyticSource> wavelet;
-  wavelet->SetWholeExtent(0, m, 0, m, 0, m);
-  wavelet->SetCenter(m / 2.0, m / 2.0, m / 2.0);
-  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
-  tetrahedralise->SetInputConnection(wavelet->GetOutputPort());
-  tetrahedralise->Update();
-  return tetrahedralise->GetOutput();
-}
 
 // Median seconds of one full traversal, over `views` camera positions after a warm-up.
 double TimeSort(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, int views)
@@ -100,7 +92,7 @@ int main(int argc, char* argv[])
     {
       break;
     }
-    auto grid = MakeWavelet(m);
+    auto grid = nnsbenchmark::MakeWavelet(m);
     const long long cells = grid->GetNumberOfCells();
     vtkNew<vtkCellCenterDepthSort> centre;
     const double reference = TimeSort(centre, grid, views);

@@ -269,24 +269,10 @@ class _Progress:
             sys.stderr.flush()
 
 
-def _grab(window):
-    import numpy as np
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.SetInputBufferTypeToRGB()
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    image = grab.GetOutput()
-    width, height, _ = image.GetDimensions()
-    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(height, width, 3)
-    return np.ascontiguousarray(pixels[::-1])
-
-
 def _render_with(mapper, grid, prop, args, kind, name, progress=None):
     from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume
+
+    from .scene import grab_window
 
     mapper.SetInputData(grid)
     if kind == "cell":
@@ -310,7 +296,7 @@ def _render_with(mapper, grid, prop, args, kind, name, progress=None):
         from vtkmodules.vtkCommonCore import vtkCommand
         mapper.AddObserver(vtkCommand.ProgressEvent, progress)
     window.Render()
-    pixels = _grab(window)
+    pixels = grab_window(window)
     return pixels, camera, window
 
 

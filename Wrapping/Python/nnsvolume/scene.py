@@ -122,6 +122,13 @@ def render(grid, size=(400, 400), array=None, azimuth=30.0, elevation=25.0, zoom
         active.Zoom(zoom)
         renderer.ResetCameraClippingRange()
     window.Render()
+    result = grab_window(window)
+    window.Finalize()
+    return result
+
+
+def grab_window(window):
+    """The picture of a rendered ``vtkRenderWindow`` as a ``(height, width, 3)`` uint8 array."""
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.SetInputBufferTypeToRGB()
@@ -131,9 +138,7 @@ def render(grid, size=(400, 400), array=None, azimuth=30.0, elevation=25.0, zoom
     width, height, _ = image.GetDimensions()
     pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(height, width, -1)
     # VTK's rows run bottom to top.
-    result = np.ascontiguousarray(pixels[::-1, :, :3])
-    window.Finalize()
-    return result
+    return np.ascontiguousarray(pixels[::-1, :, :3])
 
 
 # ----------------------------------------------------------------------------- reference
