@@ -4,6 +4,7 @@
 #   make test      builds and runs the whole test suite headless (under Xvfb)
 #   make build     installs missing Debian packages, configures and builds into build/
 #   make install   installs into /usr/local (PREFIX=...)
+#   make test-vtk91  builds and tests against Debian's plain VTK 9.1 (part of make test)
 #
 # Debian's VTK and ParaView are built for X only (no OSMesa, no EGL), so every render, in
 # the tests too, runs on Mesa's llvmpipe inside an Xvfb server started by xvfb-run.
@@ -15,8 +16,13 @@ CMAKE_ARGS ?=
 JOBS ?= $(shell nproc)
 XVFB := xvfb-run -a -s "-screen 0 1280x1024x24"
 DEMO_PNG := $(BUILD_DIR)/nnsvolume-demo.png
+# The plain-VTK configuration: Debian's VTK 9.1 unpacked into a private prefix.
+MULTIARCH := $(shell gcc -print-multiarch 2>/dev/null || echo x86_64-linux-gnu)
+VTK91 := $(CURDIR)/$(BUILD_DIR)/vtk9.1
+VTK91_LIB := $(VTK91)/prefix/usr/lib/$(MULTIARCH)
+VTK91_ENV := LD_LIBRARY_PATH=$(VTK91_LIB)
 
-.PHONY: all deps configure build demo test install clean
+.PHONY: all deps configure build demo test test-vtk91 install clean
 
 all: build
 
@@ -41,6 +47,20 @@ demo: build
 
 test: build
 	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
+	$(MAKE) test-vtk91
+
+# The same sources against Debian's plain VTK 9.1, for VTK users without ParaView.
+test-vtk91: deps
+	sh Module/setup-vtk91.sh $(VTK91)/prefix
+	$(VTK91_ENV) cmake -S . -B $(VTK91)/build -G Ninja \
+	  -DCMAKE_BUILD_TYPE=Release \
+	  -DPython3_EXECUTABLE=$(PYTHON) \
+	  -DBUILD_TESTING=ON \
+	  -DVTK_DIR=$(VTK91_LIB)/cmake/vtk-9.1 \
+	  -DNNSVOLUME_TEST_PYTHONPATH=$(VTK91)/prefix/usr/lib/python3/dist-packages \
+	  -DNNSVOLUME_TEST_LIBRARY_PATH=$(VTK91_LIB)
+	$(VTK91_ENV) cmake --build $(VTK91)/build -j $(JOBS)
+	cd $(VTK91)/build && $(VTK91_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
 
 install: build
 	cmake --install $(BUILD_DIR)

@@ -47,12 +47,27 @@ endmacro()
 
 # Run a Python test with the system interpreter (vtk_add_test_python's default one passes
 # --enable-bt, which /usr/bin/python3 rejects) with the build tree's package on the path.
+# NNSVOLUME_TEST_PYTHONPATH and NNSVOLUME_TEST_LIBRARY_PATH add the Python modules and
+# libraries of a VTK outside the system paths (the plain-VTK configuration of `make test`).
+set(NNSVOLUME_TEST_PYTHONPATH "" CACHE STRING "Extra PYTHONPATH for the Python tests (a private VTK)")
+set(NNSVOLUME_TEST_LIBRARY_PATH "" CACHE STRING "Extra LD_LIBRARY_PATH for the tests (a private VTK)")
 function(nnsvolume_add_python_test name script)
   add_test(NAME "${name}"
     COMMAND "${Python3_EXECUTABLE}" "${script}" ${ARGN})
+  set(python_path "${NNSVOLUME_PYTHON_BUILD_DIR}")
+  if (NNSVOLUME_TEST_PYTHONPATH)
+    string(APPEND python_path ":${NNSVOLUME_TEST_PYTHONPATH}")
+  endif ()
+  set(environment
+    "PYTHONPATH=${python_path}"
+    "NNSVOLUME_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
+    "NNSVOLUME_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if (NNSVOLUME_TEST_LIBRARY_PATH)
+    list(APPEND environment "LD_LIBRARY_PATH=${NNSVOLUME_TEST_LIBRARY_PATH}")
+  endif ()
   set_tests_properties("${name}" PROPERTIES
     LABELS "NNSVolume;Python"
-    ENVIRONMENT "PYTHONPATH=${NNSVOLUME_PYTHON_BUILD_DIR};NNSVOLUME_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary;NNSVOLUME_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    ENVIRONMENT "${environment}"
     SKIP_RETURN_CODE 125)
 endfunction()
 

@@ -4,7 +4,8 @@
 #
 # ParaView 5.11 (paraview, paraview-dev, python3-paraview) carries the project's VTK 9.2.
 # ParaView's CMake package looks for the -dev packages of the libraries its VTK was built
-# with; the ones paraview-dev does not pull in itself are listed here too.
+# with; the ones paraview-dev does not pull in itself are listed here too.  TBB is what
+# Debian's plain VTK 9.1 (unpacked privately by setup-vtk91.sh) needs beyond those.
 set -eu
 
 packages="
@@ -17,6 +18,7 @@ packages="
   liblzma-dev zlib1g-dev libpython3-dev
   libopengl-dev libglx-dev libegl-dev libgles-dev libglu1-mesa-dev
   libx11-dev libxt-dev libxext-dev libxrender-dev
+  libtbb12 libtbb-dev
 "
 
 missing=""
