@@ -11,10 +11,12 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <cmath>
 
 vtkStandardNewMacro(vtkNNSVisibilityOrder);
 vtkCxxSetObjectMacro(vtkNNSVisibilityOrder, Camera, vtkCamera);
@@ -50,17 +52,40 @@ int vtkNNSVisibilityOrder::RequestData(
     return 0;
   }
   output->ShallowCopy(input);
-  if (!this->Camera)
+  vtkSmartPointer<vtkCamera> camera = this->Camera;
+  if (!camera)
   {
-    vtkErrorMacro(<< "No camera: call SetCamera() to say which view to order the cells for.");
-    return 0;
+    camera = vtkSmartPointer<vtkCamera>::New();
+    double position[3], focal[3];
+    std::copy_n(this->CameraPosition, 3, position);
+    std::copy_n(this->CameraFocalPoint, 3, focal);
+    if (position[0] == focal[0] && position[1] == focal[1] && position[2] == focal[2])
+    {
+      double bounds[6];
+      input->GetBounds(bounds);
+      const double radius = 0.5 *
+        std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+          (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+          (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+      for (int k = 0; k < 3; ++k)
+      {
+        focal[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+        position[k] = focal[k];
+      }
+      position[2] += 3 * (radius > 0 ? radius : 1.0);
+    }
+    camera->SetPosition(position);
+    camera->SetFocalPoint(focal);
+    camera->SetViewUp(this->CameraViewUp);
+    camera->SetViewAngle(this->CameraViewAngle);
+    camera->SetParallelProjection(this->CameraParallelProjection);
   }
 
   vtkNew<vtkNNSVisibilitySort> sort;
   sort->SetMethod(this->Method);
   sort->SetToleranceFloor(this->ToleranceFloor);
   sort->SetInput(input);
-  sort->SetCamera(this->Camera);
+  sort->SetCamera(camera);
   sort->SetDirectionToBackToFront();
   // The sort's warnings (skipped cells) are the filter's.
   sort->AddObserver(vtkCommand::WarningEvent, this, &vtkNNSVisibilityOrder::ForwardWarning);
@@ -105,6 +130,14 @@ void vtkNNSVisibilityOrder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "CameraPosition: " << this->CameraPosition[0] << " " << this->CameraPosition[1]
+     << " " << this->CameraPosition[2] << "\n";
+  os << indent << "CameraFocalPoint: " << this->CameraFocalPoint[0] << " "
+     << this->CameraFocalPoint[1] << " " << this->CameraFocalPoint[2] << "\n";
+  os << indent << "CameraViewUp: " << this->CameraViewUp[0] << " " << this->CameraViewUp[1] << " "
+     << this->CameraViewUp[2] << "\n";
+  os << indent << "CameraViewAngle: " << this->CameraViewAngle << "\n";
+  os << indent << "CameraParallelProjection: " << this->CameraParallelProjection << "\n";
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "ToleranceFloor: " << this->ToleranceFloor << "\n";
 }

@@ -12,7 +12,9 @@
  * - "VisibilityCycle" (unsigned char): 1 for the cells that took part in a cycle the sort
  *   had to break (no order is right for them), else 0.
  *
- * The camera is required; the order follows its projection (parallel or perspective).
+ * The order is for the camera set with SetCamera(); without one, for a camera built from the
+ * Camera* properties below (so that ParaView and scripts can set it as plain values): by
+ * default looking down -z at the centre of the input from three times its radius.
  *
  * @sa vtkNNSVisibilitySort
  */
@@ -35,10 +37,30 @@ public:
 
   ///@{
   /**
-   * The camera to order the cells for.  No default: the filter reports an error without one.
+   * The camera to order the cells for.  Default none: the Camera* properties are used.
    */
   void SetCamera(vtkCamera* camera);
   vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /**
+   * The camera used when none is set: position, focal point, view up, view angle (degrees)
+   * and projection.  When the position equals the focal point (the default, both at the
+   * origin) the camera looks down -z at the centre of the input from three radii away.
+   * Defaults: (0, 0, 0), (0, 0, 0), (0, 1, 0), 30, perspective.
+   */
+  vtkSetVector3Macro(CameraPosition, double);
+  vtkGetVector3Macro(CameraPosition, double);
+  vtkSetVector3Macro(CameraFocalPoint, double);
+  vtkGetVector3Macro(CameraFocalPoint, double);
+  vtkSetVector3Macro(CameraViewUp, double);
+  vtkGetVector3Macro(CameraViewUp, double);
+  vtkSetClampMacro(CameraViewAngle, double, 1e-3, 179.0);
+  vtkGetMacro(CameraViewAngle, double);
+  vtkSetMacro(CameraParallelProjection, bool);
+  vtkGetMacro(CameraParallelProjection, bool);
+  vtkBooleanMacro(CameraParallelProjection, bool);
   ///@}
 
   ///@{
@@ -70,6 +92,11 @@ protected:
   void ForwardWarning(vtkObject* caller, unsigned long event, void* message);
 
   vtkCamera* Camera = nullptr;
+  double CameraPosition[3] = { 0, 0, 0 };
+  double CameraFocalPoint[3] = { 0, 0, 0 };
+  double CameraViewUp[3] = { 0, 1, 0 };
+  double CameraViewAngle = 30;
+  bool CameraParallelProjection = false;
   int Method = 0;
   double ToleranceFloor = 1e-6;
 

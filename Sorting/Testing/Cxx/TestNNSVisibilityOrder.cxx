@@ -17,6 +17,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -57,16 +58,37 @@ int TestNNSVisibilityOrder(int, char*[])
     [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
   order->AddObserver(vtkCommand::WarningEvent, counter);
 
-  // No camera: an error, no output arrays.
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> errorCounter;
-  errorCounter->SetClientData(&errors);
-  errorCounter->SetCallback(
-    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
-  order->AddObserver(vtkCommand::ErrorEvent, errorCounter);
-  order->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errorCounter);
+  // No camera: the default one, down -z at the centre, equals that camera set explicitly.
   order->Update();
-  Check(errors >= 1, "an error without a camera");
+  vtkNew<vtkIdTypeArray> defaultRanks;
+  defaultRanks->DeepCopy(order->GetOutput()->GetCellData()->GetArray("VisibilityRank"));
+  {
+    double bounds[6];
+    grid->GetBounds(bounds);
+    const double radius = 0.5 *
+      std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+        (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+        (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    vtkNew<vtkCamera> down;
+    down->SetFocalPoint(
+      (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2);
+    down->SetPosition((bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+      (bounds[4] + bounds[5]) / 2 + 3 * radius);
+    vtkNew<vtkNNSVisibilityOrder> explicitOrder;
+    explicitOrder->SetInputData(grid);
+    explicitOrder->SetCamera(down);
+    explicitOrder->AddObserver(vtkCommand::WarningEvent, counter);
+    explicitOrder->Update();
+    auto* ranks = vtkIdTypeArray::SafeDownCast(
+      explicitOrder->GetOutput()->GetCellData()->GetArray("VisibilityRank"));
+    bool same = ranks && ranks->GetNumberOfTuples() == defaultRanks->GetNumberOfTuples();
+    for (vtkIdType i = 0; same && i < ranks->GetNumberOfTuples(); ++i)
+    {
+      same = ranks->GetValue(i) == defaultRanks->GetValue(i);
+    }
+    Check(same, "the default camera looks down -z at the centre");
+  }
+  warnings = 0;
 
   order->SetCamera(camera);
   order->Update();
