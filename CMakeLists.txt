@@ -18,6 +18,7 @@ include(GNUInstallDirs)
 include(CTest)
 
 option(NNSVOLUME_WRAP_PYTHON "Build the nnsvolume Python package" ON)
+option(NNSVOLUME_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (needs the VTK of ParaView 5.11)" ON)
 
 # The one VTK: ParaView 5.11's (VTK 9.2) by default; any VTK >= 9.1 through VTK_DIR.
 nnsvolume_find_vtk()
@@ -66,6 +67,12 @@ vtk_module_build(
 
 if (NNSVOLUME_WRAP_PYTHON)
   add_subdirectory(Wrapping/Python)
+endif ()
+
+# The plugin only when the VTK is ParaView's.
+if (NNSVOLUME_BUILD_PARAVIEW_PLUGIN AND NNSVOLUME_PARAVIEW_CMAKE_DIR AND
+    VTK_DIR STREQUAL "${NNSVOLUME_PARAVIEW_CMAKE_DIR}/vtk")
+  add_subdirectory(Wrapping/ParaView)
 endif ()
 
 if (BUILD_TESTING)

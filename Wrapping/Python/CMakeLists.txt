@@ -2,7 +2,7 @@
 # nnsvolume.NNSVolumeRendering) plus the pure-Python helpers and the command line.
 vtk_module_wrap_python(
   MODULES             ${nnsvolume_modules}
-  TARGET              NNSVolume::Python
+  TARGET              NNSVolume::PythonModules
   WRAPPED_MODULES     nnsvolume_wrapped_modules
   PYTHON_PACKAGE      nnsvolume
   MODULE_DESTINATION  "${NNSVOLUME_PYTHON_DESTINATION}"
@@ -10,7 +10,8 @@ vtk_module_wrap_python(
   CMAKE_DESTINATION   "${NNSVOLUME_CMAKE_DESTINATION}"
   INSTALL_EXPORT      NNSVolumePython
   BUILD_STATIC        OFF
-  INSTALL_HEADERS     ON)
+  INSTALL_HEADERS     ON
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/nnsvolume")
 
 # The wrapping makes no __init__.py; ours is generated so it carries the version.
 configure_file(nnsvolume/__init__.py.in "${CMAKE_CURRENT_BINARY_DIR}/nnsvolume/__init__.py" @ONLY)

@@ -1,0 +1,125 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- ParaView's unstructured volume representation with vtkNNSProjectedTetrahedraMapper
+         as its mapper, and the sort, opacity and colour methods as properties. -->
+    <RepresentationProxy name="NNSVolumeRepresentation"
+      class="vtkNNSUnstructuredGridVolumeRepresentation"
+      processes="client|renderserver|dataserver"
+      si_class="vtkSIUnstructuredGridVolumeRepresentationProxy"
+      base_proxygroup="representations"
+      base_proxyname="UnstructuredGridVolumeRepresentation">
+      <Documentation>Volume rendering of unstructured grids by projected tetrahedra with the
+        exact NNS visibility sort, texture-lookup opacity and Williams-Max colours (Stein,
+        Becker and Max 1994).</Documentation>
+      <StringVectorProperty name="SelectMapper" command="SetActiveVolumeMapper"
+        default_values="NNS Projected Tetra" number_of_elements="1" override="1">
+        <Documentation>The volume mapper: NNS Projected Tetra (this plugin) or one of
+          ParaView's.</Documentation>
+        <StringListDomain name="list">
+          <String value="NNS Projected Tetra" />
+          <String value="Projected tetra" />
+          <String value="Z sweep" />
+          <String value="Bunyk ray cast" />
+          <String value="Resample To Image" />
+        </StringListDomain>
+      </StringVectorProperty>
+      <IntVectorProperty name="SortMethod" command="SetSortMethod" default_values="0"
+        number_of_elements="1">
+        <Documentation>How the cells are ordered: Exact (default), the paper's NNS list
+          algorithm, or rough (rearmost Z only).</Documentation>
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact" />
+          <Entry value="1" text="NNS list" />
+          <Entry value="2" text="Rough" />
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="OpacityMethod" command="SetOpacityMethod" default_values="1"
+        number_of_elements="1">
+        <Documentation>Opacity across each projected tetrahedron.</Documentation>
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Linear (Shirley-Tuckman)" />
+          <Entry value="1" text="Texture lookup" />
+          <Entry value="2" text="Exact" />
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="ColorMethod" command="SetColorMethod" default_values="1"
+        number_of_elements="1">
+        <Documentation>Colour at the thick vertex, or per fragment.</Documentation>
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Average (Shirley-Tuckman)" />
+          <Entry value="1" text="Williams-Max" />
+          <Entry value="2" text="Per fragment (exact)" />
+        </EnumerationDomain>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UnstructuredGridRepresentation">
+      <Documentation>Adds the "NNS Volume" representation.</Documentation>
+      <RepresentationType subproxy="NNSVolumeRepresentation" text="NNS Volume" />
+      <SubProxy>
+        <Proxy name="NNSVolumeRepresentation" proxygroup="representations"
+          proxyname="NNSVolumeRepresentation" />
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="SelectMapper" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="NNS Volume Rendering">
+            <Property name="SortMethod" />
+            <Property name="OpacityMethod" />
+            <Property name="ColorMethod" />
+            <Property name="SelectMapper" exposed_name="NNSSelectMapper"
+              panel_visibility="advanced" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                property="Representation" value="NNS Volume" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="NNSVisibilityOrder" class="vtkNNSVisibilityOrder"
+      label="NNS Visibility Order">
+      <Documentation short_help="Each cell's place in the exact back-to-front order.">
+        Adds the cell arrays VisibilityRank (position in the back-to-front order, -1 for
+        cells that cannot be sorted) and VisibilityCycle (1 for cells in a broken cycle)
+        for a camera given by position, focal point, view up and view angle (position equal
+        to the focal point: looking down -z at the data's centre).</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid" />
+        </DataTypeDomain>
+      </InputProperty>
+      <DoubleVectorProperty name="CameraPosition" command="SetCameraPosition"
+        number_of_elements="3" default_values="0 0 0" />
+      <DoubleVectorProperty name="CameraFocalPoint" command="SetCameraFocalPoint"
+        number_of_elements="3" default_values="0 0 0" />
+      <DoubleVectorProperty name="CameraViewUp" command="SetCameraViewUp"
+        number_of_elements="3" default_values="0 1 0" />
+      <DoubleVectorProperty name="CameraViewAngle" command="SetCameraViewAngle"
+        number_of_elements="1" default_values="30" />
+      <IntVectorProperty name="CameraParallelProjection" command="SetCameraParallelProjection"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact" />
+          <Entry value="1" text="NNS list" />
+          <Entry value="2" text="Rough" />
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ToleranceFloor" command="SetToleranceFloor"
+        number_of_elements="1" default_values="1e-6" panel_visibility="advanced" />
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
