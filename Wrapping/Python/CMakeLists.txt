@@ -1,5 +1,12 @@
 # The nnsvolume Python package: the wrapped modules (nnsvolume.NNSVolumeSorting,
 # nnsvolume.NNSVolumeRendering) plus the pure-Python helpers and the command line.
+# VTK 9.2 installs the wrapping's load header (named after TARGET) where it is told; 9.1
+# has no HEADERS_DESTINATION and puts it in include/.
+set(nnsvolume_python_headers_destination)
+if (VTK_VERSION VERSION_GREATER_EQUAL 9.2)
+  set(nnsvolume_python_headers_destination
+    HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/nnsvolume")
+endif ()
 vtk_module_wrap_python(
   MODULES             ${nnsvolume_modules}
   TARGET              NNSVolume::PythonModules
@@ -11,7 +18,7 @@ vtk_module_wrap_python(
   INSTALL_EXPORT      NNSVolumePython
   BUILD_STATIC        OFF
   INSTALL_HEADERS     ON
-  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/nnsvolume")
+  ${nnsvolume_python_headers_destination})
 
 # The wrapping makes no __init__.py; ours is generated so it carries the version.
 configure_file(nnsvolume/__init__.py.in "${CMAKE_CURRENT_BINARY_DIR}/nnsvolume/__init__.py" @ONLY)

@@ -56,6 +56,17 @@ class CommandLine(unittest.TestCase):
         writer.SetInputData(cls.grid)
         writer.SetNumberOfPieces(2)
         writer.Write()
+        # VTK's Exodus writer asks the global controller for its rank (and crashes without
+        # one, outside pvpython): give it a single-process one.
+        from vtkmodules.vtkParallelCore import vtkDummyController, vtkMultiProcessController
+        controller = vtkDummyController()
+        vtkMultiProcessController.SetGlobalController(controller)
+        writer = vtk.vtkExodusIIWriter()
+        writer.SetFileName(cls.path("part.exo"))
+        writer.SetInputData(cls.grid)
+        writer.WriteAllTimeStepsOn()  # off, it writes no nodal variables
+        writer.Write()
+        vtkMultiProcessController.SetGlobalController(None)
         with open(cls.path("noise.vtu"), "wb") as handle:
             handle.write(bytes(range(256)) * 10)
         with open(os.path.join(DATA, "part-tetra.vtu"), "rb") as handle:
@@ -94,6 +105,19 @@ class CommandLine(unittest.TestCase):
             code, _out, err, output = self.render(os.path.join(DATA, name))
             self.assertEqual(code, 0, f"{name}: {err}")
             self.assertPicture(output)
+
+    def test_exodus(self):
+        """The gmsh part written as Exodus II renders as the .vtu does (same cells, same
+        nodal variable)."""
+        code, _out, err, output = self.render(os.path.join(DATA, "part-tetra.vtu"))
+        self.assertEqual(code, 0, err)
+        vtu = read_png(output).astype(int)
+        code, _out, err, output = self.render(self.path("part.exo"), "--array", "Distance")
+        self.assertEqual(code, 0, f"part.exo: {err}")
+        self.assertPicture(output)
+        exodus = read_png(output).astype(int)
+        differing = (np.abs(exodus - vtu).max(axis=2) > 12).mean()
+        self.assertLess(differing, 0.01)
 
     def test_errors_are_one_line(self):
         cases = {
