@@ -97,10 +97,12 @@ const PrismTables<6>& HexagonalPrism()
 }
 
 // The three smallest vertex ids and the count identify a face for matching; equal keys
-// are then compared in full.
+// are then compared in full.  Id is std::int32_t when the point ids fit (20 bytes a key
+// instead of 32: the keys are the largest transient of the preparation).
+template <typename Id>
 struct FaceKey
 {
-  vtkIdType K[3];
+  Id K[3];
   std::int32_t Cell;
   std::uint8_t Face;
   std::uint8_t Count;
@@ -357,67 +359,82 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
 void ConvexCells::FindSharedFaces(vtkDataSet* input)
 {
   const vtkIdType numberOfCells = this->GetNumberOfCells();
-  std::vector<FaceKey> keys;
-  keys.reserve(4 * numberOfCells);
-  std::vector<vtkIdType> ids;
-  for (vtkIdType c = 0; c < numberOfCells; ++c)
-  {
-    const vtkIdType* points = this->Points(c);
-    const int faces = this->NumberOfFaces(c);
-    for (int f = 0; f < faces; ++f)
+  this->Boundary.assign(numberOfCells, 0);
+  // Builds, sorts and groups the face keys; they are freed before the faces are oriented.
+  auto matchFaces = [this, numberOfCells](auto idType) {
+    using Id = decltype(idType);
+    std::vector<FaceKey<Id>> keys;
+    keys.reserve(4 * numberOfCells);
+    std::vector<vtkIdType> ids;
+    for (vtkIdType c = 0; c < numberOfCells; ++c)
     {
+      const vtkIdType* points = this->Points(c);
+      const int faces = this->NumberOfFaces(c);
+      for (int f = 0; f < faces; ++f)
+      {
+        const int* local;
+        const int n = this->FaceVertices(c, f, local);
+        ids.resize(n);
+        for (int k = 0; k < n; ++k)
+        {
+          ids[k] = points[local[k]];
+        }
+        std::partial_sort(ids.begin(), ids.begin() + 3, ids.end());
+        keys.push_back({ { static_cast<Id>(ids[0]), static_cast<Id>(ids[1]),
+                           static_cast<Id>(ids[2]) },
+          static_cast<std::int32_t>(c), static_cast<std::uint8_t>(f),
+          static_cast<std::uint8_t>(std::min(n, 255)) });
+      }
+    }
+    vtkSMPTools::Sort(keys.begin(), keys.end());
+
+    auto sortedFace = [this](const FaceKey<Id>& key) {
       const int* local;
-      const int n = this->FaceVertices(c, f, local);
-      ids.resize(n);
+      const int n = this->FaceVertices(key.Cell, key.Face, local);
+      std::vector<vtkIdType> v(n);
       for (int k = 0; k < n; ++k)
       {
-        ids[k] = points[local[k]];
+        v[k] = this->Points(key.Cell)[local[k]];
       }
-      std::partial_sort(ids.begin(), ids.begin() + 3, ids.end());
-      keys.push_back({ { ids[0], ids[1], ids[2] }, static_cast<std::int32_t>(c),
-        static_cast<std::uint8_t>(f), static_cast<std::uint8_t>(std::min(n, 255)) });
-    }
-  }
-  vtkSMPTools::Sort(keys.begin(), keys.end());
-
-  this->Boundary.assign(numberOfCells, 0);
-  auto sortedFace = [this](const FaceKey& key) {
-    const int* local;
-    const int n = this->FaceVertices(key.Cell, key.Face, local);
-    std::vector<vtkIdType> v(n);
-    for (int k = 0; k < n; ++k)
+      std::sort(v.begin(), v.end());
+      return v;
+    };
+    for (size_t i = 0; i < keys.size();)
     {
-      v[k] = this->Points(key.Cell)[local[k]];
-    }
-    std::sort(v.begin(), v.end());
-    return v;
-  };
-  for (size_t i = 0; i < keys.size();)
-  {
-    size_t j = i + 1;
-    while (j < keys.size() && keys[j].SameFace(keys[i]))
-    {
-      ++j;
-    }
-    // Exactly two cells on one face (triangles are identified by their key; larger faces
-    // are compared in full) make a shared face; anything else is boundary.
-    bool shared = j - i == 2 && keys[i].Cell != keys[i + 1].Cell;
-    if (shared && keys[i].Count > 3)
-    {
-      shared = sortedFace(keys[i]) == sortedFace(keys[i + 1]);
-    }
-    if (shared)
-    {
-      this->SharedFaces.push_back({ keys[i].Cell, keys[i + 1].Cell, keys[i].Face, 0 });
-    }
-    else
-    {
-      for (size_t k = i; k < j; ++k)
+      size_t j = i + 1;
+      while (j < keys.size() && keys[j].SameFace(keys[i]))
       {
-        this->Boundary[keys[k].Cell] |= static_cast<std::uint8_t>(1u << std::min<int>(keys[k].Face, 7));
+        ++j;
       }
+      // Exactly two cells on one face (triangles are identified by their key; larger faces
+      // are compared in full) make a shared face; anything else is boundary.
+      bool shared = j - i == 2 && keys[i].Cell != keys[i + 1].Cell;
+      if (shared && keys[i].Count > 3)
+      {
+        shared = sortedFace(keys[i]) == sortedFace(keys[i + 1]);
+      }
+      if (shared)
+      {
+        this->SharedFaces.push_back({ keys[i].Cell, keys[i + 1].Cell, keys[i].Face, 0 });
+      }
+      else
+      {
+        for (size_t k = i; k < j; ++k)
+        {
+          this->Boundary[keys[k].Cell] |=
+            static_cast<std::uint8_t>(1u << std::min<int>(keys[k].Face, 7));
+        }
+      }
+      i = j;
     }
-    i = j;
+  };
+  if (input->GetNumberOfPoints() <= std::numeric_limits<std::int32_t>::max())
+  {
+    matchFaces(std::int32_t{});
+  }
+  else
+  {
+    matchFaces(vtkIdType{});
   }
 
   // Orient each shared face once: does the Newell normal of A's vertex order point out of

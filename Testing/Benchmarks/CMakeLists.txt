@@ -25,3 +25,13 @@ target_link_libraries(NNSVolumeBenchmarkRender
     VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS NNSVolumeBenchmarkRender
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+add_executable(NNSVolumeBenchmarkSortMemory BenchmarkSortMemory.cxx)
+target_link_libraries(NNSVolumeBenchmarkSortMemory
+  PRIVATE
+    NNSVolume::Sorting
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::FiltersGeneral
+    VTK::ImagingCore
+    VTK::RenderingCore)
