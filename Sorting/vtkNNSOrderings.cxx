@@ -620,11 +620,19 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       }
     }
   });
+  size_t pairEdges = 0;
+  for (Local& local : locals)
+  {
+    pairEdges += local.Edges.size();
+  }
+  edges.reserve(edges.size() + pairEdges); // one allocation, not a doubling
   for (Local& local : locals)
   {
     statistics.Pairs.Add(local.Statistics);
     statistics.PairRelations += static_cast<long long>(local.Edges.size());
     edges.insert(edges.end(), local.Edges.begin(), local.Edges.end());
+    local.Edges.clear();
+    local.Edges.shrink_to_fit();
   }
 
   // A topological order of the relation, cycles broken by the paper's rule.
