@@ -19,6 +19,22 @@ include(CTest)
 
 option(NNSVOLUME_WRAP_PYTHON "Build the nnsvolume Python package" ON)
 option(NNSVOLUME_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (needs the VTK of ParaView 5.11)" ON)
+option(NNSVOLUME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (make test-sanitize)" OFF)
+
+if (NNSVOLUME_SANITIZE)
+  # Our code only: VTK's libraries are not instrumented.  Python and pvpython are not
+  # either, so their tests preload the ASan runtime (NNSVOLUME_SANITIZER_PRELOAD).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libubsan.so
+    OUTPUT_VARIABLE ubsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  get_filename_component(asan_runtime "${asan_runtime}" REALPATH)
+  get_filename_component(ubsan_runtime "${ubsan_runtime}" REALPATH)
+  set(NNSVOLUME_SANITIZER_PRELOAD "${asan_runtime}:${ubsan_runtime}")
+endif ()
 
 # The one VTK: ParaView 5.11's (VTK 9.2) by default; any VTK >= 9.1 through VTK_DIR.
 nnsvolume_find_vtk()

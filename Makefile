@@ -5,6 +5,7 @@
 #   make build     installs missing Debian packages, configures and builds into build/
 #   make install   installs into /usr/local (PREFIX=...)
 #   make test-vtk91  builds and tests against Debian's plain VTK 9.1 (part of make test)
+#   make test-sanitize  the whole suite with AddressSanitizer + UBSan (build-asan/)
 #
 # Debian's VTK and ParaView are built for X only (no OSMesa, no EGL), so every render, in
 # the tests too, runs on Mesa's llvmpipe inside an Xvfb server started by xvfb-run.
@@ -22,7 +23,7 @@ VTK91 := $(CURDIR)/$(BUILD_DIR)/vtk9.1
 VTK91_LIB := $(VTK91)/prefix/usr/lib/$(MULTIARCH)
 VTK91_ENV := LD_LIBRARY_PATH=$(VTK91_LIB)
 
-.PHONY: all deps configure build demo test test-vtk91 install clean
+.PHONY: all deps configure build demo test test-vtk91 test-sanitize install clean
 
 all: build
 
@@ -61,6 +62,22 @@ test-vtk91: deps
 	  -DNNSVOLUME_TEST_LIBRARY_PATH=$(VTK91_LIB)
 	$(VTK91_ENV) cmake --build $(VTK91)/build -j $(JOBS)
 	cd $(VTK91)/build && $(VTK91_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
+
+# Our code built with ASan and UBSan (VTK's libraries are not instrumented); Python and
+# pvpython tests preload the runtimes.  Leaks whose allocation is wholly inside a
+# system library are suppressed (Testing/Sanitizers/lsan.supp says which and why).
+SANITIZE_DIR := build-asan
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/Testing/Sanitizers/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DPython3_EXECUTABLE=$(PYTHON) \
+	  -DBUILD_TESTING=ON \
+	  -DNNSVOLUME_SANITIZE=ON
+	$(SANITIZE_ENV) cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
 
 install: build
 	cmake --install $(BUILD_DIR)

@@ -65,6 +65,10 @@ function(nnsvolume_add_python_test name script)
   if (NNSVOLUME_TEST_LIBRARY_PATH)
     list(APPEND environment "LD_LIBRARY_PATH=${NNSVOLUME_TEST_LIBRARY_PATH}")
   endif ()
+  if (NNSVOLUME_SANITIZER_PRELOAD)
+    # The interpreter itself leaks by design at exit: errors are checked, leaks are not.
+    list(APPEND environment "LD_PRELOAD=${NNSVOLUME_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
+  endif ()
   set_tests_properties("${name}" PROPERTIES
     LABELS "NNSVolume;Python"
     ENVIRONMENT "${environment}"

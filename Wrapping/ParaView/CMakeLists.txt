@@ -27,4 +27,8 @@ if (BUILD_TESTING)
   set_tests_properties(NNSVolume-ParaViewPlugin PROPERTIES
     LABELS "NNSVolume;ParaView"
     ENVIRONMENT "NNSVOLUME_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
+  if (NNSVOLUME_SANITIZER_PRELOAD)
+    set_property(TEST NNSVolume-ParaViewPlugin APPEND PROPERTY
+      ENVIRONMENT "LD_PRELOAD=${NNSVOLUME_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
+  endif ()
 endif ()
