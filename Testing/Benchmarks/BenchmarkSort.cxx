@@ -33,13 +33,7 @@ namespace
 double TimeSort(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, int views)
 {
   vtkNew<vtkCamera> camera;
-  double bounds[6];
-  grid->GetBounds(bounds);
-  const double size = bounds[1] - bounds[0];
-  camera->SetFocalPoint(
-    (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2);
-  camera->SetPosition((bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, 3 * size);
-  camera->SetClippingRange(0.1 * size, 10 * size);
+  nnsbenchmark::AimCamera(camera, grid);
   sort->SetInput(grid);
   sort->SetCamera(camera);
   sort->SetMaxCellsReturned(1000);
