@@ -22,8 +22,12 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridVolumeMapper.h"
+#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -386,6 +390,39 @@ inline vtkSmartPointer<vtkVolumeProperty> MakeProperty(
   property->SetInterpolationTypeToLinear();
   property->ShadeOff();
   return property;
+}
+
+/**
+ * A black renderer showing grid through mapper with property, seen by camera.
+ */
+inline vtkSmartPointer<vtkRenderer> VolumeRenderer(vtkUnstructuredGridVolumeMapper* mapper,
+  vtkUnstructuredGrid* grid, vtkVolumeProperty* property, vtkCamera* camera)
+{
+  mapper->SetInputData(grid);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(0, 0, 0);
+  renderer->AddVolume(volume);
+  renderer->SetActiveCamera(camera);
+  return renderer;
+}
+
+/**
+ * One single-sampled size x size window for every scene of a test: opening and closing many
+ * X windows in a row sometimes loses the connection to a busy Xvfb.
+ */
+inline vtkRenderWindow* SharedWindow(int size)
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetSize(size, size);
+    window->SetMultiSamples(0);
+  }
+  return window;
 }
 }
 

@@ -45,31 +45,12 @@ void Check(bool condition, const std::string& what)
   }
 }
 
-vtkRenderWindow* Window()
-{
-  static vtkSmartPointer<vtkRenderWindow> window;
-  if (!window)
-  {
-    window = vtkSmartPointer<vtkRenderWindow>::New();
-    window->SetSize(Size, Size);
-    window->SetMultiSamples(0);
-  }
-  return window;
-}
-
 // Renders grid with mapper and returns the RMS error against the reference.
 double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
   vtkVolumeProperty* property, vtkCamera* camera, const nnsreference::ReferenceImage& reference)
 {
-  mapper->SetInputData(grid);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0, 0, 0);
-  renderer->AddVolume(volume);
-  renderer->SetActiveCamera(camera);
-  vtkRenderWindow* window = Window();
+  auto renderer = nnsrenderscenes::VolumeRenderer(mapper, grid, property, camera);
+  vtkRenderWindow* window = nnsrenderscenes::SharedWindow(Size);
   window->GetRenderers()->RemoveAllItems();
   window->AddRenderer(renderer);
   window->Render();

@@ -101,14 +101,7 @@ int TestNNSFigure7(int argc, char* argv[])
     return EXIT_FAILURE;
   }
 
-  mapper->SetInputData(grid);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0, 0, 0);
-  renderer->AddVolume(volume);
-  renderer->SetActiveCamera(camera);
+  auto renderer = nnsrenderscenes::VolumeRenderer(mapper, grid, property, camera);
   vtkNew<vtkRenderWindow> window;
   window->SetSize(300, 300);
   window->SetMultiSamples(0);

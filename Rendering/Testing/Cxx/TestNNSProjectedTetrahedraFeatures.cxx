@@ -4,6 +4,8 @@
 // dependent components, the floating-point framebuffer on and off, the model transform,
 // opaque geometry in the scene, several volumes, progress events, ReleaseGraphicsResources,
 // every method combination.  Pictures are read back and compared numerically.
+#include "NNSRenderScenes.h"
+
 #include "vtkNNSPistonSource.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
@@ -68,24 +70,10 @@ vtkSmartPointer<vtkVolumeProperty> Property(double low, double high)
   return property;
 }
 
-// One window for every scene: opening and closing many X windows in a row sometimes loses
-// the connection to a busy Xvfb.
-vtkRenderWindow* SharedWindow()
-{
-  static vtkSmartPointer<vtkRenderWindow> window;
-  if (!window)
-  {
-    window = vtkSmartPointer<vtkRenderWindow>::New();
-    window->SetSize(Size, Size);
-    window->SetMultiSamples(0);
-  }
-  return window;
-}
-
 struct Scene
 {
   vtkNew<vtkRenderer> Renderer;
-  vtkRenderWindow* Window = SharedWindow();
+  vtkRenderWindow* Window = nnsrenderscenes::SharedWindow(Size);
   Scene()
   {
     this->Renderer->SetBackground(Background[0], Background[1], Background[2]);
