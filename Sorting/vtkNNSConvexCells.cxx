@@ -20,7 +20,9 @@ namespace nnsvolume
 namespace
 {
 // Face and edge tables in VTK's point order for each fixed-topology linear 3-D cell.
-// Faces need not be consistently oriented: planes are oriented outward afterwards.
+// The faces of a table are consistently oriented (each edge is walked once in each
+// direction), which the convexity check needs; which way round (outward or inward) does
+// not matter: planes are oriented outward afterwards.
 const int TetraFaceOffsets[] = { 0, 3, 6, 9, 12 };
 const int TetraFaces[] = { 0, 1, 3, 1, 2, 3, 2, 0, 3, 0, 2, 1 };
 const int TetraEdges[] = { 0, 1, 1, 2, 2, 0, 0, 3, 1, 3, 2, 3 };
@@ -53,7 +55,7 @@ struct PrismTables
     FaceOffsets[0] = 0;
     for (int i = 0; i < N; ++i)
     {
-      Faces[k++] = i;
+      Faces[k++] = N - 1 - i; // reversed: every edge is walked once each way
     }
     FaceOffsets[1] = k;
     for (int i = 0; i < N; ++i)
@@ -127,6 +129,260 @@ struct FaceKey
       this->Count == o.Count;
   }
 };
+
+// Cells the sort cannot order: the reasons, in the order they are checked.
+enum class Defect
+{
+  None,
+  NonFinite,
+  OutOfRange,
+  ZeroVolume,
+  NonConvex,
+  Count
+};
+
+// A face is "far from planar" when a vertex is off the face's Newell plane by more than
+// this fraction of the cell's size.  Such cells are still sorted (section "Non-planar
+// Faces": delta grows with the deviation) but the user is told.
+constexpr double WarpLimit = 0.05;
+
+/**
+ * Can the sort treat this cell as a convex polyhedron?  x holds the cell's points; the
+ * faces (local indices) must be consistently oriented.  The cell is split into fan
+ * tetrahedra (cell centroid, face centroid, one edge of the face); for a convex cell they
+ * all have the same orientation, while a face that folds over (a bow-tie quadrilateral, a
+ * twisted or self-intersecting cell) gives some of the opposite sign.  The computation is
+ * done in coordinates centred on the cell and scaled by its size, so its thresholds hold
+ * at every scale.  warp returns the largest face non-planarity, as a fraction of the size.
+ */
+Defect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int* offsets,
+  const int* vertices, int faces, double& warp)
+{
+  warp = 0;
+  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (const auto& p : x)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!std::isfinite(p[k]))
+      {
+        return Defect::NonFinite;
+      }
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  // The pair tests multiply up to three coordinates: keep them well inside double range.
+  const double size = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  for (int k = 0; k < 3; ++k)
+  {
+    if (std::abs(lo[k]) > 1e100 || std::abs(hi[k]) > 1e100)
+    {
+      return Defect::OutOfRange;
+    }
+  }
+  if (size == 0)
+  {
+    return Defect::ZeroVolume;
+  }
+  if (size < 1e-100)
+  {
+    return Defect::OutOfRange;
+  }
+  const double centre[3] = { (lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 };
+  std::vector<std::array<double, 3>> y(x.size());
+  for (size_t i = 0; i < x.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      y[i][k] = (x[i][k] - centre[k]) / size;
+    }
+  }
+  double c[3] = { 0, 0, 0 };
+  for (const auto& p : y)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] += p[k] / static_cast<double>(y.size());
+    }
+  }
+
+  double total = 0, lowest = 0, highest = 0;
+  bool folded = false;
+  std::vector<std::array<double, 3>> face;
+  for (int f = 0; f < faces; ++f)
+  {
+    const int n = offsets[f + 1] - offsets[f];
+    face.resize(n);
+    for (int k = 0; k < n; ++k)
+    {
+      face[k] = y[vertices[offsets[f] + k]];
+    }
+    double normal[3], g[3];
+    NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), n, normal, g);
+    double area = 0; // twice the area of the face's fan triangles, without signs
+    for (int k = 0; k < n; ++k)
+    {
+      const double* a = face[k].data();
+      const double* b = face[(k + 1) % n].data();
+      const double r[3] = { a[0] - g[0], a[1] - g[1], a[2] - g[2] };
+      const double t[3] = { b[0] - g[0], b[1] - g[1], b[2] - g[2] };
+      const double cross[3] = { r[1] * t[2] - r[2] * t[1], r[2] * t[0] - r[0] * t[2],
+        r[0] * t[1] - r[1] * t[0] };
+      area += std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+      const double u[3] = { g[0] - c[0], g[1] - c[1], g[2] - c[2] };
+      const double v[3] = { a[0] - c[0], a[1] - c[1], a[2] - c[2] };
+      const double w[3] = { b[0] - c[0], b[1] - c[1], b[2] - c[2] };
+      const double volume = u[0] * (v[1] * w[2] - v[2] * w[1]) +
+        u[1] * (v[2] * w[0] - v[0] * w[2]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+      total += volume;
+      lowest = std::min(lowest, volume);
+      highest = std::max(highest, volume);
+    }
+    const double length =
+      std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    // Newell's normal is twice the face's vector area: much less than its triangles' area
+    // when the face folds over itself (a bow-tie, or the sides of a twisted cell).
+    folded = folded || (n > 3 && length < 0.5 * area);
+    if (n > 3 && length > 0)
+    {
+      for (int k = 0; k < n; ++k)
+      {
+        const double distance = (normal[0] * (face[k][0] - g[0]) +
+                                  normal[1] * (face[k][1] - g[1]) + normal[2] * (face[k][2] - g[2])) /
+          length;
+        warp = std::max(warp, std::abs(distance));
+      }
+    }
+  }
+  // Six times the volume, in units of the size cubed: a unit cube gives 6.
+  if (!(std::abs(total) > 1e-12))
+  {
+    return Defect::ZeroVolume;
+  }
+  const double wrongWay = total > 0 ? -lowest : highest;
+  if (folded || wrongWay > 1e-9 * std::abs(total))
+  {
+    return Defect::NonConvex;
+  }
+  return Defect::None;
+}
+
+/**
+ * A polyhedron's faces in local indices, consistently oriented.  False unless the face
+ * list is a closed, orientable surface over the cell's points: every face has at least
+ * three distinct points of the cell and every edge is shared by exactly two faces that walk
+ * it in opposite directions (after faces are turned round where needed).
+ */
+bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkIdType* pts,
+  vtkIdType npts, ConvexCells::PolyShape& poly)
+{
+  vtkIdType nfaces = 0;
+  const vtkIdType* stream = nullptr;
+  grid->GetFaceStream(cellId, nfaces, stream);
+  if (!stream || nfaces < 4 || nfaces >= 255)
+  {
+    return false;
+  }
+  poly.FaceOffsets.assign(1, 0);
+  for (vtkIdType f = 0; f < nfaces; ++f)
+  {
+    const vtkIdType nv = *stream++;
+    if (nv < 3 || nv > 255)
+    {
+      return false;
+    }
+    for (vtkIdType k = 0; k < nv; ++k)
+    {
+      const vtkIdType* where = std::find(pts, pts + npts, stream[k]);
+      if (where == pts + npts)
+      {
+        return false;
+      }
+      poly.FaceVertices.push_back(static_cast<int>(where - pts));
+    }
+    stream += nv;
+    poly.FaceOffsets.push_back(static_cast<int>(poly.FaceVertices.size()));
+  }
+
+  // Each undirected edge: the faces using it and whether they walk it from low to high.
+  std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>> edges;
+  for (int f = 0; f < static_cast<int>(nfaces); ++f)
+  {
+    const int begin = poly.FaceOffsets[f], n = poly.FaceOffsets[f + 1] - begin;
+    for (int k = 0; k < n; ++k)
+    {
+      const int a = poly.FaceVertices[begin + k];
+      const int b = poly.FaceVertices[begin + (k + 1) % n];
+      if (a == b)
+      {
+        return false;
+      }
+      edges[std::minmax(a, b)].emplace_back(f, a < b);
+    }
+  }
+  std::vector<int> flip(nfaces, -1); // -1 unvisited, 0 kept, 1 turned round
+  for (auto& edge : edges)
+  {
+    if (edge.second.size() != 2 || edge.second[0].first == edge.second[1].first)
+    {
+      return false;
+    }
+    poly.Edges.push_back(edge.first.first);
+    poly.Edges.push_back(edge.first.second);
+  }
+  // Turn faces round, face by face across shared edges, until each edge is walked both ways.
+  std::vector<int> stack;
+  for (int start = 0; start < static_cast<int>(nfaces); ++start)
+  {
+    if (flip[start] >= 0)
+    {
+      continue;
+    }
+    flip[start] = 0;
+    stack.push_back(start);
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      const int begin = poly.FaceOffsets[f], n = poly.FaceOffsets[f + 1] - begin;
+      for (int k = 0; k < n; ++k)
+      {
+        const int a = poly.FaceVertices[begin + k];
+        const int b = poly.FaceVertices[begin + (k + 1) % n];
+        for (const auto& use : edges[std::minmax(a, b)])
+        {
+          if (use.first == f)
+          {
+            continue;
+          }
+          // f walks the edge low-to-high when (a < b) != flipped; the other face must not.
+          const bool fForward = (a < b) != (flip[f] == 1);
+          const int wanted = use.second == fForward ? 1 : 0;
+          if (flip[use.first] < 0)
+          {
+            flip[use.first] = wanted;
+            stack.push_back(use.first);
+          }
+          else if (flip[use.first] != wanted)
+          {
+            return false; // not orientable (or a face uses an edge twice)
+          }
+        }
+      }
+    }
+  }
+  for (int f = 0; f < static_cast<int>(nfaces); ++f)
+  {
+    if (flip[f] == 1)
+    {
+      std::reverse(poly.FaceVertices.begin() + poly.FaceOffsets[f],
+        poly.FaceVertices.begin() + poly.FaceOffsets[f + 1]);
+    }
+  }
+  return true;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -244,6 +500,8 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(input);
   vtkNew<vtkIdList> idList;
   vtkIdType notLinear3D = 0, badIds = 0, badFaces = 0;
+  vtkIdType defects[static_cast<int>(Defect::Count)] = {};
+  std::vector<std::array<double, 3>> x;
   this->CellIds.reserve(numberOfCells);
   this->Shapes.reserve(numberOfCells);
   this->PointIds.reserve(4 * numberOfCells);
@@ -279,50 +537,36 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
     }
 
     PolyShape poly;
+    if (!shape && !ReadPolyhedronFaces(grid, cellId, pts, npts, poly))
+    {
+      ++badFaces;
+      continue;
+    }
+
+    // The geometry, read now that the ids are known to be good.
+    x.resize(npts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      input->GetPoint(pts[k], x[k].data());
+    }
+    double warp = 0;
+    const Defect defect = shape
+      ? CheckGeometry(x, shape->FaceOffsets, shape->FaceVertices, shape->NumberOfFaces, warp)
+      : CheckGeometry(x, poly.FaceOffsets.data(), poly.FaceVertices.data(),
+          static_cast<int>(poly.FaceOffsets.size()) - 1, warp);
+    if (defect != Defect::None)
+    {
+      ++defects[static_cast<int>(defect)];
+      continue;
+    }
+    if (warp > WarpLimit)
+    {
+      ++this->NumberOfWarped;
+      this->LargestWarp = std::max(this->LargestWarp, warp);
+    }
+
     if (!shape)
     {
-      // A polyhedron's faces, in local indices; it must be a closed surface over its points.
-      vtkIdType nfaces = 0;
-      const vtkIdType* stream = nullptr;
-      grid->GetFaceStream(cellId, nfaces, stream);
-      bool valid = stream != nullptr && nfaces >= 4 && nfaces < 255;
-      std::map<std::pair<int, int>, int> edgeUses;
-      poly.FaceOffsets.push_back(0);
-      for (vtkIdType f = 0; valid && f < nfaces; ++f)
-      {
-        const vtkIdType nv = *stream++;
-        valid = nv >= 3 && nv <= 255;
-        for (vtkIdType k = 0; valid && k < nv; ++k)
-        {
-          const vtkIdType id = stream[k];
-          const vtkIdType* where = std::find(pts, pts + npts, id);
-          valid = where != pts + npts;
-          poly.FaceVertices.push_back(static_cast<int>(where - pts));
-        }
-        if (!valid)
-        {
-          break;
-        }
-        for (vtkIdType k = 0; k < nv; ++k)
-        {
-          const int a = poly.FaceVertices[poly.FaceOffsets.back() + k];
-          const int b = poly.FaceVertices[poly.FaceOffsets.back() + (k + 1) % nv];
-          ++edgeUses[std::minmax(a, b)];
-        }
-        stream += nv;
-        poly.FaceOffsets.push_back(static_cast<int>(poly.FaceVertices.size()));
-      }
-      for (const auto& use : edgeUses)
-      {
-        valid = valid && use.second == 2 && use.first.first != use.first.second;
-        poly.Edges.push_back(use.first.first);
-        poly.Edges.push_back(use.first.second);
-      }
-      if (!valid)
-      {
-        ++badFaces;
-        continue;
-      }
       this->PolyIndex.resize(this->CellIds.size(), -1);
       this->PolyIndex.push_back(static_cast<std::int32_t>(this->PolyShapes.size()));
       this->PolyShapes.push_back(std::move(poly));
@@ -339,6 +583,10 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   }
 
   this->NumberOfSkipped = notLinear3D + badIds + badFaces;
+  for (vtkIdType count : defects)
+  {
+    this->NumberOfSkipped += count;
+  }
   std::string reason;
   auto add = [&reason](vtkIdType count, const char* what) {
     if (count)
@@ -349,6 +597,11 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   add(notLinear3D, "not linear 3-D cells");
   add(badIds, "with point ids out of range");
   add(badFaces, "polyhedra with a bad face list");
+  add(defects[static_cast<int>(Defect::NonFinite)], "with NaN or infinite coordinates");
+  add(defects[static_cast<int>(Defect::OutOfRange)],
+    "with coordinates beyond 1e100 or a size below 1e-100");
+  add(defects[static_cast<int>(Defect::ZeroVolume)], "of zero volume");
+  add(defects[static_cast<int>(Defect::NonConvex)], "not convex (faces fold over)");
   this->SkipReason = reason;
 
   this->FindSharedFaces(input);

@@ -66,8 +66,11 @@ class NNSVOLUMESORTING_EXPORT ConvexCells
 public:
   /**
    * Gather the sortable cells of input.  Cells that are not linear 3-D cells, that have
-   * point ids out of range, or (polyhedra) a face list that is not a closed set of faces
-   * over the cell's points, are skipped and counted.  Returns the number of cells kept.
+   * point ids out of range (checked before any point is read), (polyhedra) a face list
+   * that is not a closed, orientable surface over the cell's points, NaN or infinite
+   * coordinates, coordinates beyond 1e100, zero volume, or faces that fold over (not
+   * convex: a bow-tie face, a twisted cell) are skipped and counted, each kind with its
+   * reason in GetSkipReason().  Returns the number of cells kept.
    */
   vtkIdType Build(vtkDataSet* input);
 
@@ -121,8 +124,21 @@ public:
     return this->PlaneStore.data() + this->PlaneOffsets[c];
   }
 
+  /// Cells kept although a face is far from planar (off its plane by more than 5% of the
+  /// cell's size), and the largest such deviation as a fraction of the cell's size.
+  vtkIdType GetNumberOfWarped() const { return this->NumberOfWarped; }
+  double GetLargestWarp() const { return this->LargestWarp; }
+
   /// Bytes held, for the memory benchmark.
   size_t GetMemorySize() const;
+
+  /// A polyhedron's face and edge lists, in local vertex indices.
+  struct PolyShape
+  {
+    std::vector<int> FaceOffsets;
+    std::vector<int> FaceVertices;
+    std::vector<int> Edges;
+  };
 
 private:
   void FindSharedFaces(vtkDataSet* input);
@@ -133,12 +149,6 @@ private:
   std::vector<const CellShape*> Shapes; // nullptr for polyhedra
   // Polyhedra: per cell an index into PolyShapes, -1 for other cells.
   std::vector<std::int32_t> PolyIndex;
-  struct PolyShape
-  {
-    std::vector<int> FaceOffsets;
-    std::vector<int> FaceVertices;
-    std::vector<int> Edges;
-  };
   std::vector<PolyShape> PolyShapes;
 
   std::vector<std::uint8_t> Boundary; // per cell: bit f set when face f is a boundary face
@@ -148,6 +158,8 @@ private:
 
   vtkIdType NumberOfSkipped = 0;
   std::string SkipReason;
+  vtkIdType NumberOfWarped = 0;
+  double LargestWarp = 0;
 };
 
 /**

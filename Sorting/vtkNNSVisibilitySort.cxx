@@ -14,6 +14,7 @@
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 //------------------------------------------------------------------------------
@@ -225,6 +226,14 @@ void vtkNNSVisibilitySort::InitTraversal()
       vtkWarningMacro(<< "Skipped " << internals.Cells.GetNumberOfSkipped() << " of "
                       << this->Input->GetNumberOfCells()
                       << " cells: " << internals.Cells.GetSkipReason() << ".");
+    }
+    if (internals.Cells.GetNumberOfWarped() > 0)
+    {
+      vtkWarningMacro(<< internals.Cells.GetNumberOfWarped()
+                      << " cells have faces far from planar (up to "
+                      << std::round(100 * internals.Cells.GetLargestWarp())
+                      << "% of the cell's size off their plane): they are sorted with a "
+                         "tolerance that large and their order may be approximate.");
     }
     internals.PreparedInput = this->Input;
     internals.PreparedTime.Modified();
