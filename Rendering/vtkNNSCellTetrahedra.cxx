@@ -3,9 +3,11 @@
 
 #include "vtkNNSConvexCells.h" // CellShape: the face tables of the sort
 
+#include "vtkBoundingBox.h"
 #include "vtkCellType.h"
 #include "vtkDataSet.h"
 #include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -27,32 +29,19 @@ void CellTetrahedra::Build(vtkDataSet* input)
   this->InnerFaces.clear();
   this->MaximumEdgeLength = 0;
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(input);
-  vtkNew<vtkIdList> idList;
+  CellChecker checker(input);
   std::vector<std::vector<vtkIdType>> faces;
   std::vector<vtkIdType> face;
 
   for (vtkIdType c = 0; c < cells; ++c)
   {
-    const int type = input->GetCellType(c);
-    const CellShape* shape = CellShape::ForType(type);
+    // The cells the sort leaves out (CellChecker) are not split either: nothing of them is
+    // drawn, and nothing of them (an edge length, say) affects how the rest is drawn.
+    const bool valid = checker.Check(c) == CellDefect::None;
+    const CellShape* shape = checker.Shape;
+    const vtkIdType npts = checker.NumberOfPoints;
+    const vtkIdType* pts = checker.PointIds;
     faces.clear();
-    vtkIdType npts = 0;
-    const vtkIdType* pts = nullptr;
-    if (shape || (type == VTK_POLYHEDRON && grid))
-    {
-      if (grid)
-      {
-        grid->GetCellPoints(c, npts, pts);
-      }
-      else
-      {
-        input->GetCellPoints(c, idList);
-        npts = idList->GetNumberOfIds();
-        pts = idList->GetPointer(0);
-      }
-    }
-    const bool valid = npts >= 4 && (!shape || npts == shape->NumberOfPoints) &&
-      std::all_of(pts, pts + npts, [=](vtkIdType id) { return id >= 0 && id < points; });
     if (valid && shape)
     {
       for (int f = 0; f < shape->NumberOfFaces; ++f)
@@ -136,11 +125,14 @@ void CellTetrahedra::Build(vtkDataSet* input)
   }
 
   double p[4][3];
+  vtkMath::UninitializeBounds(this->Bounds);
+  vtkBoundingBox box;
   for (const auto& t : this->Tetrahedra)
   {
     for (int i = 0; i < 4; ++i)
     {
       input->GetPoint(t[i], p[i]);
+      box.AddPoint(p[i]);
     }
     for (int i = 0; i < 4; ++i)
     {
@@ -154,6 +146,10 @@ void CellTetrahedra::Build(vtkDataSet* input)
         }
       }
     }
+  }
+  if (box.IsValid())
+  {
+    box.GetBounds(this->Bounds);
   }
 }
 

@@ -19,6 +19,7 @@
 
 #include "vtkType.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -62,6 +63,11 @@ public:
 
   /// The largest edge length of any tetrahedron (for the opacity tables' ranges).
   double GetMaximumEdgeLength() const { return this->MaximumEdgeLength; }
+  /// The bounds of the tetrahedra's points (uninitialized, as vtkMath's, when there are none).
+  void GetBounds(double bounds[6]) const
+  {
+    std::copy(this->Bounds, this->Bounds + 6, bounds);
+  }
 
 private:
   std::vector<vtkIdType> Offsets;
@@ -76,6 +82,7 @@ private:
   std::vector<vtkIdType> InnerOffsets; // per cell
   std::vector<InnerFace> InnerFaces;
   double MaximumEdgeLength = 0;
+  double Bounds[6] = { 1, -1, 1, -1, 1, -1 };
 };
 
 }

@@ -10,6 +10,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -257,6 +258,8 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 
   int ProgramKey = -1;
   bool WarnedNoCells = false;
+  vtkTimeStamp NoScalarsReported;
+  vtkUnstructuredGridBase* AnalyzedInput = nullptr; // compared only, never dereferenced
 
   int Stride() const { return this->ProgramKey % 3 == PER_FRAGMENT_COLOR ? 20 : 10; }
 };
@@ -332,6 +335,44 @@ void vtkNNSProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window
 }
 
 //------------------------------------------------------------------------------
+void vtkNNSProjectedTetrahedraMapper::AnalyzeInput()
+{
+  vtkInternals& internals = *this->Internals;
+  vtkUnstructuredGridBase* input = this->GetInput();
+  if (!input ||
+    (this->InputAnalyzedTime > this->MTime && this->InputAnalyzedTime > input->GetMTime() &&
+      internals.AnalyzedInput == input))
+  {
+    return;
+  }
+  internals.Tetrahedra.Build(input);
+  const vtkIdType n = input->GetNumberOfPoints();
+  internals.ModelPoints.resize(3 * static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    input->GetPoint(i, internals.ModelPoints.data() + 3 * i);
+  }
+  internals.WarnedNoCells = false;
+  internals.AnalyzedInput = input;
+  this->InputAnalyzedTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+double* vtkNNSProjectedTetrahedraMapper::GetBounds()
+{
+  vtkInternals& internals = *this->Internals;
+  vtkMath::UninitializeBounds(this->Bounds);
+  if (!this->GetInput())
+  {
+    return this->Bounds;
+  }
+  this->Update();
+  this->AnalyzeInput();
+  internals.Tetrahedra.GetBounds(this->Bounds);
+  return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
 void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   vtkInternals& internals = *this->Internals;
@@ -350,19 +391,7 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
     return;
   }
 
-  // Split the cells into tetrahedra when the input changes.
-  if (this->InputAnalyzedTime < this->MTime || this->InputAnalyzedTime < input->GetMTime())
-  {
-    internals.Tetrahedra.Build(input);
-    const vtkIdType n = input->GetNumberOfPoints();
-    internals.ModelPoints.resize(3 * static_cast<size_t>(n));
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      input->GetPoint(i, internals.ModelPoints.data() + 3 * i);
-    }
-    internals.WarnedNoCells = false;
-    this->InputAnalyzedTime.Modified();
-  }
+  this->AnalyzeInput();
   if (internals.Tetrahedra.GetNumberOfTetrahedra() == 0)
   {
     if (!internals.WarnedNoCells)
@@ -380,9 +409,30 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
   {
     vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
       this->ArrayAccessMode, this->ArrayId, this->ArrayName, this->UsingCellColors);
+    // Reported once until the input, the mapper or the property changes, not every frame.
+    const bool report = internals.NoScalarsReported < this->MTime ||
+      internals.NoScalarsReported < input->GetMTime() ||
+      internals.NoScalarsReported < property->GetMTime();
+    if (!scalars && !report)
+    {
+      return;
+    }
     if (!scalars)
     {
-      vtkErrorMacro(<< "Can't use projected tetrahedra without scalars!");
+      internals.NoScalarsReported.Modified();
+      const bool byName = this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME &&
+        (this->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA ||
+          this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
+      if (byName)
+      {
+        vtkErrorMacro(<< "No " << (this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA ? "cell" : "point")
+                      << " array named '" << (this->ArrayName ? this->ArrayName : "")
+                      << "' to render.");
+      }
+      else
+      {
+        vtkErrorMacro(<< "Can't use projected tetrahedra without scalars!");
+      }
       return;
     }
     vtkSmartPointer<vtkDataArray> mapped = scalars;
@@ -425,6 +475,32 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
       : 1.0;
     internals.Tau.resize(count);
     internals.TauScale = 0;
+    // A NaN or infinite scalar has no colour or opacity: the point is drawn transparent
+    // (black, no extinction) rather than with whatever the transfer functions make of it.
+    vtkIdType nonFinite = 0;
+    const int components = scalars->GetNumberOfComponents();
+    for (vtkIdType i = 0; i < count && i < scalars->GetNumberOfTuples(); ++i)
+    {
+      bool finite = true;
+      for (int k = 0; k < components; ++k)
+      {
+        finite = finite && std::isfinite(scalars->GetComponent(i, k));
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        finite = finite && std::isfinite(c[4 * i + k]);
+      }
+      if (!finite)
+      {
+        c[4 * i] = c[4 * i + 1] = c[4 * i + 2] = c[4 * i + 3] = 0.0f;
+        ++nonFinite;
+      }
+    }
+    if (nonFinite > 0)
+    {
+      vtkWarningMacro(<< nonFinite << " of " << count << (this->UsingCellColors ? " cells" : " points")
+                      << " have NaN or infinite scalars: drawn transparent there.");
+    }
     for (vtkIdType i = 0; i < count; ++i)
     {
       if (bytes)
@@ -683,16 +759,19 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       }
       return;
     }
-    const double wf = 1.0 / front.Clip[3], wb = 1.0 / back.Clip[3];
+    // In units of the longest edge (lengthScale): eye coordinates over it, extinctions times
+    // it, and the 1 / w times it, so that every attribute is of order one in float whatever
+    // the scale of the grid (1e30 as well as 1e-30); the shader divides by 1 / w.
+    const double wf = lengthScale / front.Clip[3], wb = lengthScale / back.Clip[3];
     for (int k = 0; k < 3; ++k)
     {
       v[4 + k] = static_cast<float>(front.Colour[k] * wf);
       v[8 + k] = static_cast<float>(back.Colour[k] * wb);
-      v[12 + k] = static_cast<float>(front.Eye[k] * wf);
-      v[15 + k] = static_cast<float>(back.Eye[k] * wb);
+      v[12 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
+      v[15 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
     }
-    v[7] = static_cast<float>(front.Tau * wf);
-    v[11] = static_cast<float>(back.Tau * wb);
+    v[7] = static_cast<float>(front.Tau * lengthScale * wf);
+    v[11] = static_cast<float>(back.Tau * lengthScale * wb);
     v[18] = static_cast<float>(wf);
     v[19] = static_cast<float>(wb);
   };

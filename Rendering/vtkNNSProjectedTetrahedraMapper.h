@@ -144,6 +144,14 @@ public:
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
+  /**
+   * The bounds of the cells this mapper draws: those the sort does not leave out (see
+   * vtkNNSVisibilitySort), so that a stray NaN, infinite or far-off point of an unused or
+   * skipped cell neither hides the volume (culling) nor spoils a camera reset.
+   */
+  double* GetBounds() VTK_SIZEHINT(6) override;
+  using Superclass::GetBounds;
+
 protected:
   /**
    * The visibility sort defaults to a vtkNNSVisibilitySort.
@@ -161,6 +169,11 @@ protected:
    * Fire a progress event (every tenth of the cells), keeping the OpenGL state.
    */
   void ReportProgress(double value, vtkOpenGLRenderWindow* window);
+
+  /**
+   * Split the input's cells into tetrahedra when it changed since the last call.
+   */
+  void AnalyzeInput();
 
   int OpacityMethod = TEXTURE_OPACITY;
   int ColorMethod = WILLIAMS_MAX_COLOR;

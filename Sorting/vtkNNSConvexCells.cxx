@@ -130,17 +130,6 @@ struct FaceKey
   }
 };
 
-// Cells the sort cannot order: the reasons, in the order they are checked.
-enum class Defect
-{
-  None,
-  NonFinite,
-  OutOfRange,
-  ZeroVolume,
-  NonConvex,
-  Count
-};
-
 // A face is "far from planar" when a vertex is off the face's Newell plane by more than
 // this fraction of the cell's size.  Such cells are still sorted (section "Non-planar
 // Faces": delta grows with the deviation) but the user is told.
@@ -155,7 +144,7 @@ constexpr double WarpLimit = 0.05;
  * done in coordinates centred on the cell and scaled by its size, so its thresholds hold
  * at every scale.  warp returns the largest face non-planarity, as a fraction of the size.
  */
-Defect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int* offsets,
+CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int* offsets,
   const int* vertices, int faces, double& warp)
 {
   warp = 0;
@@ -167,7 +156,7 @@ Defect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int* off
     {
       if (!std::isfinite(p[k]))
       {
-        return Defect::NonFinite;
+        return CellDefect::NonFinite;
       }
       lo[k] = std::min(lo[k], p[k]);
       hi[k] = std::max(hi[k], p[k]);
@@ -179,16 +168,16 @@ Defect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int* off
   {
     if (std::abs(lo[k]) > 1e100 || std::abs(hi[k]) > 1e100)
     {
-      return Defect::OutOfRange;
+      return CellDefect::OutOfRange;
     }
   }
   if (size == 0)
   {
-    return Defect::ZeroVolume;
+    return CellDefect::ZeroVolume;
   }
   if (size < 1e-100)
   {
-    return Defect::OutOfRange;
+    return CellDefect::OutOfRange;
   }
   const double centre[3] = { (lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 };
   std::vector<std::array<double, 3>> y(x.size());
@@ -259,14 +248,14 @@ Defect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int* off
   // Six times the volume, in units of the size cubed: a unit cube gives 6.
   if (!(std::abs(total) > 1e-12))
   {
-    return Defect::ZeroVolume;
+    return CellDefect::ZeroVolume;
   }
   const double wrongWay = total > 0 ? -lowest : highest;
   if (folded || wrongWay > 1e-9 * std::abs(total))
   {
-    return Defect::NonConvex;
+    return CellDefect::NonConvex;
   }
-  return Defect::None;
+  return CellDefect::None;
 }
 
 /**
@@ -276,7 +265,7 @@ Defect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int* off
  * it in opposite directions (after faces are turned round where needed).
  */
 bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkIdType* pts,
-  vtkIdType npts, ConvexCells::PolyShape& poly)
+  vtkIdType npts, PolyShape& poly)
 {
   vtkIdType nfaces = 0;
   const vtkIdType* stream = nullptr;
@@ -490,86 +479,100 @@ const int* ConvexCells::Edge(vtkIdType c, int e) const
 }
 
 //------------------------------------------------------------------------------
+CellChecker::CellChecker(vtkDataSet* input)
+  : Input(input)
+  , Grid(vtkUnstructuredGrid::SafeDownCast(input))
+  , NumberOfInputPoints(input->GetNumberOfPoints())
+{
+}
+
+//------------------------------------------------------------------------------
+CellDefect CellChecker::Check(vtkIdType cellId)
+{
+  this->Shape = nullptr;
+  this->NumberOfPoints = 0;
+  this->PointIds = nullptr;
+  this->Warp = 0;
+  const int type = this->Input->GetCellType(cellId);
+  this->Shape = CellShape::ForType(type);
+  if (!this->Shape && !(type == VTK_POLYHEDRON && this->Grid))
+  {
+    return CellDefect::NotLinear3D;
+  }
+  if (this->Grid)
+  {
+    this->Grid->GetCellPoints(cellId, this->NumberOfPoints, this->PointIds);
+  }
+  else
+  {
+    this->Input->GetCellPoints(cellId, this->IdList);
+    this->NumberOfPoints = this->IdList->GetNumberOfIds();
+    this->PointIds = this->IdList->GetPointer(0);
+  }
+  // Point ids are checked before any point is read through them.
+  const vtkIdType npts = this->NumberOfPoints;
+  const vtkIdType* pts = this->PointIds;
+  const vtkIdType points = this->NumberOfInputPoints;
+  const bool idsValid = npts >= 4 && (!this->Shape || npts == this->Shape->NumberOfPoints) &&
+    std::all_of(pts, pts + npts, [=](vtkIdType id) { return id >= 0 && id < points; });
+  if (!idsValid)
+  {
+    return CellDefect::BadIds;
+  }
+  this->Poly = PolyShape();
+  if (!this->Shape && !ReadPolyhedronFaces(this->Grid, cellId, pts, npts, this->Poly))
+  {
+    return CellDefect::BadFaces;
+  }
+
+  // The geometry, read now that the ids are known to be good.
+  this->Points.resize(npts);
+  for (vtkIdType k = 0; k < npts; ++k)
+  {
+    this->Input->GetPoint(pts[k], this->Points[k].data());
+  }
+  return this->Shape ? CheckGeometry(this->Points, this->Shape->FaceOffsets,
+                         this->Shape->FaceVertices, this->Shape->NumberOfFaces, this->Warp)
+                     : CheckGeometry(this->Points, this->Poly.FaceOffsets.data(),
+                         this->Poly.FaceVertices.data(),
+                         static_cast<int>(this->Poly.FaceOffsets.size()) - 1, this->Warp);
+}
+
+//------------------------------------------------------------------------------
 vtkIdType ConvexCells::Build(vtkDataSet* input)
 {
   *this = ConvexCells();
   this->PointOffsets.push_back(0);
 
   const vtkIdType numberOfCells = input->GetNumberOfCells();
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(input);
-  vtkNew<vtkIdList> idList;
-  vtkIdType notLinear3D = 0, badIds = 0, badFaces = 0;
-  vtkIdType defects[static_cast<int>(Defect::Count)] = {};
-  std::vector<std::array<double, 3>> x;
+  vtkIdType defects[static_cast<int>(CellDefect::Count)] = {};
   this->CellIds.reserve(numberOfCells);
   this->Shapes.reserve(numberOfCells);
   this->PointIds.reserve(4 * numberOfCells);
 
+  CellChecker checker(input);
   for (vtkIdType cellId = 0; cellId < numberOfCells; ++cellId)
   {
-    const int type = input->GetCellType(cellId);
-    const CellShape* shape = CellShape::ForType(type);
-    if (!shape && !(type == VTK_POLYHEDRON && grid))
-    {
-      ++notLinear3D;
-      continue;
-    }
-    vtkIdType npts;
-    const vtkIdType* pts;
-    if (grid)
-    {
-      grid->GetCellPoints(cellId, npts, pts);
-    }
-    else
-    {
-      input->GetCellPoints(cellId, idList);
-      npts = idList->GetNumberOfIds();
-      pts = idList->GetPointer(0);
-    }
-    // Point ids are checked before any point is read through them.
-    const bool idsValid = npts >= 4 && (!shape || npts == shape->NumberOfPoints) &&
-      std::all_of(pts, pts + npts, [=](vtkIdType id) { return id >= 0 && id < numberOfPoints; });
-    if (!idsValid)
-    {
-      ++badIds;
-      continue;
-    }
-
-    PolyShape poly;
-    if (!shape && !ReadPolyhedronFaces(grid, cellId, pts, npts, poly))
-    {
-      ++badFaces;
-      continue;
-    }
-
-    // The geometry, read now that the ids are known to be good.
-    x.resize(npts);
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      input->GetPoint(pts[k], x[k].data());
-    }
-    double warp = 0;
-    const Defect defect = shape
-      ? CheckGeometry(x, shape->FaceOffsets, shape->FaceVertices, shape->NumberOfFaces, warp)
-      : CheckGeometry(x, poly.FaceOffsets.data(), poly.FaceVertices.data(),
-          static_cast<int>(poly.FaceOffsets.size()) - 1, warp);
-    if (defect != Defect::None)
+    const CellDefect defect = checker.Check(cellId);
+    if (defect != CellDefect::None)
     {
       ++defects[static_cast<int>(defect)];
       continue;
     }
-    if (warp > WarpLimit)
+    if (checker.Warp > WarpLimit)
     {
       ++this->NumberOfWarped;
-      this->LargestWarp = std::max(this->LargestWarp, warp);
+      this->LargestWarp = std::max(this->LargestWarp, checker.Warp);
     }
+    const CellShape* shape = checker.Shape;
+    const vtkIdType npts = checker.NumberOfPoints;
+    const vtkIdType* pts = checker.PointIds;
 
     if (!shape)
     {
       this->PolyIndex.resize(this->CellIds.size(), -1);
       this->PolyIndex.push_back(static_cast<std::int32_t>(this->PolyShapes.size()));
-      this->PolyShapes.push_back(std::move(poly));
+      this->PolyShapes.push_back(std::move(checker.Poly));
     }
 
     this->CellIds.push_back(cellId);
@@ -582,7 +585,7 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
     this->PolyIndex.resize(this->CellIds.size(), -1);
   }
 
-  this->NumberOfSkipped = notLinear3D + badIds + badFaces;
+  this->NumberOfSkipped = 0;
   for (vtkIdType count : defects)
   {
     this->NumberOfSkipped += count;
@@ -594,14 +597,14 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
       reason += (reason.empty() ? "" : ", ") + std::to_string(count) + " " + what;
     }
   };
-  add(notLinear3D, "not linear 3-D cells");
-  add(badIds, "with point ids out of range");
-  add(badFaces, "polyhedra with a bad face list");
-  add(defects[static_cast<int>(Defect::NonFinite)], "with NaN or infinite coordinates");
-  add(defects[static_cast<int>(Defect::OutOfRange)],
+  add(defects[static_cast<int>(CellDefect::NotLinear3D)], "not linear 3-D cells");
+  add(defects[static_cast<int>(CellDefect::BadIds)], "with point ids out of range");
+  add(defects[static_cast<int>(CellDefect::BadFaces)], "polyhedra with a bad face list");
+  add(defects[static_cast<int>(CellDefect::NonFinite)], "with NaN or infinite coordinates");
+  add(defects[static_cast<int>(CellDefect::OutOfRange)],
     "with coordinates beyond 1e100 or a size below 1e-100");
-  add(defects[static_cast<int>(Defect::ZeroVolume)], "of zero volume");
-  add(defects[static_cast<int>(Defect::NonConvex)], "not convex (faces fold over)");
+  add(defects[static_cast<int>(CellDefect::ZeroVolume)], "of zero volume");
+  add(defects[static_cast<int>(CellDefect::NonConvex)], "not convex (faces fold over)");
   this->SkipReason = reason;
 
   this->FindSharedFaces(input);

@@ -18,14 +18,18 @@
 #define vtkNNSConvexCells_h
 
 #include "NNSVolumeSortingModule.h" // For export macro
+#include "vtkIdList.h" // For vtkNew<vtkIdList>
+#include "vtkNew.h"    // For vtkNew
 #include "vtkType.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 class vtkDataSet;
+class vtkUnstructuredGrid;
 
 namespace nnsvolume
 {
@@ -59,6 +63,57 @@ struct SharedFace
   std::int32_t B;       // cell index of the other side
   std::uint8_t FaceOfA; // local face index in A
   std::int8_t Sign;     // +1 when the Newell normal of A's vertex order points out of A
+};
+
+/// A polyhedron's face and edge lists, in local vertex indices; faces consistently oriented.
+struct PolyShape
+{
+  std::vector<int> FaceOffsets;
+  std::vector<int> FaceVertices;
+  std::vector<int> Edges;
+};
+
+/// Why a cell cannot be sorted (None: it can), in the order the checks are made.
+enum class CellDefect
+{
+  None,
+  NotLinear3D, // not a linear 3-D cell (2-D cells, lines, vertices, higher-order cells)
+  BadIds,      // point ids out of range, or the wrong number of them
+  BadFaces,    // a polyhedron whose faces are not a closed, orientable surface of its points
+  NonFinite,   // a NaN or infinite coordinate
+  OutOfRange,  // coordinates beyond 1e100, or a cell smaller than 1e-100 across
+  ZeroVolume,  // repeated points, all points coplanar
+  NonConvex,   // faces that fold over: a bow-tie face, a twisted cell
+  Count
+};
+
+/**
+ * The check of one cell that decides whether the sort (and so the renderer) takes it: the
+ * ids before any point is read through them, the polyhedron's faces, then the geometry:
+ * the cell is split into fan tetrahedra (cell centroid, face centroid, face edge), which all
+ * have the same orientation for a convex cell.  Shared by the sort and the renderer, so that
+ * both leave out the same cells.
+ */
+class NNSVOLUMESORTING_EXPORT CellChecker
+{
+public:
+  explicit CellChecker(vtkDataSet* input);
+  CellDefect Check(vtkIdType cellId);
+
+  // After Check: the cell's shape (nullptr for a polyhedron, whose faces are in Poly), its
+  // point ids, and (when it passed) the largest face non-planarity over the cell's size.
+  const CellShape* Shape = nullptr;
+  vtkIdType NumberOfPoints = 0;
+  const vtkIdType* PointIds = nullptr;
+  PolyShape Poly;
+  double Warp = 0;
+
+private:
+  vtkDataSet* Input;
+  vtkUnstructuredGrid* Grid;
+  vtkIdType NumberOfInputPoints;
+  vtkNew<vtkIdList> IdList;
+  std::vector<std::array<double, 3>> Points;
 };
 
 class NNSVOLUMESORTING_EXPORT ConvexCells
@@ -131,14 +186,6 @@ public:
 
   /// Bytes held, for the memory benchmark.
   size_t GetMemorySize() const;
-
-  /// A polyhedron's face and edge lists, in local vertex indices.
-  struct PolyShape
-  {
-    std::vector<int> FaceOffsets;
-    std::vector<int> FaceVertices;
-    std::vector<int> Edges;
-  };
 
 private:
   void FindSharedFaces(vtkDataSet* input);

@@ -8,6 +8,7 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
   TestNNSProjectedTetrahedraMapper.cxx
   TestNNSExactness.cxx,NO_VALID
   TestNNSProjectedTetrahedraFeatures.cxx,NO_VALID
+  TestNNSBadInput.cxx,NO_VALID
   TestNNSFigure7_a,TestNNSFigure7.cxx
   TestNNSFigure7_b,TestNNSFigure7.cxx
   TestNNSFigure7_c,TestNNSFigure7.cxx

@@ -4,7 +4,7 @@
 // dependent components, the floating-point framebuffer on and off, the model transform,
 // opaque geometry in the scene, several volumes, progress events, ReleaseGraphicsResources,
 // every method combination.  Pictures are read back and compared numerically.
-#include "NNSRenderScenes.h"
+#include "NNSPictureScene.h"
 
 #include "vtkNNSPistonSource.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
@@ -40,6 +40,10 @@
 #include <functional>
 #include <vector>
 
+using nnsrenderscenes::Covered;
+using nnsrenderscenes::PictureScene;
+using nnsrenderscenes::RMS;
+
 namespace
 {
 int Failures = 0;
@@ -70,77 +74,6 @@ vtkSmartPointer<vtkVolumeProperty> Property(double low, double high)
   return property;
 }
 
-struct Scene
-{
-  vtkNew<vtkRenderer> Renderer;
-  vtkRenderWindow* Window = nnsrenderscenes::SharedWindow(Size);
-  Scene()
-  {
-    this->Renderer->SetBackground(Background[0], Background[1], Background[2]);
-    this->Window->GetRenderers()->RemoveAllItems();
-    this->Window->AddRenderer(this->Renderer);
-  }
-  ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
-  vtkVolume* Add(vtkDataSet* grid, vtkVolumeProperty* property,
-    vtkSmartPointer<vtkNNSProjectedTetrahedraMapper> mapper = nullptr)
-  {
-    if (!mapper)
-    {
-      mapper = vtkSmartPointer<vtkNNSProjectedTetrahedraMapper>::New();
-    }
-    mapper->SetInputData(grid);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(property);
-    this->Renderer->AddVolume(volume);
-    return volume;
-  }
-  std::vector<double> Picture(bool resetCamera = true)
-  {
-    if (resetCamera)
-    {
-      vtkCamera* camera = this->Renderer->GetActiveCamera();
-      camera->SetFocalPoint(0, 0, 0);
-      camera->SetPosition(0, -1, 0.4);
-      camera->SetViewUp(0, 0, 1);
-      this->Renderer->ResetCamera();
-    }
-    this->Window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->Window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    auto* data = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-    std::vector<double> pixels(data->GetNumberOfValues());
-    for (vtkIdType i = 0; i < data->GetNumberOfValues(); ++i)
-    {
-      pixels[i] = data->GetValue(i);
-    }
-    return pixels;
-  }
-};
-
-double RMS(const std::vector<double>& a, const std::vector<double>& b)
-{
-  double sum = 0;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i)
-  {
-    sum += (a[i] - b[i]) * (a[i] - b[i]);
-  }
-  return a.size() == b.size() && !a.empty() ? std::sqrt(sum / a.size()) : 1e9;
-}
-
-// The fraction of pixels the volume covers (differs from the black background).
-double Covered(const std::vector<double>& p)
-{
-  size_t covered = 0;
-  for (size_t i = 0; i + 2 < p.size(); i += 3)
-  {
-    covered += (p[i] + p[i + 1] + p[i + 2]) > 6 ? 1 : 0;
-  }
-  return 3.0 * covered / p.size();
-}
 }
 
 int TestNNSProjectedTetrahedraFeatures(int, char*[])
@@ -157,7 +90,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   // Hexahedra directly, and the default picture every other case is compared with.
   std::vector<double> reference;
   {
-    Scene scene;
+    PictureScene scene(Size, Background);
     scene.Add(hexahedra, property);
     reference = scene.Picture();
     std::printf("hexahedra cover %.3f of the picture\n", Covered(reference));
@@ -165,7 +98,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   }
   // The same grid tetrahedralised by VTK looks nearly the same (other diagonals).
   {
-    Scene scene;
+    PictureScene scene(Size, Background);
     scene.Add(tetrahedralise->GetOutput(), property);
     const double rms = RMS(scene.Picture(), reference);
     std::printf("tetrahedralised vs hexahedra: RMS %.2f\n", rms);
@@ -176,7 +109,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   {
     for (int colour = 0; colour < 3; ++colour)
     {
-      Scene scene;
+      PictureScene scene(Size, Background);
       vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
       mapper->SetOpacityMethod(opacity);
       mapper->SetColorMethod(colour);
@@ -191,7 +124,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   }
   // The floating-point framebuffer off.
   {
-    Scene scene;
+    PictureScene scene(Size, Background);
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
     mapper->UseFloatingPointFrameBufferOff();
     scene.Add(hexahedra, property, mapper.Get());
@@ -236,7 +169,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   }
   // Cell scalars, selected by name: the Part array, 0 / 1 / 2.
   {
-    Scene scene;
+    PictureScene scene(Size, Background);
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
     mapper->SetScalarModeToUseCellFieldData();
     mapper->SelectScalarArray("Part");
@@ -255,7 +188,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
     other->FillValue(700);
     copy->GetPointData()->AddArray(other);
     copy->GetPointData()->SetActiveScalars("Other");
-    Scene scene;
+    PictureScene scene(Size, Background);
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectScalarArray("Temperature");
@@ -279,7 +212,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
     copy->GetPointData()->SetScalars(vectors);
     for (int mode = 0; mode < 3; ++mode)
     {
-      Scene scene;
+      PictureScene scene(Size, Background);
       vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
       mapper->SetVectorMode(mode == 0 ? vtkNNSProjectedTetrahedraMapper::MAGNITUDE
                                       : vtkNNSProjectedTetrahedraMapper::COMPONENT);
@@ -305,7 +238,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
     copy->GetPointData()->SetScalars(rgba);
     auto dependent = Property(0, 1);
     dependent->IndependentComponentsOff();
-    Scene scene;
+    PictureScene scene(Size, Background);
     scene.Add(copy, dependent);
     const auto picture = scene.Picture();
     double red = 0, green = 0;
@@ -318,7 +251,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   }
   // The model transform: turning the volume equals turning the camera the other way.
   {
-    Scene turned;
+    PictureScene turned(Size, Background);
     vtkVolume* volume = turned.Add(hexahedra, property);
     volume->RotateZ(40);
     vtkCamera* camera = turned.Renderer->GetActiveCamera();
@@ -327,7 +260,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
     camera->SetViewUp(0, 0, 1);
     turned.Renderer->ResetCameraClippingRange();
     const auto a = turned.Picture(false);
-    Scene still;
+    PictureScene still(Size, Background);
     still.Add(hexahedra, property);
     vtkCamera* other = still.Renderer->GetActiveCamera();
     other->SetFocalPoint(0, 0, 1.7);
@@ -342,7 +275,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   }
   // Opaque geometry: a white sphere in front of the volume stays white where it is drawn.
   {
-    auto addSphere = [](Scene& scene) {
+    auto addSphere = [](PictureScene& scene) {
       vtkNew<vtkSphereSource> sphere;
       sphere->SetCenter(0, -2.5, 1.7);
       sphere->SetRadius(0.5);
@@ -355,18 +288,18 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
       actor->GetProperty()->SetDiffuse(0);
       scene.Renderer->AddActor(actor);
     };
-    auto view = [](Scene& scene) {
+    auto view = [](PictureScene& scene) {
       vtkCamera* camera = scene.Renderer->GetActiveCamera();
       camera->SetFocalPoint(0, 0, 1.7);
       camera->SetPosition(0, -9, 3);
       camera->SetViewUp(0, 0, 1);
       scene.Renderer->ResetCameraClippingRange();
     };
-    Scene alone;
+    PictureScene alone(Size, Background);
     addSphere(alone);
     view(alone);
     const auto sphereOnly = alone.Picture(false);
-    Scene both;
+    PictureScene both(Size, Background);
     addSphere(both);
     both.Add(hexahedra, property);
     view(both);
@@ -385,18 +318,18 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   }
   // Several volumes; progress events; ReleaseGraphicsResources.
   {
-    auto view = [](Scene& scene) {
+    auto view = [](PictureScene& scene) {
       vtkCamera* camera = scene.Renderer->GetActiveCamera();
       camera->SetFocalPoint(1.75, 0, 1.7);
       camera->SetPosition(1.75, -14, 5);
       camera->SetViewUp(0, 0, 1);
       scene.Renderer->ResetCameraClippingRange();
     };
-    Scene one;
+    PictureScene one(Size, Background);
     one.Add(hexahedra, property);
     view(one);
     const auto single = one.Picture(false);
-    Scene scene;
+    PictureScene scene(Size, Background);
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
     int progress = 0;
     vtkNew<vtkCallbackCommand> counter;
