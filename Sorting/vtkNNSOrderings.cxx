@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <unordered_set>
 #include <utility>
 
 namespace nnsvolume
@@ -84,7 +85,8 @@ public:
 
   template <typename Emit>
   void Walk(const Predecessors& graph, const std::vector<std::int32_t>& roots,
-    const std::vector<std::int32_t>* member, std::int32_t stamp, Emit&& emit)
+    const std::vector<std::int32_t>* member, std::int32_t stamp, Emit&& emit,
+    const std::vector<std::pair<std::int32_t, std::int32_t>>* skip = nullptr)
   {
     this->Counter = 0;
     for (std::int32_t root : roots)
@@ -102,6 +104,10 @@ public:
         {
           const std::int32_t w = graph.Cells[top.Next++];
           if (member && (*member)[w] != stamp)
+          {
+            continue;
+          }
+          if (skip && !skip->empty() && std::binary_search(skip->begin(), skip->end(), std::make_pair(w, v)))
           {
             continue;
           }
@@ -166,10 +172,14 @@ private:
   std::int32_t Counter = 0;
 };
 
-// Order one strongly connected component of more than one cell: the paper's rule takes
-// out first the cell whose nearest vertex is farthest from the eye, and what is left is
-// ordered again (it may still hold smaller cycles).
+// Order one strongly connected component of more than one cell.  First the uncertain
+// edges (sorted; relations of cells reaching behind the eye, which hold along the whole
+// line through the eye and so may not be needed by any viewing ray) are given up: if that
+// splits the component, its parts are ordered as they come.  Otherwise the paper's rule
+// takes out first the cell whose nearest vertex is farthest from the eye, and what is left
+// is ordered again (it may still hold smaller cycles).
 void BreakCycles(const ConvexCells& cells, const ScreenView& view, const Predecessors& graph,
+  const std::vector<std::pair<std::int32_t, std::int32_t>>& uncertain,
   const std::vector<std::int32_t>& component, ComponentWalker& walker,
   std::vector<std::int32_t>& stamps, std::int32_t& nextStamp, std::vector<vtkIdType>& order,
   OrderingStatistics& statistics)
@@ -177,6 +187,19 @@ void BreakCycles(const ConvexCells& cells, const ScreenView& view, const Predece
   std::vector<std::vector<std::int32_t>> pending;
   pending.push_back(component);
   statistics.CycleCells.insert(statistics.CycleCells.end(), component.begin(), component.end());
+  auto split = [&](const std::vector<std::int32_t>& cellsLeft) {
+    const std::int32_t stamp = nextStamp++;
+    for (std::int32_t c : cellsLeft)
+    {
+      stamps[c] = stamp;
+    }
+    std::vector<std::vector<std::int32_t>> parts;
+    walker.Walk(
+      graph, cellsLeft, &stamps, stamp,
+      [&parts](const std::vector<std::int32_t>& part) { parts.push_back(part); }, &uncertain);
+    return parts;
+  };
+  bool uncertainKept = !uncertain.empty();
   while (!pending.empty())
   {
     std::vector<std::int32_t> current = std::move(pending.back());
@@ -185,6 +208,20 @@ void BreakCycles(const ConvexCells& cells, const ScreenView& view, const Predece
     {
       order.push_back(current[0]);
       continue;
+    }
+    if (uncertainKept)
+    {
+      // The first component still holds its uncertain edges: split it without them.
+      uncertainKept = false;
+      auto parts = split(current);
+      if (parts.size() > 1)
+      {
+        for (auto it = parts.rbegin(); it != parts.rend(); ++it)
+        {
+          pending.push_back(std::move(*it));
+        }
+        continue;
+      }
     }
     size_t pick = 0;
     double pickFront = -Infinity;
@@ -202,14 +239,7 @@ void BreakCycles(const ConvexCells& cells, const ScreenView& view, const Predece
     ++statistics.CyclesBroken;
     current.erase(current.begin() + pick);
 
-    const std::int32_t stamp = nextStamp++;
-    for (std::int32_t c : current)
-    {
-      stamps[c] = stamp;
-    }
-    std::vector<std::vector<std::int32_t>> parts;
-    walker.Walk(graph, current, &stamps, stamp,
-      [&parts](const std::vector<std::int32_t>& part) { parts.push_back(part); });
+    auto parts = split(current);
     // Draw the parts in the order they came out: push them so the first is taken next.
     for (auto it = parts.rbegin(); it != parts.rend(); ++it)
     {
@@ -288,6 +318,22 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
     tags.clear();
   };
 
+  // Termination and the O(n^2) bound.  Every pass over the loop either draws a cell or
+  // tags a cell not yet tagged (a tagged one failing again is a cycle, and one is drawn),
+  // and tags are cleared only when a cell is drawn: so at most n passes between two cells
+  // drawn.  A pass may re-test pairs, though: a head P that passed Q1..Qk and then failed
+  // at Q comes back to the head once Q is drawn and would test Q1..Qk again -- O(n^3)
+  // pairs on adversarial input.  The cells behind P only ever leave (drawn, or moved to
+  // the head in front of P), and a pair's test result is fixed for the view, so the pairs
+  // P passed before it failed are remembered and not tested again.  Each ordered pair is
+  // then tested at most once: at most n (n - 1) tests in all.
+  std::unordered_set<std::uint64_t> passedBefore;
+  std::vector<vtkIdType> passedNow;
+  auto pairKey = [n](vtkIdType p, vtkIdType q) {
+    return static_cast<std::uint64_t>(p) * static_cast<std::uint64_t>(n) +
+      static_cast<std::uint64_t>(q);
+  };
+
   std::vector<vtkIdType> result;
   result.reserve(n);
   while (head != end)
@@ -295,6 +341,7 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
     const vtkIdType p = head;
     const double pFront = view.Extents[p].Z[0];
     vtkIdType failed = end;
+    passedNow.clear();
     for (vtkIdType q = next[p]; q != end; q = next[q])
     {
       const double qRear = view.Extents[q].Z[1];
@@ -306,10 +353,22 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
         }
         break; // unmoved and wholly in front of P: so are all after it
       }
+      if (!passedBefore.empty() && passedBefore.count(pairKey(p, q)))
+      {
+        continue;
+      }
       if (!TestPolyhedra(cells, view, p, q, &statistics.Pairs))
       {
         failed = q;
         break;
+      }
+      passedNow.push_back(q);
+    }
+    if (failed != end)
+    {
+      for (vtkIdType q : passedNow)
+      {
+        passedBefore.insert(pairKey(p, q));
       }
     }
     if (failed == end)
@@ -355,13 +414,27 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   using Edge = std::pair<std::int32_t, std::int32_t>; // first must be drawn before second
 
   // Face neighbours: the shared face's plane separates them; the one on the eye's side is
-  // in front.  A face seen edge-on orders nothing.
+  // in front.  A face seen edge-on orders nothing.  Nor does a face wholly behind the eye
+  // (perspective, the eye inside the grid): no viewing ray crosses it, and the relation
+  // across such faces -- the order along rays pointing backwards -- can close cycles with
+  // the one in front that would cost a visible pair its order when broken.
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   std::vector<std::int8_t> direction(shared.size(), 0);
   const double* model = view.Model.data();
+  auto inFront = [&view](vtkIdType point) { return view.Point(point)[2] > -HUGE_VAL; };
   vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
+      if (!view.Parallel)
+      {
+        const int* local;
+        const int nv = cells.FaceVertices(shared[i].A, shared[i].FaceOfA, local);
+        const auto* ids = cells.Points(shared[i].A);
+        if (std::none_of(local, local + nv, [&](int k) { return inFront(ids[k]); }))
+        {
+          continue;
+        }
+      }
       double normal[3], centroid[3];
       if (!cells.SharedFaceNormal(shared[i], model, normal, centroid))
       {
@@ -430,6 +503,12 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     {
       continue;
     }
+    // A cell wholly behind the eye is not seen: any order will do.
+    if (!view.Parallel &&
+      std::none_of(cells.Points(c), cells.Points(c) + cells.NumberOfPoints(c), inFront))
+    {
+      continue;
+    }
     boundaryCells.push_back(static_cast<std::int32_t>(c));
     const FacePlane* planes = cells.Planes(c);
     const vtkIdType* ids = cells.Points(c);
@@ -479,6 +558,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   {
     std::vector<CellPair> Pairs;
     std::vector<Edge> Edges;
+    std::vector<Edge> Uncertain; // also in Edges: relations of cells reaching behind the eye
     PairStatistics Statistics;
   };
   vtkSMPThreadLocal<Local> locals;
@@ -607,6 +687,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     for (vtkIdType k = begin; k < end; ++k)
     {
       const std::int32_t a = pairs[k].first, b = pairs[k].second;
+      const bool uncertain = view.Extents[a].BehindEye || view.Extents[b].BehindEye;
       switch (CompareCells(cells, view, a, b, &local.Statistics))
       {
         case Order::FirstBehind:
@@ -616,7 +697,11 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
           local.Edges.emplace_back(b, a);
           break;
         case Order::None:
-          break;
+          continue;
+      }
+      if (uncertain)
+      {
+        local.Uncertain.push_back(local.Edges.back());
       }
     }
   });
@@ -626,14 +711,20 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     pairEdges += local.Edges.size();
   }
   edges.reserve(edges.size() + pairEdges); // one allocation, not a doubling
+  std::vector<Edge> uncertain;
   for (Local& local : locals)
   {
+    uncertain.insert(uncertain.end(), local.Uncertain.begin(), local.Uncertain.end());
+    local.Uncertain.clear();
+    local.Uncertain.shrink_to_fit();
     statistics.Pairs.Add(local.Statistics);
     statistics.PairRelations += static_cast<long long>(local.Edges.size());
     edges.insert(edges.end(), local.Edges.begin(), local.Edges.end());
     local.Edges.clear();
     local.Edges.shrink_to_fit();
   }
+
+  std::sort(uncertain.begin(), uncertain.end());
 
   // A topological order of the relation, cycles broken by the paper's rule.
   Predecessors graph;
@@ -660,7 +751,8 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
         inner.reset(new ComponentWalker(n));
         stamps.assign(n, -1);
       }
-      BreakCycles(cells, view, graph, component, *inner, stamps, nextStamp, order, statistics);
+      BreakCycles(
+        cells, view, graph, uncertain, component, *inner, stamps, nextStamp, order, statistics);
     }
   });
   std::sort(statistics.CycleCells.begin(), statistics.CycleCells.end());

@@ -71,12 +71,18 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
   {
     const int* local;
     const int nv = std::min(cells.FaceVertices(q, f, local), 64);
+    double lo[2] = { Infinity, Infinity }, hi[2] = { -Infinity, -Infinity };
     for (int k = 0; k < nv; ++k)
     {
       const double* s = view.Point(ids[local[k]]);
       face[k][0] = s[0];
       face[k][1] = s[1];
       face[k][2] = s[2];
+      for (int j = 0; j < 2; ++j)
+      {
+        lo[j] = std::min(lo[j], s[j]);
+        hi[j] = std::max(hi[j], s[j]);
+      }
     }
     double normal[3], centroid[3];
     NewellNormal(face, nv, normal, centroid);
@@ -90,8 +96,11 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
     }
     // Inside: a x + b y + c z + d <= 0.
     const double rest = normal[0] * x + normal[1] * y + d;
-    const double scale = std::abs(normal[0]) + std::abs(normal[1]) + std::abs(normal[2]);
-    if (std::abs(normal[2]) <= 1e-12 * scale)
+    // Edge-on: the face's projected area (normal[2] / 2) is nothing against the square of
+    // its projected size.  (Not against |normal|: its x and y components carry the unit of
+    // Z, which is not that of x and y, and the test would change with the grid's scale.)
+    const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+    if (std::abs(normal[2]) <= 1e-12 * extent * extent)
     {
       if (rest > 0)
       {
@@ -533,7 +542,13 @@ bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view, vtkIdType p
   }
   if (!screen)
   {
-    return true; // the paper's "error" of test 5: no projected edges to intersect
+    // A vertex on or behind the eye plane (the eye inside the grid): the screen tests do
+    // not apply.  The paper's answer is "true" (its "error" of test 5: no projected edges
+    // to intersect); "false" where tests 3 and 4 prove the pair the other way round --
+    // unless one of the cells is wholly behind the eye, and so not seen at all.
+    const bool unseen = !(ep.Z[1] > -HUGE_VAL) || !(eq.Z[1] > -HUGE_VAL);
+    return unseen ||
+      (!BehindBackPlane(cells, view, q, p) && !InFrontOfFrontPlane(cells, view, q, p));
   }
   ++s.Reached[4];
   const int edge = EdgeIntersection(cells, view, p, q);

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(NNSVolumeUnitTests
+  Unit/TestBadInput.cxx
   Unit/TestExactSort.cxx
   Unit/TestOracle.cxx
   Unit/TestPairTests.cxx

@@ -810,25 +810,29 @@ inline vtkSmartPointer<vtkUnstructuredGrid> NonPlanarHexahedra(int n, double amp
  * The paper's Figure 4: three long thin boxes, each along one side of a triangle (circumradius
  * 1, in the plane z = 0) and extended past both corners, rising along its length so that near
  * every corner the end of one stick lies above the start of the next.  Seen from +z each stick
- * is over one and under the other: a cycle, so no order is correct.
+ * is over one and under the other: a cycle, so no order is correct.  With `sticks` > 3 the
+ * same around a regular polygon (rise and width in proportion to the side): one cycle of
+ * `sticks` cells.
  */
-inline vtkSmartPointer<vtkUnstructuredGrid> InterlockingSticks()
+inline vtkSmartPointer<vtkUnstructuredGrid> InterlockingSticks(int sticks = 3)
 {
   detail::Builder builder;
-  const double extension = 0.25; // past each corner, as a fraction of the side
-  const double rise = 0.6;       // height gained over one side
-  const double width = 0.12;     // square cross-section
-  double corners[3][2];
-  for (int c = 0; c < 3; ++c)
+  sticks = std::max(3, sticks);
+  const double side = 2.0 * std::sin(vtkMath::Pi() / sticks);
+  const double extension = 0.25;                   // past each corner, as a fraction of the side
+  const double rise = 0.6 / std::sqrt(3.0) * side;  // height gained over one side
+  const double width = 0.12 / std::sqrt(3.0) * side; // square cross-section
+  std::vector<std::array<double, 2>> corners(sticks);
+  for (int c = 0; c < sticks; ++c)
   {
-    const double angle = vtkMath::RadiansFromDegrees(90.0 + 120.0 * c);
+    const double angle = vtkMath::RadiansFromDegrees(90.0 + 360.0 / sticks * c);
     corners[c][0] = std::cos(angle);
     corners[c][1] = std::sin(angle);
   }
-  for (int s = 0; s < 3; ++s)
+  for (int s = 0; s < sticks; ++s)
   {
-    const double* from = corners[s];
-    const double* to = corners[(s + 1) % 3];
+    const double* from = corners[s].data();
+    const double* to = corners[(s + 1) % sticks].data();
     // Edge vectors of the box: along the stick (rising), across it, and up.
     double along[3] = { to[0] - from[0], to[1] - from[1], rise };
     double across[3] = { -(to[1] - from[1]), to[0] - from[0], 0.0 };
