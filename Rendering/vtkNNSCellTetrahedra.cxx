@@ -30,6 +30,7 @@ void CellTetrahedra::Build(vtkDataSet* input)
   this->MaximumEdgeLength = 0;
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(input);
   CellChecker checker(input);
+  vtkIdType defects[static_cast<int>(CellDefect::Count)] = {};
   std::vector<std::vector<vtkIdType>> faces;
   std::vector<vtkIdType> face;
 
@@ -37,7 +38,9 @@ void CellTetrahedra::Build(vtkDataSet* input)
   {
     // The cells the sort leaves out (CellChecker) are not split either: nothing of them is
     // drawn, and nothing of them (an edge length, say) affects how the rest is drawn.
-    const bool valid = checker.Check(c) == CellDefect::None;
+    const CellDefect defect = checker.Check(c);
+    ++defects[static_cast<int>(defect)];
+    const bool valid = defect == CellDefect::None;
     const CellShape* shape = checker.Shape;
     const vtkIdType npts = checker.NumberOfPoints;
     const vtkIdType* pts = checker.PointIds;
@@ -151,6 +154,7 @@ void CellTetrahedra::Build(vtkDataSet* input)
   {
     box.GetBounds(this->Bounds);
   }
+  this->SkipReason = DescribeDefects(defects);
 }
 
 //------------------------------------------------------------------------------

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 class vtkDataSet;
@@ -43,8 +44,11 @@ inline double Orientation(const double* a, const double* b, const double* c, con
 class CellTetrahedra
 {
 public:
-  /// Split every cell of input that is a linear 3-D cell; other cells get no tetrahedra.
+  /// Split every cell of input that the sort takes (CellChecker); others get no tetrahedra.
   void Build(vtkDataSet* input);
+
+  /// The cells left out by the last Build, in words ("2 not linear 3-D cells, ..."), or "".
+  const std::string& GetSkipReason() const { return this->SkipReason; }
 
   vtkIdType GetNumberOfTetrahedra() const
   {
@@ -70,6 +74,7 @@ public:
   }
 
 private:
+  std::string SkipReason;
   std::vector<vtkIdType> Offsets;
   std::vector<std::array<vtkIdType, 4>> Tetrahedra;
   // Faces shared by two tetrahedra of one cell, for ordering them.

@@ -396,7 +396,16 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
   {
     if (!internals.WarnedNoCells)
     {
-      vtkErrorMacro(<< "The input has no 3-D cells to render.");
+      if (input->GetNumberOfCells() == 0)
+      {
+        vtkErrorMacro(<< "The input has no cells to render.");
+      }
+      else
+      {
+        vtkErrorMacro(<< "The input has no 3-D cells to render: all its "
+                      << input->GetNumberOfCells() << " cells are left out ("
+                      << internals.Tetrahedra.GetSkipReason() << ").");
+      }
       internals.WarnedNoCells = true;
     }
     return;

@@ -479,6 +479,24 @@ const int* ConvexCells::Edge(vtkIdType c, int e) const
 }
 
 //------------------------------------------------------------------------------
+std::string DescribeDefects(const vtkIdType counts[static_cast<int>(CellDefect::Count)])
+{
+  static const char* const what[] = { "", "not linear 3-D cells", "with point ids out of range",
+    "polyhedra with a bad face list", "with NaN or infinite coordinates",
+    "with coordinates beyond 1e100 or a size below 1e-100", "of zero volume",
+    "not convex (faces fold over)" };
+  std::string text;
+  for (int d = 1; d < static_cast<int>(CellDefect::Count); ++d)
+  {
+    if (counts[d])
+    {
+      text += (text.empty() ? "" : ", ") + std::to_string(counts[d]) + " " + what[d];
+    }
+  }
+  return text;
+}
+
+//------------------------------------------------------------------------------
 CellChecker::CellChecker(vtkDataSet* input)
   : Input(input)
   , Grid(vtkUnstructuredGrid::SafeDownCast(input))
@@ -590,22 +608,7 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   {
     this->NumberOfSkipped += count;
   }
-  std::string reason;
-  auto add = [&reason](vtkIdType count, const char* what) {
-    if (count)
-    {
-      reason += (reason.empty() ? "" : ", ") + std::to_string(count) + " " + what;
-    }
-  };
-  add(defects[static_cast<int>(CellDefect::NotLinear3D)], "not linear 3-D cells");
-  add(defects[static_cast<int>(CellDefect::BadIds)], "with point ids out of range");
-  add(defects[static_cast<int>(CellDefect::BadFaces)], "polyhedra with a bad face list");
-  add(defects[static_cast<int>(CellDefect::NonFinite)], "with NaN or infinite coordinates");
-  add(defects[static_cast<int>(CellDefect::OutOfRange)],
-    "with coordinates beyond 1e100 or a size below 1e-100");
-  add(defects[static_cast<int>(CellDefect::ZeroVolume)], "of zero volume");
-  add(defects[static_cast<int>(CellDefect::NonConvex)], "not convex (faces fold over)");
-  this->SkipReason = reason;
+  this->SkipReason = DescribeDefects(defects);
 
   this->FindSharedFaces(input);
   return this->GetNumberOfCells();

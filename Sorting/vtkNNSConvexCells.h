@@ -87,6 +87,10 @@ enum class CellDefect
   Count
 };
 
+/// "2 with NaN or infinite coordinates, 1 of zero volume": counts (by CellDefect) in words.
+NNSVOLUMESORTING_EXPORT std::string DescribeDefects(
+  const vtkIdType counts[static_cast<int>(CellDefect::Count)]);
+
 /**
  * The check of one cell that decides whether the sort (and so the renderer) takes it: the
  * ids before any point is read through them, the polyhedron's faces, then the geometry:

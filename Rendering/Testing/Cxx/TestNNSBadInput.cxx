@@ -201,9 +201,10 @@ int TestNNSBadInput(int, char*[])
       std::function<void(vtkNNSProjectedTetrahedraMapper*)> SetUp;
     };
     const Case cases[] = {
-      { "an empty grid", empty, "no 3-D cells", nullptr },
-      { "points but no cells", pointsOnly, "no 3-D cells", nullptr },
-      { "only 2-D cells, lines and a polyvertex", flat, "no 3-D cells", nullptr },
+      { "an empty grid", empty, "The input has no cells to render.", nullptr },
+      { "points but no cells", pointsOnly, "The input has no cells to render.", nullptr },
+      { "only 2-D cells, lines and a polyvertex", flat,
+        "no 3-D cells to render: all its 4 cells are left out (4 not linear 3-D cells)", nullptr },
       { "no scalars", noScalars, "without scalars", nullptr },
       { "a missing named array", grid, "No point array named 'Nope'",
         [](vtkNNSProjectedTetrahedraMapper* mapper) {

@@ -164,9 +164,100 @@ class CommandLine(unittest.TestCase):
         output = self.path("mixed2d.png")
         code, _out, err = run("render", self.path("mixed2d.vtu"), "-o", output, "--size", "160", "120")
         self.assertEqual(code, 0, err)
-        self.assertIn("skipping 20 of", err)
+        self.assertIn("Skipped 20 of", err)
+        self.assertIn("20 not linear 3-D cells", err)
         self.assertEqual(len(err.strip().splitlines()), 1, err)
         self.assertPicture(output)
+
+    def write(self, grid, name):
+        writer = vtk.vtkXMLUnstructuredGridWriter()
+        writer.SetFileName(self.path(name))
+        writer.SetInputData(grid)
+        writer.Write()
+        return self.path(name)
+
+    def test_grids_that_cannot_be_drawn(self):
+        points_only = vtk.vtkUnstructuredGrid()
+        points_only.SetPoints(self.grid.GetPoints())
+        no_arrays = vtk.vtkUnstructuredGrid()
+        no_arrays.DeepCopy(self.grid)
+        no_arrays.GetPointData().Initialize()
+        no_arrays.GetCellData().Initialize()
+        # Only bad 3-D cells: NaN coordinates, a repeated point.
+        all_bad = vtk.vtkUnstructuredGrid()
+        all_bad.DeepCopy(self.grid)
+        nan = all_bad.GetPoints().InsertNextPoint(float("nan"), 0, 0)
+        for i in range(all_bad.GetPointData().GetNumberOfArrays()):
+            array = all_bad.GetPointData().GetArray(i)
+            array.InsertNextTuple([0.0] * array.GetNumberOfComponents())
+        cells = vtk.vtkCellArray()
+        cells.InsertNextCell(4, [0, 1, 2, nan])
+        cells.InsertNextCell(4, [0, 1, 1, 2])
+        all_bad.SetCells(vtk.VTK_TETRA, cells)
+        all_bad.GetCellData().Initialize()
+        cases = {
+            self.write(vtk.vtkUnstructuredGrid(), "empty.vtu"): "an empty grid",
+            self.write(points_only, "points.vtu"): "points but no cells",
+            self.write(no_arrays, "noarrays.vtu"): "no point or cell arrays",
+            self.write(all_bad, "allbad.vtu"): "no 3-D cells to render: all its 2 cells are left out",
+        }
+        for name, message in cases.items():
+            code, _out, err = run("render", name, "-o", self.path("x.png"), "--size", "64", "64")
+            self.assertNotEqual(code, 0, name)
+            self.assertIn(message, err)
+            self.assertNotIn("Traceback", err)
+            self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertIn("1 with NaN or infinite coordinates, 1 of zero volume", err)
+
+    def test_bad_cells_and_values_among_good_ones(self):
+        """A warning line names what was left out; the picture is that of the rest."""
+        clean = self.write(self.grid, "clean.vtu")
+        bad = vtk.vtkUnstructuredGrid()
+        bad.DeepCopy(self.grid)
+        points = bad.GetPoints()
+        extra = [points.InsertNextPoint(float("nan"), 0, 0),
+                 points.InsertNextPoint(0, float("inf"), 0),
+                 points.InsertNextPoint(0, 0, 1e200)]
+        data = bad.GetPointData()
+        for i in range(data.GetNumberOfArrays()):
+            for _ in extra:  # values within the range, so that the colour map stays the same
+                data.GetArray(i).InsertNextTuple(data.GetArray(i).GetTuple(0))
+        for point in extra:
+            bad.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, point])
+        bad.InsertNextCell(vtk.VTK_TETRA, 4, [0, 0, 1, 2])
+        bad.InsertNextCell(vtk.VTK_TETRA, 4, [0, 1, 2, 10 ** 9])
+        bad.InsertNextCell(vtk.VTK_TRIANGLE, 3, [0, 1, 2])
+        for i in range(bad.GetCellData().GetNumberOfArrays()):
+            array = bad.GetCellData().GetArray(i)
+            for _ in range(6):
+                array.InsertNextTuple(array.GetTuple(0))
+        bad_name = self.write(bad, "bad.vtu")
+        size = ["--size", "160", "120"]
+        code, _out, err = run("render", clean, "-o", self.path("clean.png"), *size)
+        self.assertEqual(code, 0, err)
+        self.assertEqual(err.strip(), "")
+        code, _out, err = run("render", bad_name, "-o", self.path("bad.png"), *size)
+        self.assertEqual(code, 0, err)
+        lines = err.strip().splitlines()
+        self.assertEqual(len(lines), 1, err)
+        for reason in ("Skipped 6 of", "1 not linear 3-D cells", "1 with point ids out of range",
+                       "2 with NaN or infinite coordinates", "1 with coordinates beyond 1e100",
+                       "1 of zero volume"):
+            self.assertIn(reason, lines[0])
+        self.assertTrue(np.array_equal(read_png(self.path("clean.png")),
+                                       read_png(self.path("bad.png"))))
+        # NaN and infinite scalars: drawn transparent there, with a warning.
+        values = vtk.vtkUnstructuredGrid()
+        values.DeepCopy(self.grid)
+        scalars = values.GetPointData().GetScalars() or values.GetPointData().GetArray(0)
+        for i in range(0, values.GetNumberOfPoints(), 7):
+            scalars.SetComponent(i, 0, float("nan") if i % 2 else float("inf"))
+        code, _out, err = run("render", self.write(values, "nan.vtu"), "-o", self.path("nan.png"),
+                              *size)
+        self.assertEqual(code, 0, err)
+        self.assertIn("have NaN or infinite scalars: drawn transparent there", err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertPicture(self.path("nan.png"))
 
     def test_camera_file_and_stats(self):
         camera = self.path("camera.json")

@@ -6,6 +6,7 @@ vtkNNSProjectedTetrahedraMapper and the exact visibility sort, headless.
 
 import argparse
 import json
+import math
 import os
 import sys
 
@@ -152,8 +153,18 @@ def read_grid(path):
     if failed or output is None:
         raise UserError(f"{path}: could not be read (corrupt or truncated?)")
     grid = _merge(output)
+    if grid.GetNumberOfCells() == 0 and extension in (".vtu", ".pvtu", ".vtm"):
+        # VTK's XML readers give an empty grid, without an error, for a file cut short.
+        with open(path, "rb") as handle:
+            handle.seek(max(0, os.path.getsize(path) - 256))
+            if b"</VTKFile>" not in handle.read():
+                raise UserError(f"{path}: truncated (no closing </VTKFile>): "
+                                "no cells could be read from it")
     if grid.GetNumberOfCells() == 0:
-        raise UserError(f"{path}: no cells could be read from it (empty, truncated or corrupt?)")
+        if grid.GetNumberOfPoints() > 0:
+            raise UserError(f"{path}: {grid.GetNumberOfPoints()} points but no cells: "
+                            "nothing to render")
+        raise UserError(f"{path}: an empty grid (no points, no cells)")
     return grid
 
 
@@ -189,7 +200,9 @@ def _build_property(args, grid, kind, name):
     from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
 
     data = (grid.GetPointData() if kind == "point" else grid.GetCellData()).GetArray(name)
-    low, high = args.range if args.range else data.GetRange(-1 if data.GetNumberOfComponents() > 1 else 0)
+    # The finite range: NaN and infinite values are drawn transparent by the mapper.
+    low, high = args.range if args.range else \
+        data.GetFiniteRange(-1 if data.GetNumberOfComponents() > 1 else 0)
     span = (high - low) or 1.0
     colour = vtkColorTransferFunction()
     for t, r, g, b in COLORMAPS[args.colormap]:
@@ -203,9 +216,15 @@ def _build_property(args, grid, kind, name):
     if args.unit_distance:
         prop.SetScalarOpacityUnitDistance(args.unit_distance)
     else:
-        b = grid.GetBounds()
-        diagonal = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
-        prop.SetScalarOpacityUnitDistance(max(diagonal / 10.0, 1e-12))
+        # The size of what is drawn: the mapper's bounds leave out the cells it cannot draw
+        # (a stray NaN or far-off point must not make the grid transparent).
+        from .NNSVolumeRendering import vtkNNSProjectedTetrahedraMapper
+        mapper = vtkNNSProjectedTetrahedraMapper()
+        mapper.SetInputData(grid)
+        b = mapper.GetBounds()
+        diagonal = math.sqrt(sum((b[2 * k + 1] - b[2 * k]) ** 2 for k in range(3))) \
+            if b[0] <= b[1] else 1.0
+        prop.SetScalarOpacityUnitDistance(max(diagonal / 10.0, 1e-300))
     return prop
 
 
@@ -267,6 +286,21 @@ class _Progress:
             if percent >= 100:
                 sys.stderr.write("\n")
             sys.stderr.flush()
+
+
+class _Messages:
+    """An observer of VTK warnings or errors keeping each message's text once, without the
+    "Warning: In file, line" header and the object's address."""
+
+    def __init__(self):
+        from vtkmodules.util.vtkConstants import VTK_STRING
+        self.CallDataType = VTK_STRING  # VTK then passes the message text to __call__
+        self.texts = []
+
+    def __call__(self, _caller, _event, text=None):
+        text = " ".join((text or "").split("): ", 1)[-1].split())
+        if text and text not in self.texts:
+            self.texts.append(text)
 
 
 def _render_with(mapper, grid, prop, args, kind, name, progress=None):
@@ -335,10 +369,6 @@ def _render(args):
     solid = _count_3d(grid)
     if solid == 0:
         raise UserError(f"{args.input or 'the grid'}: no 3-D cells to volume-render")
-    skipped = grid.GetNumberOfCells() - solid
-    if skipped and not args.quiet:
-        print(f"nnsvolume: warning: skipping {skipped} of {grid.GetNumberOfCells()} cells "
-              "that are not 3-D cells (points, lines, polygons, higher-order cells)", file=sys.stderr)
     kind, name = _choose_array(grid, args.array)
     prop = _build_property(args, grid, kind, name)
 
@@ -347,11 +377,20 @@ def _render(args):
     mapper.SetColorMethod(COLOR_METHODS[args.color_method])
     sort = vtkNNSVisibilitySort()
     getattr(sort, SORTS[args.sort])()
-    # The one-line warning above replaces the sort's own.
-    sort.AddObserver(vtkCommand.WarningEvent, lambda *_: None)
     mapper.SetVisibilitySort(sort)
+    # The sort's and the mapper's warnings (cells left out, NaN scalars, far non-planar
+    # faces) and errors, each printed once as one line.
+    warnings, errors = _Messages(), _Messages()
+    for source in (sort, mapper):
+        source.AddObserver(vtkCommand.WarningEvent, warnings)
+        source.AddObserver(vtkCommand.ErrorEvent, errors)
     progress = _Progress("rendering", not args.quiet)
     pixels, camera, _window = _render_with(mapper, grid, prop, args, kind, name, progress)
+    if errors.texts:
+        raise UserError(f"{args.input or 'the grid'}: {errors.texts[0]}")
+    if not args.quiet:
+        for text in warnings.texts:
+            print(f"nnsvolume: warning: {text}", file=sys.stderr)
 
     if args.save_camera:
         _save_camera(camera, args.save_camera)
