@@ -99,8 +99,8 @@ const PrismTables<6>& HexagonalPrism()
 }
 
 // The three smallest vertex ids and the count identify a face for matching; equal keys
-// are then compared in full.  Id is std::int32_t when the point ids fit (20 bytes a key
-// instead of 32: the keys are the largest transient of the preparation).
+// are then compared in full.  Id is ConvexCells::PointId (32 bits: 20 bytes a key instead
+// of 32; the keys are the largest transient of the preparation).
 template <typename Id>
 struct FaceKey
 {
@@ -434,7 +434,7 @@ void NewellNormal(const double (*p)[3], int n, double normal[3], double centroid
 //------------------------------------------------------------------------------
 int ConvexCells::NumberOfFaces(vtkIdType c) const
 {
-  const CellShape* shape = this->Shapes[c];
+  const CellShape* shape = this->Shape(c);
   if (shape)
   {
     return shape->NumberOfFaces;
@@ -445,7 +445,7 @@ int ConvexCells::NumberOfFaces(vtkIdType c) const
 //------------------------------------------------------------------------------
 int ConvexCells::FaceVertices(vtkIdType c, int f, const int*& vertices) const
 {
-  const CellShape* shape = this->Shapes[c];
+  const CellShape* shape = this->Shape(c);
   if (shape)
   {
     vertices = shape->FaceVertices + shape->FaceOffsets[f];
@@ -459,7 +459,7 @@ int ConvexCells::FaceVertices(vtkIdType c, int f, const int*& vertices) const
 //------------------------------------------------------------------------------
 int ConvexCells::NumberOfEdges(vtkIdType c) const
 {
-  const CellShape* shape = this->Shapes[c];
+  const CellShape* shape = this->Shape(c);
   if (shape)
   {
     return shape->NumberOfEdges;
@@ -470,7 +470,7 @@ int ConvexCells::NumberOfEdges(vtkIdType c) const
 //------------------------------------------------------------------------------
 const int* ConvexCells::Edge(vtkIdType c, int e) const
 {
-  const CellShape* shape = this->Shapes[c];
+  const CellShape* shape = this->Shape(c);
   if (shape)
   {
     return shape->Edges + 2 * e;
@@ -563,6 +563,14 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   this->PointOffsets.push_back(0);
 
   const vtkIdType numberOfCells = input->GetNumberOfCells();
+  const vtkIdType limit = std::numeric_limits<std::int32_t>::max();
+  if (numberOfCells > limit || input->GetNumberOfPoints() > limit)
+  {
+    this->NumberOfSkipped = numberOfCells;
+    this->SkipReason = "the grid has more than 2^31 - 1 cells or points, more than the sort's "
+                       "32-bit indices hold";
+    return 0;
+  }
   vtkIdType defects[static_cast<int>(CellDefect::Count)] = {};
   this->CellIds.reserve(numberOfCells);
   this->Shapes.reserve(numberOfCells);
@@ -593,8 +601,16 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
       this->PolyShapes.push_back(std::move(checker.Poly));
     }
 
-    this->CellIds.push_back(cellId);
-    this->Shapes.push_back(shape);
+    this->CellIds.push_back(static_cast<std::int32_t>(cellId));
+    std::uint8_t index = 0;
+    while (shape && this->ShapeTable[index] != shape)
+    {
+      if (!this->ShapeTable[++index])
+      {
+        this->ShapeTable[index] = shape; // at most the 7 fixed-topology types
+      }
+    }
+    this->Shapes.push_back(index);
     this->PointIds.insert(this->PointIds.end(), pts, pts + npts);
     this->PointOffsets.push_back(static_cast<vtkIdType>(this->PointIds.size()));
   }
@@ -627,7 +643,7 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
     std::vector<vtkIdType> ids;
     for (vtkIdType c = 0; c < numberOfCells; ++c)
     {
-      const vtkIdType* points = this->Points(c);
+      const PointId* points = this->Points(c);
       const int faces = this->NumberOfFaces(c);
       for (int f = 0; f < faces; ++f)
       {
@@ -687,14 +703,7 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
       i = j;
     }
   };
-  if (input->GetNumberOfPoints() <= std::numeric_limits<std::int32_t>::max())
-  {
-    matchFaces(std::int32_t{});
-  }
-  else
-  {
-    matchFaces(vtkIdType{});
-  }
+  matchFaces(PointId{});
 
   // Orient each shared face once: does the Newell normal of A's vertex order point out of
   // A?  A face of no area cannot order its cells; both become boundary cells instead.
@@ -860,10 +869,9 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
 //------------------------------------------------------------------------------
 size_t ConvexCells::GetMemorySize() const
 {
-  size_t bytes = this->CellIds.capacity() * sizeof(vtkIdType) +
+  size_t bytes = this->CellIds.capacity() * sizeof(std::int32_t) +
     this->PointOffsets.capacity() * sizeof(vtkIdType) +
-    this->PointIds.capacity() * sizeof(vtkIdType) +
-    this->Shapes.capacity() * sizeof(const CellShape*) +
+    this->PointIds.capacity() * sizeof(PointId) + this->Shapes.capacity() +
     this->PolyIndex.capacity() * sizeof(std::int32_t) + this->Boundary.capacity() +
     this->SharedFaces.capacity() * sizeof(SharedFace) +
     this->PlaneOffsets.capacity() * sizeof(vtkIdType) +

@@ -153,11 +153,14 @@ public:
 
   /// The input id of cell c.
   vtkIdType InputId(vtkIdType c) const { return this->CellIds[c]; }
+  /// Point ids are kept in 32 bits (Build refuses grids of more than 2^31 - 1 points or
+  /// cells): 16 bytes a tetrahedron less than vtkIdType.
+  using PointId = std::int32_t;
   int NumberOfPoints(vtkIdType c) const
   {
     return static_cast<int>(this->PointOffsets[c + 1] - this->PointOffsets[c]);
   }
-  const vtkIdType* Points(vtkIdType c) const { return this->PointIds.data() + this->PointOffsets[c]; }
+  const PointId* Points(vtkIdType c) const { return this->PointIds.data() + this->PointOffsets[c]; }
 
   int NumberOfFaces(vtkIdType c) const;
   /// Local vertex indices of face f of cell c; returns the count.
@@ -194,10 +197,13 @@ public:
 private:
   void FindSharedFaces(vtkDataSet* input);
 
-  std::vector<vtkIdType> CellIds;
+  std::vector<std::int32_t> CellIds;
   std::vector<vtkIdType> PointOffsets;
-  std::vector<vtkIdType> PointIds;
-  std::vector<const CellShape*> Shapes; // nullptr for polyhedra
+  std::vector<PointId> PointIds;
+  // Per cell an index into ShapeTable (1 byte, not an 8-byte pointer); 0 for polyhedra.
+  std::vector<std::uint8_t> Shapes;
+  const CellShape* ShapeTable[8] = {};
+  const CellShape* Shape(vtkIdType c) const { return this->ShapeTable[this->Shapes[c]]; }
   // Polyhedra: per cell an index into PolyShapes, -1 for other cells.
   std::vector<std::int32_t> PolyIndex;
   std::vector<PolyShape> PolyShapes;

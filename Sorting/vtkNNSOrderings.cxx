@@ -24,7 +24,7 @@ void ZExtent(const ConvexCells& cells, const ScreenView& view, vtkIdType c, doub
 {
   front = Infinity;
   rear = -Infinity;
-  const vtkIdType* ids = cells.Points(c);
+  const ConvexCells::PointId* ids = cells.Points(c);
   for (int i = 0; i < cells.NumberOfPoints(c); ++i)
   {
     const double z = view.Point(ids[i])[2];
@@ -511,7 +511,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
     boundaryCells.push_back(static_cast<std::int32_t>(c));
     const FacePlane* planes = cells.Planes(c);
-    const vtkIdType* ids = cells.Points(c);
+    const ConvexCells::PointId* ids = cells.Points(c);
     bool behind = false;
     for (int f = 0; f < cells.NumberOfFaces(c); ++f)
     {

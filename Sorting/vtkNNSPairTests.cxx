@@ -54,7 +54,7 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
   double y, double& zmin, double& zmax)
 {
   const int n = cells.NumberOfPoints(q);
-  const vtkIdType* ids = cells.Points(q);
+  const ConvexCells::PointId* ids = cells.Points(q);
   double centre[3] = { 0, 0, 0 };
   for (int i = 0; i < n; ++i)
   {
@@ -335,7 +335,7 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
       }
       Extent& e = this->Extents[c];
       e = Extent();
-      const vtkIdType* ids = cells.Points(c);
+      const ConvexCells::PointId* ids = cells.Points(c);
       for (int i = 0; i < cells.NumberOfPoints(c); ++i)
       {
         e.Add(this->Point(ids[i]));
@@ -365,7 +365,7 @@ bool SeparatedByFace(const ConvexCells& cells, const ScreenView& view, vtkIdType
 {
   const FacePlane* planes = cells.Planes(owner);
   const int faces = cells.NumberOfFaces(owner);
-  const vtkIdType* ids = cells.Points(other);
+  const ConvexCells::PointId* ids = cells.Points(other);
   const int n = cells.NumberOfPoints(other);
   for (int f = 0; f < faces; ++f)
   {
@@ -411,8 +411,8 @@ int EdgeIntersection(const ConvexCells& cells, const ScreenView& view, vtkIdType
   // Test 5: intersect the projected edges of P with those of Q; at a crossing the
   // polyhedron whose Z there is nearer the eye is in front.  Equal Z (a shared edge or
   // vertex) says nothing: keep looking for an inequality.
-  const vtkIdType* pIds = cells.Points(p);
-  const vtkIdType* qIds = cells.Points(q);
+  const ConvexCells::PointId* pIds = cells.Points(p);
+  const ConvexCells::PointId* qIds = cells.Points(q);
   const int pEdges = cells.NumberOfEdges(p);
   const int qEdges = cells.NumberOfEdges(q);
   for (int i = 0; i < pEdges; ++i)
