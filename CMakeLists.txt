@@ -20,6 +20,7 @@ include(CTest)
 option(NNSVOLUME_WRAP_PYTHON "Build the nnsvolume Python package" ON)
 option(NNSVOLUME_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (needs the VTK of ParaView 5.11)" ON)
 option(NNSVOLUME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (make test-sanitize)" OFF)
+option(NNSVOLUME_FUZZ "Build the libFuzzer harness of the sort, Testing/Fuzz (Clang only; make test-fuzz)" OFF)
 
 if (NNSVOLUME_SANITIZE)
   # Our code only: VTK's libraries are not instrumented.  Python and pvpython are not
@@ -34,6 +35,23 @@ if (NNSVOLUME_SANITIZE)
   get_filename_component(asan_runtime "${asan_runtime}" REALPATH)
   get_filename_component(ubsan_runtime "${ubsan_runtime}" REALPATH)
   set(NNSVOLUME_SANITIZER_PRELOAD "${asan_runtime}:${ubsan_runtime}")
+endif ()
+
+if (NNSVOLUME_FUZZ)
+  # libFuzzer ships with Clang only.  All of our code gets the coverage instrumentation
+  # that guides the fuzzer (fuzzer-no-link) and ASan + UBSan to turn silent memory errors
+  # and undefined behaviour into findings; only the harness links libFuzzer's main().
+  if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NNSVOLUME_FUZZ needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+      "configure with CC=clang-14 CXX=clang++-14 (Module/install-fuzz-dependencies.sh "
+      "installs them), or run make test-fuzz.")
+  endif ()
+  if (NNSVOLUME_SANITIZE)
+    message(FATAL_ERROR "NNSVOLUME_FUZZ already builds with ASan and UBSan: leave NNSVOLUME_SANITIZE off.")
+  endif ()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif ()
 
 # The one VTK: ParaView 5.11's (VTK 9.2) by default; any VTK >= 9.1 through VTK_DIR.
@@ -89,6 +107,11 @@ endif ()
 if (NNSVOLUME_BUILD_PARAVIEW_PLUGIN AND NNSVOLUME_PARAVIEW_CMAKE_DIR AND
     VTK_DIR STREQUAL "${NNSVOLUME_PARAVIEW_CMAKE_DIR}/vtk")
   add_subdirectory(Wrapping/ParaView)
+endif ()
+
+# The fuzz harness does not need BUILD_TESTING (nor GoogleTest).
+if (NNSVOLUME_FUZZ)
+  add_subdirectory(Testing/Fuzz)
 endif ()
 
 if (BUILD_TESTING)

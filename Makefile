@@ -6,6 +6,7 @@
 #   make install   installs into /usr/local (PREFIX=...)
 #   make test-vtk91  builds and tests against Debian's plain VTK 9.1 (part of make test)
 #   make test-sanitize  the whole suite with AddressSanitizer + UBSan (build-asan/)
+#   make test-fuzz   replays the fuzz corpus, then fuzzes the sort FUZZ_SECONDS (build-fuzz/)
 #
 # Debian's VTK and ParaView are built for X only (no OSMesa, no EGL), so every render, in
 # the tests too, runs on Mesa's llvmpipe inside an Xvfb server started by xvfb-run.
@@ -23,7 +24,7 @@ VTK91 := $(CURDIR)/$(BUILD_DIR)/vtk9.1
 VTK91_LIB := $(VTK91)/prefix/usr/lib/$(MULTIARCH)
 VTK91_ENV := LD_LIBRARY_PATH=$(VTK91_LIB)
 
-.PHONY: all deps configure build demo test test-vtk91 test-sanitize install clean
+.PHONY: all deps fuzz-deps configure build demo test test-vtk91 test-sanitize test-fuzz install clean
 
 all: build
 
@@ -78,6 +79,38 @@ test-sanitize: deps
 	  -DNNSVOLUME_SANITIZE=ON
 	$(SANITIZE_ENV) cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
+
+# libFuzzer on the sort (Testing/Fuzz/FuzzSort.cxx), our code built by Clang with ASan and
+# UBSan; only the harness and the Sorting module are built.  The corpus in the repository
+# is replayed first (every seed must pass), then the fuzzer runs FUZZ_SECONDS on a scratch
+# copy of it, so new inputs never land in the source tree.  Any crash, leak, UBSan report,
+# broken check (abort), timeout or out-of-memory fails the target; the input is left in
+# $(FUZZ_DIR)/findings/.
+FUZZ_DIR := build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_JOBS ?= 2
+FUZZ_HARNESS := $(FUZZ_DIR)/Testing/Fuzz/NNSVolumeFuzzSort
+FUZZ_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/Testing/Sanitizers/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+FUZZ_FLAGS := -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+fuzz-deps: deps
+	@sh Module/install-fuzz-dependencies.sh
+test-fuzz: fuzz-deps
+	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_DIR) -G Ninja \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DPython3_EXECUTABLE=$(PYTHON) \
+	  -DBUILD_TESTING=OFF \
+	  -DNNSVOLUME_WRAP_PYTHON=OFF \
+	  -DNNSVOLUME_BUILD_PARAVIEW_PLUGIN=OFF \
+	  -DNNSVOLUME_FUZZ=ON
+	cmake --build $(FUZZ_DIR) -j $(FUZZ_JOBS) --target NNSVolumeFuzzSort
+	$(FUZZ_ENV) $(FUZZ_HARNESS) $(FUZZ_FLAGS) Testing/Fuzz/corpus/*
+	rm -rf $(FUZZ_DIR)/corpus $(FUZZ_DIR)/findings
+	mkdir -p $(FUZZ_DIR)/corpus $(FUZZ_DIR)/findings
+	cp Testing/Fuzz/corpus/* $(FUZZ_DIR)/corpus/
+	$(FUZZ_ENV) $(FUZZ_HARNESS) $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) \
+	  -artifact_prefix=$(CURDIR)/$(FUZZ_DIR)/findings/ $(FUZZ_DIR)/corpus
 
 install: build
 	cmake --install $(BUILD_DIR)
