@@ -54,6 +54,13 @@ constexpr vtkIdType MaxSoupCells = 48;
 constexpr vtkIdType MaxListCells = 48;  // NNS_LIST only up to this many cells
 constexpr vtkIdType MaxSortCells = 4096; // .vtu grids larger than this are not sorted
 
+// NNSVOLUME_FUZZ_VERBOSE=1: one line per method and input (to check what seeds reach).
+bool Verbose()
+{
+  static const bool verbose = std::getenv("NNSVOLUME_FUZZ_VERBOSE") != nullptr;
+  return verbose;
+}
+
 [[noreturn]] void Fail(const char* method, const std::string& what)
 {
   std::fprintf(stderr, "FuzzSort: %s: %s\n", method, what.c_str());
@@ -884,6 +891,15 @@ void SortAndCheck(vtkUnstructuredGrid* grid, const View& view)
     const std::vector<vtkIdType> order = Traverse(sort);
     CheckOrder(name, grid, sortable, expected, order, sort);
     CheckStatistics(name, m, sort, expected);
+    if (Verbose())
+    {
+      std::fprintf(stderr, "%s: %lld cells, %lld sorted, %lld skipped, %lld pairs tested, "
+        "%lld cycles broken\n", name, static_cast<long long>(n),
+        static_cast<long long>(order.size()),
+        static_cast<long long>(sort->GetNumberOfSkippedCells()),
+        static_cast<long long>(sort->GetNumberOfPairsTested(1)),
+        static_cast<long long>(sort->GetNumberOfCyclesBroken()));
+    }
     // Nothing changed: the same order again, not sorted anew.
     if (k == 0 && Traverse(sort) != order)
     {
