@@ -935,8 +935,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
       text = VTUPrefix + text + VTUSuffix;
     }
     grid = ReadVTU(text);
-    if (!grid || grid->GetNumberOfCells() > MaxSortCells || !WellFormed(grid))
+    if (!grid || grid->GetNumberOfCells() > MaxSortCells)
     {
+      return 0;
+    }
+    if (!WellFormed(grid))
+    {
+      if (Verbose())
+      {
+        std::fprintf(stderr, "the reader's grid breaks vtkUnstructuredGrid's invariants\n");
+      }
       return 0;
     }
   }
