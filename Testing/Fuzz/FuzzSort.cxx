@@ -16,7 +16,8 @@
 //               prefix and suffix; 2: .vtu, the rest fed raw to the reader
 //   view:       flags, 5 selector bytes, position/direction, focal point, view up, model
 //               transform, batch size and clipping bytes (ReadView)
-//   soup:       point count, points (ReadCoordinate), cell count, cells (ReadSoup)
+//   soup:       point count, points (Coordinate), cell count, cells (ReadSoup), the form of
+//               the face arrays (SpoilFaces)
 //   .vtu:       the remaining bytes
 #include "vtkNNSVisibilitySort.h"
 
@@ -281,6 +282,58 @@ const std::vector<std::vector<int>> HexTemplate = { { 0, 3, 2, 1 }, { 4, 5, 6, 7
 const std::vector<std::vector<int>> WedgeTemplate = { { 0, 1, 2 }, { 3, 5, 4 }, { 0, 3, 4, 1 },
   { 1, 4, 5, 2 }, { 2, 5, 3, 0 } };
 
+// The polyhedra's face streams as a grid may hold them but InsertNextCell() never makes
+// them (form byte after the cells): 0 as built; 1 no face arrays at all; 2 one polyhedron
+// without a face stream (location -1) while others have one; 3 the face array cut short,
+// later polyhedra's locations past its end; 4 one location moved into the middle of another
+// cell's stream.
+void SpoilFaces(ByteReader& in, vtkUnstructuredGrid* grid)
+{
+  const int form = in.Byte() % 5;
+  const std::uint8_t which = in.Byte();
+  if (form == 0 || !grid->GetFaces() || !grid->GetFaceLocations())
+  {
+    return;
+  }
+  vtkNew<vtkUnsignedCharArray> types;
+  types->DeepCopy(grid->GetCellTypesArray());
+  vtkNew<vtkCellArray> cells;
+  cells->DeepCopy(grid->GetCells());
+  vtkNew<vtkIdTypeArray> locations;
+  locations->DeepCopy(grid->GetFaceLocations());
+  vtkNew<vtkIdTypeArray> faces;
+  faces->DeepCopy(grid->GetFaces());
+  std::vector<vtkIdType> polyhedra;
+  for (vtkIdType c = 0; c < locations->GetNumberOfValues(); ++c)
+  {
+    if (locations->GetValue(c) >= 0)
+    {
+      polyhedra.push_back(c);
+    }
+  }
+  if (polyhedra.empty())
+  {
+    return;
+  }
+  const vtkIdType picked = polyhedra[which % polyhedra.size()];
+  switch (form)
+  {
+    case 1:
+      grid->SetCells(types, cells, nullptr, nullptr);
+      return;
+    case 2:
+      locations->SetValue(picked, -1);
+      break;
+    case 3:
+      faces->SetNumberOfValues(which % (faces->GetNumberOfValues() + 1));
+      break;
+    default:
+      locations->SetValue(picked, locations->GetValue(picked) + 1 + which % 4);
+      break;
+  }
+  grid->SetCells(types, cells, locations, faces);
+}
+
 // cells: type byte (bit 7: a point count byte follows, else the type's own count),
 // point ids; polyhedra then a face mode byte (0: explicit faces, 1-3: a template).
 vtkSmartPointer<vtkUnstructuredGrid> ReadSoup(ByteReader& in)
@@ -359,6 +412,7 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadSoup(ByteReader& in)
     // stream for VTK_POLYHEDRON and would walk off hostile ids inside VTK.
     grid->InsertNextCell(type, npts, ids.data(), nfaces, faces.data());
   }
+  SpoilFaces(in, grid);
   return grid;
 }
 
@@ -381,8 +435,10 @@ const char VTUPrefix[] = "<?xml version=\"1.0\"?>\n"
                          "<UnstructuredGrid>\n";
 const char VTUSuffix[] = "\n</UnstructuredGrid>\n</VTKFile>\n";
 
-// The sort may assume what every vtkUnstructuredGrid guarantees; the reader does not check
-// all of it, so grids it hands out that break it are not sorted (README, "Fuzzing").
+// The sort may assume what every vtkUnstructuredGrid keeps whatever its contents: one type
+// per cell, offsets rising from 0 within the connectivity.  Grids the reader hands out that
+// break it are not sorted (README, "Fuzzing").  Face streams are not checked here: a bad
+// face list is the sort's to skip.
 bool WellFormed(vtkUnstructuredGrid* grid)
 {
   vtkCellArray* cells = grid->GetCells();
@@ -410,52 +466,6 @@ bool WellFormed(vtkUnstructuredGrid* grid)
   if (cells->GetOffset(0) != 0)
   {
     return false;
-  }
-  bool hasPolyhedron = false;
-  for (vtkIdType c = 0; c < n; ++c)
-  {
-    hasPolyhedron = hasPolyhedron || types->GetValue(c) == VTK_POLYHEDRON;
-  }
-  if (hasPolyhedron)
-  {
-    // Every polyhedron's face stream must lie inside the face array.
-    vtkIdTypeArray* faces = grid->GetFaces();
-    vtkIdTypeArray* locations = grid->GetFaceLocations();
-    if (!locations || locations->GetNumberOfTuples() != n)
-    {
-      return false;
-    }
-    const vtkIdType size = faces ? faces->GetNumberOfValues() : 0;
-    for (vtkIdType c = 0; c < n; ++c)
-    {
-      if (types->GetValue(c) != VTK_POLYHEDRON)
-      {
-        continue;
-      }
-      vtkIdType at = locations->GetValue(c);
-      if (at < 0)
-      {
-        continue; // no faces: the sort must skip it
-      }
-      if (at >= size)
-      {
-        return false;
-      }
-      const vtkIdType nfaces = faces->GetValue(at++);
-      for (vtkIdType f = 0; f < nfaces; ++f)
-      {
-        if (at >= size)
-        {
-          return false;
-        }
-        const vtkIdType nv = faces->GetValue(at++);
-        if (nv < 0 || nv > size - at)
-        {
-          return false;
-        }
-        at += nv;
-      }
-    }
   }
   return true;
 }
@@ -502,13 +512,19 @@ bool Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
   {
     return false;
   }
+  // A polyhedron without a face stream inside the face array has no faces to sort by.
   vtkIdTypeArray* locations = grid->GetFaceLocations();
   vtkIdTypeArray* faces = grid->GetFaces();
-  if (!locations || !faces || locations->GetValue(cellId) < 0)
+  if (!locations || !faces || locations->GetNumberOfValues() <= cellId)
   {
     return false;
   }
+  const vtkIdType size = faces->GetNumberOfValues();
   vtkIdType at = locations->GetValue(cellId);
+  if (at < 0 || at >= size)
+  {
+    return false;
+  }
   const vtkIdType nfaces = faces->GetValue(at++);
   if (nfaces < 4 || nfaces >= 255)
   {
@@ -518,8 +534,8 @@ bool Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
   std::map<std::pair<vtkIdType, vtkIdType>, int> edgeUses;
   for (vtkIdType f = 0; f < nfaces; ++f)
   {
-    const vtkIdType nv = faces->GetValue(at++);
-    if (nv < 3 || nv > 255)
+    const vtkIdType nv = at < size ? faces->GetValue(at++) : 0;
+    if (nv < 3 || nv > 255 || nv > size - at)
     {
       return false;
     }

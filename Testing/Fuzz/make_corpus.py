@@ -71,10 +71,10 @@ def point_id(i, points):
     return bytes([i])
 
 
-def soup(points, cells, **kw):
+def soup(points, cells, form=None, **kw):
     """Mode 0.  cells: (type, ids) or (type, ids, count) for a wrong point count, or
     (POLYHEDRON, ids, faces) with faces a template number 1-3 or a list of local-index
-    lists."""
+    lists.  form: (how, which), how the face arrays are spoilt afterwards (SpoilFaces)."""
     out = bytes([0]) + view(**kw) + bytes([len(points)])
     for p in points:
         out += b"".join(coordinate(v) for v in p)
@@ -96,6 +96,8 @@ def soup(points, cells, **kw):
         else:
             out += bytes([kind])
         out += b"".join(point_id(i, points) for i in ids)
+    if form:
+        out += bytes(form)
     return out
 
 
@@ -175,6 +177,13 @@ def seeds():
         (POLYHEDRON, list(range(12, 18)), 3),
         (POLYHEDRON, list(range(8)), [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5],
                                       [2, 3, 7, 6], [3, 0, 4, 7]])], vector=(2, 1, 3))
+    # The same with face arrays InsertNextCell() never makes: none at all, a polyhedron
+    # without a stream, the array cut short, a location inside another cell's stream.
+    for how, which, name in ((1, 0, "no-faces"), (2, 1, "no-stream"), (3, 20, "cut-short"),
+                             (4, 2, "bad-location")):
+        s["soup-polyhedra-" + name] = soup(poly, [
+            (POLYHEDRON, list(range(8)), 2), (POLYHEDRON, [8, 9, 10, 11], 1),
+            (POLYHEDRON, list(range(12, 18)), 3), (TETRA, [8, 9, 10, 11])], form=(how, which))
     # Polyhedra with bad face lists: open, too few faces, a face off the cell's points, and
     # a non-planar, non-convex one that is closed.
     bent = CUBE[:6] + [(1.5, 1.5, 1.5), (0, 1, 1)]
