@@ -4,6 +4,7 @@
 #include "vtkCellType.h"
 #include "vtkDataSet.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
@@ -267,6 +268,17 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
 bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkIdType* pts,
   vtkIdType npts, PolyShape& poly)
 {
+  // The stream must lie inside the face array: VTK does not check the face locations a
+  // grid is given (SetCells(), a .vtu file), and GetFaceStream() reads before the array
+  // for a location of -1.  Found by the fuzzer (Testing/Fuzz).
+  vtkIdTypeArray* faceArray = grid->GetFaces();
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  if (!faceArray || !locations || cellId >= locations->GetNumberOfValues() ||
+    locations->GetValue(cellId) < 0 || locations->GetValue(cellId) >= faceArray->GetNumberOfValues())
+  {
+    return false;
+  }
+  const vtkIdType* streamEnd = faceArray->GetPointer(0) + faceArray->GetNumberOfValues();
   vtkIdType nfaces = 0;
   const vtkIdType* stream = nullptr;
   grid->GetFaceStream(cellId, nfaces, stream);
@@ -277,8 +289,8 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
   poly.FaceOffsets.assign(1, 0);
   for (vtkIdType f = 0; f < nfaces; ++f)
   {
-    const vtkIdType nv = *stream++;
-    if (nv < 3 || nv > 255)
+    const vtkIdType nv = stream < streamEnd ? *stream++ : 0;
+    if (nv < 3 || nv > 255 || nv > streamEnd - stream)
     {
       return false;
     }
