@@ -471,12 +471,105 @@ bool WellFormed(vtkUnstructuredGrid* grid)
 }
 
 //------------------------------------------------------------------------------
-// Which cells the sort must return, from the class documentation: the linear 3-D cells
-// with their type's number of points, all in range, and polyhedra with at least 4 points,
-// all in range, whose faces (3 to 255 vertices each, 4 to 254 faces) use only the cell's
+// Which cells the sort may and must return, decided from the class documentation without
+// the sort's code.  It may return only the linear 3-D cells with their type's number of
+// points, all in range, and polyhedra with at least 4 points, all in range, whose faces
+// (3 to 255 vertices each, 4 to 254 faces, inside the face array) use only the cell's
 // points and form a closed surface (every edge in exactly two faces, no edge from a point
-// to itself).
-bool Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
+// to itself).  Of those it skips cells with bad geometry (NaN/Inf or huge coordinates, zero
+// volume, faces that fold over); where that line lies is the sort's own choice, so the
+// harness only insists on cells plainly good: tetrahedra of clearly non-zero volume and
+// hexahedra and voxels that are boxes, with moderate finite coordinates.
+enum class Verdict
+{
+  Never,
+  May,
+  Must
+};
+
+// Moderate finite coordinates, their extent not tiny (lo, hi: the bounding box).
+bool Moderate(vtkUnstructuredGrid* grid, const vtkIdType* pts, vtkIdType npts, double lo[3],
+  double hi[3])
+{
+  for (vtkIdType k = 0; k < npts; ++k)
+  {
+    double p[3];
+    grid->GetPoint(pts[k], p);
+    for (int j = 0; j < 3; ++j)
+    {
+      if (!std::isfinite(p[j]) || std::abs(p[j]) > 1e50)
+      {
+        return false;
+      }
+      lo[j] = k ? std::min(lo[j], p[j]) : p[j];
+      hi[j] = k ? std::max(hi[j], p[j]) : p[j];
+    }
+  }
+  return std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] }) > 1e-50;
+}
+
+bool PlainlyGood(vtkUnstructuredGrid* grid, int type, const vtkIdType* pts, vtkIdType npts)
+{
+  double lo[3], hi[3];
+  if (!Moderate(grid, pts, npts, lo, hi))
+  {
+    return false;
+  }
+  if (type == VTK_TETRA)
+  {
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      grid->GetPoint(pts[k], p[k]);
+    }
+    const double size = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        e[k][j] = (p[k + 1][j] - p[0][j]) / size;
+      }
+    }
+    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    return std::abs(det) > 1e-6;
+  }
+  if (type == VTK_HEXAHEDRON || type == VTK_VOXEL)
+  {
+    // Corner k of a box in VTK's order: bit 0 x, bit 1 y, bit 2 z; hexahedra walk each
+    // square round (0, 1, 3, 2), voxels by bits.
+    static const int hexCorner[8] = { 0, 1, 3, 2, 4, 5, 7, 6 };
+    double first[3], last[3];
+    grid->GetPoint(pts[0], first);
+    grid->GetPoint(pts[type == VTK_VOXEL ? 7 : 6], last);
+    for (int j = 0; j < 3; ++j)
+    {
+      if (first[j] == last[j])
+      {
+        return false;
+      }
+    }
+    for (int k = 0; k < 8; ++k)
+    {
+      const int bits = type == VTK_VOXEL ? k : hexCorner[k];
+      double p[3];
+      grid->GetPoint(pts[k], p);
+      for (int j = 0; j < 3; ++j)
+      {
+        if (p[j] != ((bits >> j) & 1 ? last[j] : first[j]))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+  return false;
+}
+
+Verdict Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
 {
   const int type = grid->GetCellType(cellId);
   switch (type)
@@ -491,7 +584,7 @@ bool Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
     case VTK_POLYHEDRON:
       break;
     default:
-      return false;
+      return Verdict::Never;
   }
   const vtkIdType numberOfPoints = grid->GetNumberOfPoints();
   vtkIdType npts;
@@ -501,34 +594,38 @@ bool Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
   {
     if (pts[k] < 0 || pts[k] >= numberOfPoints)
     {
-      return false;
+      return Verdict::Never;
     }
   }
   if (type != VTK_POLYHEDRON)
   {
-    return npts == NaturalPoints(type);
+    if (npts != NaturalPoints(type))
+    {
+      return Verdict::Never;
+    }
+    return PlainlyGood(grid, type, pts, npts) ? Verdict::Must : Verdict::May;
   }
   if (npts < 4)
   {
-    return false;
+    return Verdict::Never;
   }
   // A polyhedron without a face stream inside the face array has no faces to sort by.
   vtkIdTypeArray* locations = grid->GetFaceLocations();
   vtkIdTypeArray* faces = grid->GetFaces();
   if (!locations || !faces || locations->GetNumberOfValues() <= cellId)
   {
-    return false;
+    return Verdict::Never;
   }
   const vtkIdType size = faces->GetNumberOfValues();
   vtkIdType at = locations->GetValue(cellId);
   if (at < 0 || at >= size)
   {
-    return false;
+    return Verdict::Never;
   }
   const vtkIdType nfaces = faces->GetValue(at++);
   if (nfaces < 4 || nfaces >= 255)
   {
-    return false;
+    return Verdict::Never;
   }
   const std::set<vtkIdType> cellPoints(pts, pts + npts);
   std::map<std::pair<vtkIdType, vtkIdType>, int> edgeUses;
@@ -537,7 +634,7 @@ bool Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
     const vtkIdType nv = at < size ? faces->GetValue(at++) : 0;
     if (nv < 3 || nv > 255 || nv > size - at)
     {
-      return false;
+      return Verdict::Never;
     }
     for (vtkIdType k = 0; k < nv; ++k)
     {
@@ -545,14 +642,16 @@ bool Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
       const vtkIdType b = faces->GetValue(at + (k + 1) % nv);
       if (!cellPoints.count(a) || a == b)
       {
-        return false;
+        return Verdict::Never;
       }
       ++edgeUses[std::minmax(a, b)];
     }
     at += nv;
   }
-  return std::all_of(
-    edgeUses.begin(), edgeUses.end(), [](const auto& use) { return use.second == 2; });
+  return std::all_of(edgeUses.begin(), edgeUses.end(),
+           [](const auto& use) { return use.second == 2; })
+    ? Verdict::May
+    : Verdict::Never;
 }
 
 //------------------------------------------------------------------------------
@@ -737,9 +836,11 @@ std::vector<vtkIdType> Traverse(vtkNNSVisibilitySort* sort)
   return order;
 }
 
-// The order is exactly the sortable cells, each once.
-void CheckOrder(const char* method, vtkUnstructuredGrid* grid, const std::vector<bool>& sortable,
-  vtkIdType expected, const std::vector<vtkIdType>& order, vtkNNSVisibilitySort* sort)
+// The order holds each cell at most once, only cells that may be sorted, every cell that
+// must be, and as many as the sort says it sorted (the cells less those it skipped).
+void CheckOrder(const char* method, vtkUnstructuredGrid* grid,
+  const std::vector<Verdict>& verdicts, const std::vector<vtkIdType>& order,
+  vtkNNSVisibilitySort* sort)
 {
   const vtkIdType n = grid->GetNumberOfCells();
   std::vector<bool> seen(n, false);
@@ -753,7 +854,7 @@ void CheckOrder(const char* method, vtkUnstructuredGrid* grid, const std::vector
     {
       Fail(method, "cell " + std::to_string(id) + " returned twice");
     }
-    if (!sortable[id])
+    if (verdicts[id] == Verdict::Never)
     {
       Fail(method,
         "cell " + std::to_string(id) + " of type " + std::to_string(grid->GetCellType(id)) +
@@ -761,25 +862,22 @@ void CheckOrder(const char* method, vtkUnstructuredGrid* grid, const std::vector
     }
     seen[id] = true;
   }
-  if (static_cast<vtkIdType>(order.size()) != expected)
+  for (vtkIdType c = 0; c < n; ++c)
   {
-    for (vtkIdType c = 0; c < n; ++c)
+    if (verdicts[c] == Verdict::Must && !seen[c])
     {
-      if (sortable[c] && !seen[c])
-      {
-        Fail(method,
-          "sortable cell " + std::to_string(c) + " of type " +
-            std::to_string(grid->GetCellType(c)) + " missing from the order");
-      }
+      Fail(method,
+        "cell " + std::to_string(c) + " of type " + std::to_string(grid->GetCellType(c)) +
+          ", plainly sortable, missing from the order");
     }
   }
-  if (sort->GetNumberOfSortedCells() != expected ||
-    sort->GetNumberOfSkippedCells() != n - expected)
+  const vtkIdType sorted = static_cast<vtkIdType>(order.size());
+  if (sort->GetNumberOfSortedCells() != sorted || sort->GetNumberOfSkippedCells() != n - sorted)
   {
     Fail(method,
-      std::to_string(sort->GetNumberOfSortedCells()) + " sorted and " +
-        std::to_string(sort->GetNumberOfSkippedCells()) + " skipped of " + std::to_string(n) +
-        " cells, " + std::to_string(expected) + " sortable");
+      std::to_string(sorted) + " cells returned, " + std::to_string(sort->GetNumberOfSortedCells()) +
+        " sorted and " + std::to_string(sort->GetNumberOfSkippedCells()) + " skipped of " +
+        std::to_string(n));
   }
 }
 
@@ -788,11 +886,10 @@ void CheckOrder(const char* method, vtkUnstructuredGrid* grid, const std::vector
 // test 2; no test decides more pairs than reach it.
 // EXACT compares each candidate cell pair once (the pairs are made unique before the tests):
 // at most n(n-1)/2 reach test 1.
-// NNS_LIST: every pass over the list tests its head P against at most the n - 1 other
-// cells.  A pass ends by shipping a cell (n passes in all) or by moving a Q to the head;
-// between two ships every moved Q is tagged and a tagged Q failing again ships a cell, so
-// there are at most n moves per ship, at most n(n+1)/2 in all.  Hence at most
-// (n + moves)(n - 1) pairs reach test 1: cubic in the worst case, not quadratic.
+// NNS_LIST: every pass over the list tests its head P against cells behind it; a pass
+// ships a cell or moves a tagged Q to the head, so at most n moves per shipped cell, at
+// most n(n+1)/2 in all; the pairs P passed before failing are remembered and not tested
+// again, so each ordered pair is tested at most once: at most n(n-1) pairs reach test 1.
 void CheckStatistics(const char* method, int m, vtkNNSVisibilitySort* sort, vtkIdType n)
 {
   auto reached = [sort](int t) { return static_cast<long long>(sort->GetNumberOfPairsTested(t)); };
@@ -836,7 +933,9 @@ void CheckStatistics(const char* method, int m, vtkNNSVisibilitySort* sort, vtkI
       {
         Fail(method, std::to_string(moves) + " moves of " + std::to_string(cells) + " cells");
       }
-      bound = (cells + moves) * std::max(cells - 1, 0LL);
+      // Passed pairs are remembered (vtkNNSOrderings.cxx, ListOrder): each ordered pair
+      // is tested at most once.
+      bound = cells * std::max(cells - 1, 0LL);
       break;
     default:
       bound = 0; // ROUGH tests no pairs
@@ -857,13 +956,12 @@ void CheckStatistics(const char* method, int m, vtkNNSVisibilitySort* sort, vtkI
 void SortAndCheck(vtkUnstructuredGrid* grid, const View& view)
 {
   const vtkIdType n = grid->GetNumberOfCells();
-  std::vector<bool> sortable(n);
-  vtkIdType expected = 0;
+  std::vector<Verdict> verdicts(n);
   for (vtkIdType c = 0; c < n; ++c)
   {
-    sortable[c] = Sortable(grid, c);
-    expected += sortable[c] ? 1 : 0;
+    verdicts[c] = Sortable(grid, c);
   }
+  std::vector<vtkIdType> first; // the first method's order, as a set
 
   vtkNew<vtkCamera> camera;
   PlaceCamera(grid, view, camera);
@@ -905,8 +1003,19 @@ void SortAndCheck(vtkUnstructuredGrid* grid, const View& view)
     const char* name = MethodName(m);
     sort->SetMethod(m);
     const std::vector<vtkIdType> order = Traverse(sort);
-    CheckOrder(name, grid, sortable, expected, order, sort);
-    CheckStatistics(name, m, sort, expected);
+    CheckOrder(name, grid, verdicts, order, sort);
+    CheckStatistics(name, m, sort, static_cast<vtkIdType>(order.size()));
+    // Which cells are sorted does not depend on the method.
+    std::vector<vtkIdType> cells = order;
+    std::sort(cells.begin(), cells.end());
+    if (k == 0)
+    {
+      first = cells;
+    }
+    else if (cells != first)
+    {
+      Fail(name, "another set of cells than " + std::string(MethodName(methods[0])) + " sorted");
+    }
     if (Verbose())
     {
       std::fprintf(stderr, "%s: %lld cells, %lld sorted, %lld skipped, %lld pairs tested, "
