@@ -325,8 +325,11 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
   // at Q comes back to the head once Q is drawn and would test Q1..Qk again -- O(n^3)
   // pairs on adversarial input.  The cells behind P only ever leave (drawn, or moved to
   // the head in front of P), and a pair's test result is fixed for the view, so the pairs
-  // P passed before it failed are remembered and not tested again.  Each ordered pair is
-  // then tested at most once: at most n (n - 1) tests in all.
+  // P passed before it failed are remembered and not tested again.  Each ordered pair then
+  // passes at most once, and each pass fails at most once (then a move or a cycle broken):
+  // at most n (n - 1) + moves + cycles tests in all.  A failing pair may be tested again
+  // (P fails at Q, Q at P, P at Q: a cycle); the fuzzer found the n (n - 1) once stated here
+  // exceeded that way.
   std::unordered_set<std::uint64_t> passedBefore;
   std::vector<vtkIdType> passedNow;
   auto pairKey = [n](vtkIdType p, vtkIdType q) {

@@ -888,8 +888,11 @@ void CheckOrder(const char* method, vtkUnstructuredGrid* grid,
 // at most n(n-1)/2 reach test 1.
 // NNS_LIST: every pass over the list tests its head P against cells behind it; a pass
 // ships a cell or moves a tagged Q to the head, so at most n moves per shipped cell, at
-// most n(n+1)/2 in all; the pairs P passed before failing are remembered and not tested
-// again, so each ordered pair is tested at most once: at most n(n-1) pairs reach test 1.
+// most n(n+1)/2 in all.  The pairs P passed before failing are remembered and not tested
+// again, so each ordered pair passes at most once (n(n-1) tests), and each pass ends in at
+// most one failing test, followed by a move or a broken cycle: at most n(n-1) + moves +
+// cycles pairs reach test 1.  (A failing pair can be tested again: P fails at Q, Q moves
+// to the head, fails at P, P moves, and P fails at Q once more, a cycle.)
 void CheckStatistics(const char* method, int m, vtkNNSVisibilitySort* sort, vtkIdType n)
 {
   auto reached = [sort](int t) { return static_cast<long long>(sort->GetNumberOfPairsTested(t)); };
@@ -933,9 +936,7 @@ void CheckStatistics(const char* method, int m, vtkNNSVisibilitySort* sort, vtkI
       {
         Fail(method, std::to_string(moves) + " moves of " + std::to_string(cells) + " cells");
       }
-      // Passed pairs are remembered (vtkNNSOrderings.cxx, ListOrder): each ordered pair
-      // is tested at most once.
-      bound = cells * std::max(cells - 1, 0LL);
+      bound = cells * std::max(cells - 1, 0LL) + moves + sort->GetNumberOfCyclesBroken();
       break;
     default:
       bound = 0; // ROUGH tests no pairs

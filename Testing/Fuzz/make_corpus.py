@@ -261,13 +261,22 @@ def seeds():
     return s
 
 
+# Inputs the fuzzer found that once broke a check, as it wrote them (hex).
+REGRESSIONS = {
+    # NNS_LIST tested 3 pairs of 2 cells in a cycle: more than the n(n-1) once stated.
+    "regression-list-cycle-bound": "000f0203008004090a0b0000300404040504040604040704040405040505040605040705040406040506040606040706040407040507040607040707040404050531040506040507040504050505050506070606040706050706060706070706120100010504101115140101020605111216150102030706121317160104050908141519180105060a0915161a190106070b0a16171b1a0108090d0c18191d1c01090a0e0d191a1e1d010a0b0f0e1a1b1f1e0110111514202125240111121615212226250112131716222327260114151918242529280115161a1925262a290116171b1a26272b2a0118191d1c28292d2c01191a1e1d292a2e1b011f1a2d1e2a2b2f2e",
+}
+
+
 def main():
     folder = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus")
     os.makedirs(folder, exist_ok=True)
-    for name, data in sorted(seeds().items()):
+    all_seeds = seeds()
+    all_seeds.update((name, bytes.fromhex(data)) for name, data in REGRESSIONS.items())
+    for name, data in sorted(all_seeds.items()):
         with open(os.path.join(folder, name), "wb") as f:
             f.write(data)
-    print("%d seeds in %s" % (len(seeds()), folder))
+    print("%d seeds in %s" % (len(all_seeds), folder))
 
 
 if __name__ == "__main__":
