@@ -4,9 +4,10 @@
 // Each input becomes an unstructured grid and a view, and the grid is sorted by every
 // method.  The harness checks what the sort promises whatever its input: every order is a
 // permutation of the input's renderable 3-D cells -- no id twice, none out of range, no
-// skipped cell, every sortable cell present -- and the pair-test statistics stay within
-// what the algorithms can do.  Which cells are sortable is decided here from the class
-// documentation, independently of the sort's own code (vtkNNSConvexCells::Build).  ASan and
+// cell the sort may not return, every plainly good cell present, the same cells for every
+// method -- and the pair-test statistics stay within what the algorithms can do.  Which
+// cells may and must be sorted is decided here from the class documentation, independently
+// of the sort's own code (vtkNNSConvexCells.cxx, ConvexCells::Build).  ASan and
 // UBSan (the fuzz build instruments all of our code) report memory errors and undefined
 // behaviour; a broken promise is reported by abort() with a message.
 //
