@@ -117,10 +117,30 @@ vtkSmartPointer<vtkCamera> Camera(const std::array<double, 3>& position,
   return camera;
 }
 
-// The pair bound of the fine tuning: each ordered pair tested at most once.
+// The pair bound of the fine tuning.  EXACT compares each unordered pair at most once.
+// NNS_LIST tests each ordered pair at most once passing, and each failure leads to a move
+// or a broken cycle (P fails at Q, Q at P, P at Q again is a cycle of two): at most
+// n (n - 1) + moves + cycles, with at most n (n + 1) / 2 moves (each move tags a new cell,
+// and tags are cleared only when a cell is drawn).  Both O(n^2).
 long long PairBound(vtkIdType n)
 {
   return static_cast<long long>(n) * (n - 1);
+}
+void ExpectWithinBound(const Sorted& s, vtkIdType n, int method)
+{
+  if (method == vtkNNSVisibilitySort::EXACT)
+  {
+    EXPECT_LE(s.PairsTested, PairBound(n) / 2);
+  }
+  else if (method == vtkNNSVisibilitySort::NNS_LIST)
+  {
+    EXPECT_LE(s.Moves, static_cast<long long>(n) * (n + 1) / 2);
+    EXPECT_LE(s.PairsTested, PairBound(n) + s.Moves + s.Cycles);
+  }
+  else
+  {
+    EXPECT_EQ(s.PairsTested, 0);
+  }
 }
 
 // Violations summed over a few views (perspective and parallel), with `method`.
@@ -291,7 +311,7 @@ TEST(BadInput, FacesFarFromPlanarAreSortedWithAWarning)
     EXPECT_TRUE(SameCells(s.Order, Range(0, grid->GetNumberOfCells())));
     ASSERT_EQ(s.Warnings.size(), 1u);
     EXPECT_NE(s.Warnings[0].find("faces far from planar"), std::string::npos) << s.Warnings[0];
-    EXPECT_LE(s.PairsTested, PairBound(grid->GetNumberOfCells()));
+    ExpectWithinBound(s, grid->GetNumberOfCells(), method);
   }
   // Slightly non-planar faces (within 5% of the cell's size) raise no warning.
   const Sorted mild = Sort(nnsscenes::NonPlanarHexahedra(3, 0.02), camera, vtkNNSVisibilitySort::EXACT);
@@ -329,8 +349,7 @@ TEST(BadInput, IntersectingCellsAllOverlappingTerminateWithinTheBound)
     {
       const Sorted s = Sort(grid, camera, method);
       EXPECT_TRUE(SameCells(s.Order, Range(0, n)));
-      EXPECT_LE(s.PairsTested, PairBound(n)) << method;
-      EXPECT_LE(s.Moves, PairBound(n) / 2 + n);
+      ExpectWithinBound(s, n, method);
       std::printf("intersecting, method %d, %s: %lld pairs tested (bound %lld), %lld moves, "
                   "%lld cycles broken\n",
         method, parallel ? "parallel" : "perspective", s.PairsTested, PairBound(n), s.Moves,
@@ -365,7 +384,7 @@ TEST(BadInput, StackedOverlappingPlatesStayWithinTheBound)
   {
     const Sorted s = Sort(grid, camera, method);
     EXPECT_TRUE(SameCells(s.Order, Range(0, n)));
-    EXPECT_LE(s.PairsTested, PairBound(n)) << method;
+    ExpectWithinBound(s, n, method);
     std::printf("stacked plates, method %d: %lld pairs tested (bound %lld), %lld moves\n", method,
       s.PairsTested, PairBound(n), s.Moves);
   }
@@ -375,8 +394,8 @@ TEST(BadInput, StackedOverlappingPlatesStayWithinTheBound)
 
 // A cycle of many cells: Figure 4 around a 40-gon.  One cycle of all 40 sticks is found and
 // broken; the order is a permutation; the bound holds.  (Without the list algorithm's
-// memory of the pairs a head passed before it failed, NNS_LIST tests 1599 pairs here, over
-// the bound of 1560.)
+// memory of the pairs a head passed before it failed, NNS_LIST tests 1599 pairs here
+// instead of 858.)
 TEST(BadInput, LongCycleIsBrokenWithinTheBound)
 {
   const int n = 40;
@@ -388,7 +407,7 @@ TEST(BadInput, LongCycleIsBrokenWithinTheBound)
     EXPECT_TRUE(SameCells(s.Order, Range(0, n)));
     EXPECT_GE(s.Cycles, 1) << method;
     EXPECT_EQ(s.CycleCells, n) << method;
-    EXPECT_LE(s.PairsTested, PairBound(n)) << method;
+    ExpectWithinBound(s, n, method);
     std::printf("cycle of %d sticks, method %d: %lld cycles broken, %lld cells in cycles, %lld "
                 "pairs tested (bound %lld)\n",
       n, method, s.Cycles, s.CycleCells, s.PairsTested, PairBound(n));
@@ -446,7 +465,7 @@ TEST(BadInput, EyeInsideOnAFacePlaneAndEdgeOnViews)
       {
         for (const auto& camera : *cameras)
         {
-          EXPECT_LE(Sort(grid, camera, method).PairsTested, PairBound(n));
+          ExpectWithinBound(Sort(grid, camera, method), n, method);
         }
       }
     }
