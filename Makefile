@@ -6,6 +6,7 @@
 #   make install   installs into /usr/local (PREFIX=...)
 #   make test-vtk91  builds and tests against Debian's plain VTK 9.1 (part of make test)
 #   make test-sanitize  the whole suite with AddressSanitizer + UBSan (build-asan/)
+#   make test-fuzz  libFuzzer on the sort for FUZZ_SECONDS (60) after replaying the corpus
 #   make test-fuzz   replays the fuzz corpus, then fuzzes the sort FUZZ_SECONDS (build-fuzz/)
 #
 # Debian's VTK and ParaView are built for X only (no OSMesa, no EGL), so every render, in
@@ -65,8 +66,9 @@ test-vtk91: deps
 	cd $(VTK91)/build && $(VTK91_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
 
 # Our code built with ASan and UBSan (VTK's libraries are not instrumented); Python and
-# pvpython tests preload the runtimes.  Leaks whose allocation is wholly inside a
-# system library are suppressed (Testing/Sanitizers/lsan.supp says which and why).
+# pvpython tests preload the runtimes (with detect_leaks=0: the interpreter does not free
+# its objects at exit).  The C++ tests run with LeakSanitizer on and no suppression
+# (Testing/Sanitizers/lsan.supp holds only VTK reader leaks that the fuzzer reaches).
 SANITIZE_DIR := build-asan
 SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/Testing/Sanitizers/lsan.supp:print_suppressions=0 \

@@ -37,5 +37,6 @@ add_test(NAME NNSVolume.InstalledPackage
     "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Package"
     "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary/InstalledPackage"
     "-DVTK_DIR=${VTK_DIR}"
+    "-DSANITIZE_FLAGS=$<$<BOOL:${NNSVOLUME_SANITIZE}>:-fsanitize=address,undefined>"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Package/TestInstalledPackage.cmake")
 set_tests_properties(NNSVolume.InstalledPackage PROPERTIES LABELS "NNSVolume;Package")

@@ -19,3 +19,18 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
 vtk_test_cxx_executable(NNSVolumeRenderingCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(NNSVolumeRenderingCxxTests
   PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
+
+# Sanitizer builds: keep Mesa's driver loaded until exit so LeakSanitizer sees its memory
+# as reachable (Testing/Sanitizers/KeepDriversLoaded.cxx says why).
+if (NNSVOLUME_SANITIZE)
+  find_file(NNSVOLUME_DRI_DRIVER swrast_dri.so
+    PATHS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri" /usr/lib/dri /usr/lib64/dri
+    NO_DEFAULT_PATH)
+  if (NNSVOLUME_DRI_DRIVER)
+    target_sources(NNSVolumeRenderingCxxTests
+      PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Sanitizers/KeepDriversLoaded.cxx")
+    target_compile_definitions(NNSVolumeRenderingCxxTests
+      PRIVATE NNSVOLUME_DRI_DRIVER="${NNSVOLUME_DRI_DRIVER}")
+    target_link_libraries(NNSVolumeRenderingCxxTests PRIVATE ${CMAKE_DL_LIBS})
+  endif ()
+endif ()
