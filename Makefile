@@ -6,7 +6,6 @@
 #   make install   installs into /usr/local (PREFIX=...)
 #   make test-vtk91  builds and tests against Debian's plain VTK 9.1 (part of make test)
 #   make test-sanitize  the whole suite with AddressSanitizer + UBSan (build-asan/)
-#   make test-fuzz  libFuzzer on the sort for FUZZ_SECONDS (60) after replaying the corpus
 #   make test-fuzz   replays the fuzz corpus, then fuzzes the sort FUZZ_SECONDS (build-fuzz/)
 #
 # Debian's VTK and ParaView are built for X only (no OSMesa, no EGL), so every render, in
