@@ -331,6 +331,7 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
   // (P fails at Q, Q at P, P at Q: a cycle); the fuzzer found the n (n - 1) once stated here
   // exceeded that way.
   std::unordered_set<std::uint64_t> passedBefore;
+  std::vector<std::uint8_t> remembers(n, 0); // has the head any pair in passedBefore?
   std::vector<vtkIdType> passedNow;
   auto pairKey = [n](vtkIdType p, vtkIdType q) {
     return static_cast<std::uint64_t>(p) * static_cast<std::uint64_t>(n) +
@@ -356,7 +357,7 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
         }
         break; // unmoved and wholly in front of P: so are all after it
       }
-      if (!passedBefore.empty() && passedBefore.count(pairKey(p, q)))
+      if (remembers[p] && passedBefore.count(pairKey(p, q)))
       {
         continue;
       }
@@ -367,8 +368,9 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
       }
       passedNow.push_back(q);
     }
-    if (failed != end)
+    if (failed != end && !passedNow.empty())
     {
+      remembers[p] = 1;
       for (vtkIdType q : passedNow)
       {
         passedBefore.insert(pairKey(p, q));
