@@ -43,7 +43,7 @@ if (NNSVOLUME_FUZZ)
   # and undefined behaviour into findings; only the harness links libFuzzer's main().
   if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "NNSVOLUME_FUZZ needs Clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
-      "configure with CC=clang-14 CXX=clang++-14 (Module/install-fuzz-dependencies.sh "
+      "configure with CC=clang-14 CXX=clang++-14 (sh Module/install-dependencies.sh --fuzz "
       "installs them), or run make test-fuzz.")
   endif ()
   if (NNSVOLUME_SANITIZE)

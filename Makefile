@@ -96,7 +96,7 @@ FUZZ_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 FUZZ_FLAGS := -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 fuzz-deps: deps
-	@sh Module/install-fuzz-dependencies.sh
+	@sh Module/install-dependencies.sh --fuzz
 test-fuzz: fuzz-deps
 	CC=clang-14 CXX=clang++-14 cmake -S . -B $(FUZZ_DIR) -G Ninja \
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo \

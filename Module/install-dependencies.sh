@@ -1,6 +1,8 @@
 #!/bin/sh
 # Install, with apt-get, the Debian 12 packages NNSVolume builds and tests with, when any is
 # missing.  Run by `make build` (and so by `make demo` and `make test`).
+#   sh Module/install-dependencies.sh          # what make build needs
+#   sh Module/install-dependencies.sh --fuzz   # what make test-fuzz needs beyond that
 #
 # ParaView 5.11 (paraview, paraview-dev, python3-paraview) carries the project's VTK 9.2.
 # ParaView's CMake package looks for the -dev packages of the libraries its VTK was built
@@ -8,6 +10,14 @@
 # Debian's plain VTK 9.1 (unpacked privately by setup-vtk91.sh) needs beyond those.
 set -eu
 
+if [ "${1:-}" = "--fuzz" ]; then
+  # Debian 12's Clang 14 and its compiler-rt runtimes: libFuzzer (libclang_rt.fuzzer*.a),
+  # Clang's ASan/UBSan runtimes and <fuzzer/FuzzedDataProvider.h> are in
+  # libclang-rt-14-dev, which clang-14 only recommends, so it is named here.
+  purpose="make test-fuzz"
+  packages="clang-14 libclang-rt-14-dev"
+else
+purpose="NNSVolume"
 packages="
   cmake ninja-build g++ make
   paraview paraview-dev python3-paraview python3-numpy
@@ -20,6 +30,7 @@ packages="
   libx11-dev libxt-dev libxext-dev libxrender-dev
   libtbb12 libtbb-dev
 "
+fi
 
 missing=""
 for package in $packages; do
@@ -31,7 +42,7 @@ if [ -z "$missing" ]; then
   exit 0
 fi
 
-echo "NNSVolume needs these Debian packages:$missing"
+echo "$purpose needs these Debian packages:$missing"
 if [ "$(id -u)" -ne 0 ]; then
   echo "Run as root, or install them first: sudo apt-get install$missing" >&2
   exit 1

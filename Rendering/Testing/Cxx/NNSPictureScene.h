@@ -32,6 +32,25 @@
 namespace nnsrenderscenes
 {
 /**
+ * The RGB values of what window shows (back buffer), row by row from the bottom.
+ */
+inline std::vector<double> WindowPixels(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto* data = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  std::vector<double> pixels(data ? data->GetNumberOfValues() : 0);
+  for (size_t i = 0; i < pixels.size(); ++i)
+  {
+    pixels[i] = data->GetValue(static_cast<vtkIdType>(i));
+  }
+  return pixels;
+}
+
+/**
  * A renderer in the shared window with volumes added through vtkNNSProjectedTetrahedraMapper
  * (or the mapper given), whose picture is read back as RGB values.
  */
@@ -72,18 +91,7 @@ struct PictureScene
       this->Renderer->ResetCamera();
     }
     this->Window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->Window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    auto* data = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-    std::vector<double> pixels(data->GetNumberOfValues());
-    for (vtkIdType i = 0; i < data->GetNumberOfValues(); ++i)
-    {
-      pixels[i] = data->GetValue(i);
-    }
-    return pixels;
+    return WindowPixels(this->Window);
   }
 };
 

@@ -152,18 +152,7 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
     camera->SetViewUp(0, 0, 1);
     renderer->ResetCamera();
     window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    auto* data = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-    std::vector<double> pixels(data->GetNumberOfValues());
-    for (vtkIdType i = 0; i < data->GetNumberOfValues(); ++i)
-    {
-      pixels[i] = data->GetValue(i);
-    }
-    const double rms = RMS(pixels, reference);
+    const double rms = RMS(nnsrenderscenes::WindowPixels(window), reference);
     std::printf("multisampled window: RMS %.2f\n", rms);
     Check(rms < 3, "a multisampled window gives the same picture");
   }
