@@ -434,9 +434,9 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
           this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
       if (byName)
       {
-        vtkErrorMacro(<< "No " << (this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA ? "cell" : "point")
-                      << " array named '" << (this->ArrayName ? this->ArrayName : "")
-                      << "' to render.");
+        const bool cells = this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+        vtkErrorMacro(<< "No " << (cells ? "cell" : "point") << " array named '"
+                      << (this->ArrayName ? this->ArrayName : "") << "' to render.");
       }
       else
       {
@@ -507,7 +507,8 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
     }
     if (nonFinite > 0)
     {
-      vtkWarningMacro(<< nonFinite << " of " << count << (this->UsingCellColors ? " cells" : " points")
+      vtkWarningMacro(<< nonFinite << " of " << count
+                      << (this->UsingCellColors ? " cells" : " points")
                       << " have NaN or infinite scalars: drawn transparent there.");
     }
     for (vtkIdType i = 0; i < count; ++i)

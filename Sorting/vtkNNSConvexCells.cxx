@@ -239,9 +239,9 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
     {
       for (int k = 0; k < n; ++k)
       {
-        const double distance = (normal[0] * (face[k][0] - g[0]) +
-                                  normal[1] * (face[k][1] - g[1]) + normal[2] * (face[k][2] - g[2])) /
-          length;
+        const double along = normal[0] * (face[k][0] - g[0]) +
+          normal[1] * (face[k][1] - g[1]) + normal[2] * (face[k][2] - g[2]);
+        const double distance = along / length;
         warp = std::max(warp, std::abs(distance));
       }
     }
@@ -274,7 +274,8 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
   vtkIdTypeArray* faceArray = grid->GetFaces();
   vtkIdTypeArray* locations = grid->GetFaceLocations();
   if (!faceArray || !locations || cellId >= locations->GetNumberOfValues() ||
-    locations->GetValue(cellId) < 0 || locations->GetValue(cellId) >= faceArray->GetNumberOfValues())
+    locations->GetValue(cellId) < 0 ||
+    locations->GetValue(cellId) >= faceArray->GetNumberOfValues())
   {
     return false;
   }

@@ -107,7 +107,8 @@ public:
           {
             continue;
           }
-          if (skip && !skip->empty() && std::binary_search(skip->begin(), skip->end(), std::make_pair(w, v)))
+          if (skip && !skip->empty() &&
+            std::binary_search(skip->begin(), skip->end(), std::make_pair(w, v)))
           {
             continue;
           }
@@ -322,8 +323,8 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
   // tags a cell not yet tagged (a tagged one failing again is a cycle, and one is drawn),
   // and tags are cleared only when a cell is drawn: so at most n passes between two cells
   // drawn.  A pass may re-test pairs, though: a head P that passed Q1..Qk and then failed
-  // at Q comes back to the head once Q is drawn and would test Q1..Qk again -- O(n^3)
-  // pairs on adversarial input.  The cells behind P only ever leave (drawn, or moved to
+  // at Q comes back to the head once Q is drawn and would test Q1..Qk again -- up to
+  // O(n^3) pairs on adversarial input.  The cells behind P only ever leave (drawn, or moved to
   // the head in front of P), and a pair's test result is fixed for the view, so the pairs
   // P passed before it failed are remembered and not tested again.  Each ordered pair then
   // passes at most once, and each pass fails at most once (then a move or a cycle broken):

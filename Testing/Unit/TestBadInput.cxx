@@ -314,7 +314,8 @@ TEST(BadInput, FacesFarFromPlanarAreSortedWithAWarning)
     ExpectWithinBound(s, grid->GetNumberOfCells(), method);
   }
   // Slightly non-planar faces (within 5% of the cell's size) raise no warning.
-  const Sorted mild = Sort(nnsscenes::NonPlanarHexahedra(3, 0.02), camera, vtkNNSVisibilitySort::EXACT);
+  const Sorted mild =
+    Sort(nnsscenes::NonPlanarHexahedra(3, 0.02), camera, vtkNNSVisibilitySort::EXACT);
   EXPECT_TRUE(mild.Warnings.empty());
 }
 

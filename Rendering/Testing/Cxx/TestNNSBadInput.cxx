@@ -371,7 +371,9 @@ int TestNNSBadInput(int, char*[])
     zero->GetPointData()->GetScalars()->SetTuple1(10, 0.0);
     for (int method = 0; method < 3; ++method)
     {
-      auto setUp = [method](vtkNNSProjectedTetrahedraMapper* mapper) { mapper->SetColorMethod(method); };
+      auto setUp = [method](vtkNNSProjectedTetrahedraMapper* mapper) {
+        mapper->SetColorMethod(method);
+      };
       const Result r = Render(nan, camera, property, setUp);
       const Result expected = Render(zero, camera, property, setUp);
       const double rms = RMS(r.Picture, expected.Picture);
@@ -411,7 +413,9 @@ int TestNNSBadInput(int, char*[])
     auto scaledProperty = Property(0.6 * scale);
     for (int method = 0; method < 3; ++method)
     {
-      auto setUp = [method](vtkNNSProjectedTetrahedraMapper* mapper) { mapper->SetColorMethod(method); };
+      auto setUp = [method](vtkNNSProjectedTetrahedraMapper* mapper) {
+        mapper->SetColorMethod(method);
+      };
       const Result expected = Render(grid, camera, property, setUp);
       const Result r = Render(scaled, far, scaledProperty, setUp);
       const double rms = RMS(r.Picture, expected.Picture);
