@@ -156,6 +156,12 @@ vtkSmartPointer<vtkUnstructuredGrid> WithPoints(
   return out;
 }
 
+// A mapper set-up choosing the colour method.
+std::function<void(vtkNNSProjectedTetrahedraMapper*)> WithColourMethod(int method)
+{
+  return [method](vtkNNSProjectedTetrahedraMapper* mapper) { mapper->SetColorMethod(method); };
+}
+
 // Extra point k, as a point id in Extra::Cells.
 constexpr vtkIdType P(int k)
 {
@@ -371,9 +377,7 @@ int TestNNSBadInput(int, char*[])
     zero->GetPointData()->GetScalars()->SetTuple1(10, 0.0);
     for (int method = 0; method < 3; ++method)
     {
-      auto setUp = [method](vtkNNSProjectedTetrahedraMapper* mapper) {
-        mapper->SetColorMethod(method);
-      };
+      const auto setUp = WithColourMethod(method);
       const Result r = Render(nan, camera, property, setUp);
       const Result expected = Render(zero, camera, property, setUp);
       const double rms = RMS(r.Picture, expected.Picture);
@@ -413,9 +417,7 @@ int TestNNSBadInput(int, char*[])
     auto scaledProperty = Property(0.6 * scale);
     for (int method = 0; method < 3; ++method)
     {
-      auto setUp = [method](vtkNNSProjectedTetrahedraMapper* mapper) {
-        mapper->SetColorMethod(method);
-      };
+      const auto setUp = WithColourMethod(method);
       const Result expected = Render(grid, camera, property, setUp);
       const Result r = Render(scaled, far, scaledProperty, setUp);
       const double rms = RMS(r.Picture, expected.Picture);
