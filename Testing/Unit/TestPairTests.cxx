@@ -14,7 +14,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <map>
+#include <set>
+#include <utility>
 #include <vector>
 
 using namespace nnsvolume;
@@ -345,4 +349,41 @@ TEST(ConvexCells, SharedAndBoundaryFaces)
   ConvexCells apart;
   apart.Build(grid);
   EXPECT_TRUE(apart.GetSharedFaces().empty());
+}
+
+// The convexity check needs consistently oriented face tables: every edge of every
+// fixed-topology cell is walked once in each direction, and the edge table lists the same
+// edges.
+TEST(ConvexCells, FaceTablesAreConsistentlyOriented)
+{
+  for (int type : { VTK_TETRA, VTK_HEXAHEDRON, VTK_VOXEL, VTK_WEDGE, VTK_PYRAMID,
+         VTK_PENTAGONAL_PRISM, VTK_HEXAGONAL_PRISM })
+  {
+    const nnsvolume::CellShape* shape = nnsvolume::CellShape::ForType(type);
+    ASSERT_NE(shape, nullptr) << type;
+    std::map<std::pair<int, int>, int> walked;
+    for (int f = 0; f < shape->NumberOfFaces; ++f)
+    {
+      const int begin = shape->FaceOffsets[f], n = shape->FaceOffsets[f + 1] - begin;
+      for (int k = 0; k < n; ++k)
+      {
+        ++walked[{ shape->FaceVertices[begin + k], shape->FaceVertices[begin + (k + 1) % n] }];
+      }
+    }
+    std::set<std::pair<int, int>> edges;
+    for (const auto& w : walked)
+    {
+      EXPECT_EQ(w.second, 1) << "type " << type << ": edge walked twice the same way";
+      EXPECT_EQ(walked.count({ w.first.second, w.first.first }), 1u)
+        << "type " << type << ": edge " << w.first.first << "-" << w.first.second
+        << " not walked back";
+      edges.insert(std::minmax(w.first.first, w.first.second));
+    }
+    std::set<std::pair<int, int>> listed;
+    for (int e = 0; e < shape->NumberOfEdges; ++e)
+    {
+      listed.insert(std::minmax(shape->Edges[2 * e], shape->Edges[2 * e + 1]));
+    }
+    EXPECT_EQ(edges, listed) << type;
+  }
 }
