@@ -339,9 +339,8 @@ void vtkNNSProjectedTetrahedraMapper::AnalyzeInput()
 {
   vtkInternals& internals = *this->Internals;
   vtkUnstructuredGridBase* input = this->GetInput();
-  if (!input ||
-    (this->InputAnalyzedTime > this->MTime && this->InputAnalyzedTime > input->GetMTime() &&
-      internals.AnalyzedInput == input))
+  // The split depends on the input alone: changing a method or the array does not redo it.
+  if (!input || (internals.AnalyzedInput == input && this->InputAnalyzedTime > input->GetMTime()))
   {
     return;
   }

@@ -195,7 +195,7 @@ def _count_3d(grid):
     return sum(1 for i in range(grid.GetNumberOfCells()) if grid.GetCellType(i) in linear3d)
 
 
-def _build_property(args, grid, kind, name):
+def _build_property(args, grid, kind, name, mapper):
     from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
     from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
 
@@ -218,8 +218,6 @@ def _build_property(args, grid, kind, name):
     else:
         # The size of what is drawn: the mapper's bounds leave out the cells it cannot draw
         # (a stray NaN or far-off point must not make the grid transparent).
-        from .NNSVolumeRendering import vtkNNSProjectedTetrahedraMapper
-        mapper = vtkNNSProjectedTetrahedraMapper()
         mapper.SetInputData(grid)
         b = mapper.GetBounds()
         diagonal = math.sqrt(sum((b[2 * k + 1] - b[2 * k]) ** 2 for k in range(3))) \
@@ -370,9 +368,8 @@ def _render(args):
     if solid == 0:
         raise UserError(f"{args.input or 'the grid'}: no 3-D cells to volume-render")
     kind, name = _choose_array(grid, args.array)
-    prop = _build_property(args, grid, kind, name)
-
     mapper = vtkNNSProjectedTetrahedraMapper()
+    prop = _build_property(args, grid, kind, name, mapper)
     mapper.SetOpacityMethod(OPACITY_METHODS[args.opacity_method])
     mapper.SetColorMethod(COLOR_METHODS[args.color_method])
     sort = vtkNNSVisibilitySort()
