@@ -4,6 +4,7 @@
 // picture of the rest -- the same picture as the grid without the bad cells.  The messages
 // are caught by observers on the mapper and on its vtkNNSVisibilitySort.
 #include "NNSPictureScene.h"
+#include "NNSTestCheck.h"
 
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
@@ -36,18 +37,10 @@ using nnsrenderscenes::Covered;
 using nnsrenderscenes::PictureScene;
 using nnsrenderscenes::RMS;
 
+using nnstest::Check;
+
 namespace
 {
-int Failures = 0;
-void Check(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::printf("FAILED: %s\n", what.c_str());
-    ++Failures;
-  }
-}
-
 constexpr int Size = 160;
 const double Background[3] = { 0, 0, 0 };
 const double NaN = std::numeric_limits<double>::quiet_NaN();
@@ -427,6 +420,5 @@ int TestNNSBadInput(int, char*[])
     }
   }
 
-  std::printf("%d failure(s)\n", Failures);
-  return Failures == 0 ? 0 : 1;
+  return nnstest::Result();
 }

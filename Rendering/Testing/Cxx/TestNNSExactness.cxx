@@ -12,6 +12,7 @@
 
 #include "NNSReferenceImage.h"
 #include "NNSRenderScenes.h"
+#include "NNSTestCheck.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -32,19 +33,11 @@
 #include <string>
 #include <vector>
 
+using nnstest::Check;
+
 namespace
 {
 constexpr int Size = 200;
-int Failures = 0;
-void Check(bool condition, const std::string& what)
-{
-  if (!condition)
-  {
-    std::printf("FAILED: %s\n", what.c_str());
-    ++Failures;
-  }
-}
-
 // Renders grid with mapper and returns the RMS error against the reference.
 double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
   vtkVolumeProperty* property, vtkCamera* camera, const nnsreference::ReferenceImage& reference)
@@ -211,6 +204,5 @@ int TestNNSExactness(int, char*[])
     }
   }
 
-  std::printf("%d failures\n", Failures);
-  return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return nnstest::Result();
 }

@@ -5,6 +5,7 @@
 // opaque geometry in the scene, several volumes, progress events, ReleaseGraphicsResources,
 // every method combination.  Pictures are read back and compared numerically.
 #include "NNSPictureScene.h"
+#include "NNSTestCheck.h"
 
 #include "vtkNNSPistonSource.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
@@ -44,18 +45,10 @@ using nnsrenderscenes::Covered;
 using nnsrenderscenes::PictureScene;
 using nnsrenderscenes::RMS;
 
+using nnstest::Check;
+
 namespace
 {
-int Failures = 0;
-void Check(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::printf("FAILED: %s\n", what);
-    ++Failures;
-  }
-}
-
 constexpr int Size = 160;
 const double Background[3] = { 0, 0, 0 };
 
@@ -338,6 +331,5 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
     Check(RMS(scene.Picture(false), two) < 1, "the same picture after ReleaseGraphicsResources");
   }
 
-  std::printf("%d failures\n", Failures);
-  return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return nnstest::Result();
 }

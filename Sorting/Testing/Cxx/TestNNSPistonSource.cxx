@@ -2,6 +2,8 @@
 // The built-in dataset has the properties the paper's Figure 3 asks of it: convex
 // hexahedra with planar faces, three parts, a piston inside the wall that meets it on a
 // sliding interface (coplanar faces, different axial layering), and the piston moves.
+#include "NNSTestCheck.h"
+
 #include "vtkNNSPistonSource.h"
 
 #include "vtkCellData.h"
@@ -19,19 +21,10 @@
 #include <set>
 #include <string>
 
+using nnstest::Check;
+
 namespace
 {
-int Failures = 0;
-
-void Check(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::printf("FAILED: %s\n", what);
-    ++Failures;
-  }
-}
-
 // Signed volume of the tetrahedron (a, b, c, d).
 double TetraVolume(const double a[3], const double b[3], const double c[3], const double d[3])
 {
@@ -151,5 +144,5 @@ int TestNNSPistonSource(int, char*[])
   }
   Check(std::abs(zmin) < 1e-12, "piston at the bottom of its stroke");
 
-  return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return nnstest::Result();
 }

@@ -2,6 +2,8 @@
 // vtkNNSVisibilityOrder adds VisibilityRank (the back-to-front position, -1 for skipped
 // cells) and VisibilityCycle to the piston mesh, follows the camera, and refuses to run
 // without one.
+#include "NNSTestCheck.h"
+
 #include "vtkNNSPistonSource.h"
 #include "vtkNNSVisibilityOrder.h"
 #include "vtkNNSVisibilitySort.h"
@@ -21,17 +23,10 @@
 #include <cstdio>
 #include <vector>
 
+using nnstest::Check;
+
 namespace
 {
-int Failures = 0;
-void Check(bool condition, const char* what)
-{
-  if (!condition)
-  {
-    std::printf("FAILED: %s\n", what);
-    ++Failures;
-  }
-}
 }
 
 int TestNNSVisibilityOrder(int, char*[])
@@ -142,6 +137,5 @@ int TestNNSVisibilityOrder(int, char*[])
   Check(rank && rank->GetValue(firstBefore) > hexahedra / 2,
     "from the other side the first cell is drawn late");
 
-  std::printf("%d failures\n", Failures);
-  return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return nnstest::Result();
 }
