@@ -20,7 +20,8 @@ target_link_libraries(NNSVolumeUnitTests
     VTK::RenderingCore
     GTest::gtest_main)
 # The renderer's private header-only pieces are tested here too.
-target_include_directories(NNSVolumeUnitTests PRIVATE "${PROJECT_SOURCE_DIR}/Rendering")
+target_include_directories(NNSVolumeUnitTests
+  PRIVATE "${PROJECT_SOURCE_DIR}/Rendering" "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 target_compile_definitions(NNSVolumeUnitTests
   PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 gtest_discover_tests(NNSVolumeUnitTests

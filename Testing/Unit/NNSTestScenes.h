@@ -23,6 +23,8 @@
 #ifndef NNSTestScenes_h
 #define NNSTestScenes_h
 
+#include "NNSTestGeometry.h"
+
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -97,20 +99,7 @@ struct Builder
     this->IJK.push_back(k);
   }
 
-  double Volume(const vtkIdType* pts) const
-  {
-    double p[4][3];
-    for (int a = 0; a < 4; ++a)
-    {
-      this->Points->GetPoint(pts[a], p[a]);
-    }
-    double u[3], v[3], w[3], c[3];
-    vtkMath::Subtract(p[1], p[0], u);
-    vtkMath::Subtract(p[2], p[0], v);
-    vtkMath::Subtract(p[3], p[0], w);
-    vtkMath::Cross(u, v, c);
-    return vtkMath::Dot(c, w);
-  }
+  double Volume(const vtkIdType* pts) const { return nnstest::TetraVolume(this->Points, pts); }
 
   /**
    * A tetrahedron, its first two base points swapped where needed for positive volume.

@@ -11,6 +11,8 @@
 #ifndef NNSRenderScenes_h
 #define NNSRenderScenes_h
 
+#include "NNSTestGeometry.h"
+
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
@@ -41,21 +43,6 @@ namespace nnsrenderscenes
 {
 namespace detail
 {
-inline double SignedVolume(vtkPoints* points, const vtkIdType ids[4])
-{
-  double p[4][3];
-  for (int k = 0; k < 4; ++k)
-  {
-    points->GetPoint(ids[k], p[k]);
-  }
-  double u[3], v[3], w[3], c[3];
-  vtkMath::Subtract(p[1], p[0], u);
-  vtkMath::Subtract(p[2], p[0], v);
-  vtkMath::Subtract(p[3], p[0], w);
-  vtkMath::Cross(u, v, c);
-  return vtkMath::Dot(c, w);
-}
-
 /**
  * A grid of tetrahedra from points, per-point scalars and cells of four point ids; each cell's
  * second and third points are swapped where that makes its volume positive.
@@ -77,7 +64,7 @@ inline vtkSmartPointer<vtkUnstructuredGrid> MakeGrid(const std::vector<double>& 
   for (std::size_t c = 0; c + 3 < cells.size(); c += 4)
   {
     vtkIdType ids[4] = { cells[c], cells[c + 1], cells[c + 2], cells[c + 3] };
-    if (SignedVolume(points, ids) < 0.0)
+    if (nnstest::TetraVolume(points, ids) < 0.0)
     {
       std::swap(ids[1], ids[2]);
     }
