@@ -5,6 +5,7 @@
 // long cycles, everything overlapping on screen, the eye inside the grid or on a face's
 // plane, huge and tiny coordinates) terminates within the O(n^2) pair bound.
 #include "NNSRayOracle.h"
+#include "NNSTestGeometry.h"
 #include "NNSTestScenes.h"
 
 #include "vtkNNSVisibilitySort.h"
@@ -489,24 +490,8 @@ TEST(BadInput, HugeAndTinyCoordinatesGiveTheSameOrder)
       { centre[0] + 13, centre[1] - 17, centre[2] + 9 }, centre, parallel);
     for (double scale : { std::ldexp(1.0, 100), std::ldexp(1.0, -100) })
     {
-      auto scaled = vtkSmartPointer<vtkUnstructuredGrid>::New();
-      scaled->DeepCopy(grid);
-      vtkPoints* points = scaled->GetPoints();
-      for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-      {
-        double p[3];
-        points->GetPoint(i, p);
-        points->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
-      }
-      auto far = vtkSmartPointer<vtkCamera>::New();
-      far->DeepCopy(camera);
-      double position[3], focal[3];
-      camera->GetPosition(position);
-      camera->GetFocalPoint(focal);
-      far->SetPosition(position[0] * scale, position[1] * scale, position[2] * scale);
-      far->SetFocalPoint(focal[0] * scale, focal[1] * scale, focal[2] * scale);
-      far->SetParallelScale(camera->GetParallelScale() * scale);
-      far->SetClippingRange(0.01 * scale, 100 * scale);
+      auto scaled = nnstest::ScaledGrid(grid, scale);
+      auto far = nnstest::ScaledCamera(camera, scale);
       for (int method : Methods)
       {
         const Sorted expected = Sort(grid, camera, method);

@@ -5,6 +5,7 @@
 // are caught by observers on the mapper and on its vtkNNSVisibilitySort.
 #include "NNSPictureScene.h"
 #include "NNSTestCheck.h"
+#include "NNSTestGeometry.h"
 
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
@@ -388,25 +389,8 @@ int TestNNSBadInput(int, char*[])
   // unit distance too, give the same picture, with every method.
   for (double scale : { 1e30, 1e-30 })
   {
-    auto scaled = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    scaled->DeepCopy(grid);
-    vtkPoints* points = scaled->GetPoints();
-    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      points->GetPoint(i, p);
-      points->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
-    }
-    vtkNew<vtkCamera> far;
-    far->DeepCopy(camera);
-    double p[3], f[3], range[2];
-    camera->GetPosition(p);
-    camera->GetFocalPoint(f);
-    camera->GetClippingRange(range);
-    far->SetPosition(p[0] * scale, p[1] * scale, p[2] * scale);
-    far->SetFocalPoint(f[0] * scale, f[1] * scale, f[2] * scale);
-    far->SetClippingRange(range[0] * scale, range[1] * scale);
-    far->SetParallelScale(camera->GetParallelScale() * scale);
+    auto scaled = nnstest::ScaledGrid(grid, scale);
+    auto far = nnstest::ScaledCamera(camera, scale);
     auto scaledProperty = Property(0.6 * scale);
     for (int method = 0; method < 3; ++method)
     {
