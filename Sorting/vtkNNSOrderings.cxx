@@ -563,8 +563,6 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   struct Local
   {
     std::vector<CellPair> Pairs;
-    std::vector<Edge> Edges;
-    std::vector<Edge> Uncertain; // also in Edges: relations of cells reaching behind the eye
     PairStatistics Statistics;
   };
   vtkSMPThreadLocal<Local> locals;
@@ -688,47 +686,56 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   vtkSMPTools::Sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
+  // Each pair's verdict goes to its own slot, and the edges are gathered from the slots in
+  // pair order: the graph, and so the order, must not depend on how the threads split the
+  // pairs (thread-local edge lists, concatenated, did: the Tarjan walk follows the
+  // predecessors in the order they were added).
+  std::vector<std::int8_t> verdict(pairs.size(), 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(pairs.size()), [&](vtkIdType begin, vtkIdType end) {
     Local& local = locals.Local();
     for (vtkIdType k = begin; k < end; ++k)
     {
-      const std::int32_t a = pairs[k].first, b = pairs[k].second;
-      const bool uncertain = view.Extents[a].BehindEye || view.Extents[b].BehindEye;
-      switch (CompareCells(cells, view, a, b, &local.Statistics))
+      switch (CompareCells(cells, view, pairs[k].first, pairs[k].second, &local.Statistics))
       {
         case Order::FirstBehind:
-          local.Edges.emplace_back(a, b);
+          verdict[k] = 1;
           break;
         case Order::SecondBehind:
-          local.Edges.emplace_back(b, a);
+          verdict[k] = -1;
           break;
         case Order::None:
-          continue;
-      }
-      if (uncertain)
-      {
-        local.Uncertain.push_back(local.Edges.back());
+          break;
       }
     }
   });
-  size_t pairEdges = 0;
   for (Local& local : locals)
   {
-    pairEdges += local.Edges.size();
-  }
-  edges.reserve(edges.size() + pairEdges); // one allocation, not a doubling
-  std::vector<Edge> uncertain;
-  for (Local& local : locals)
-  {
-    uncertain.insert(uncertain.end(), local.Uncertain.begin(), local.Uncertain.end());
-    local.Uncertain.clear();
-    local.Uncertain.shrink_to_fit();
     statistics.Pairs.Add(local.Statistics);
-    statistics.PairRelations += static_cast<long long>(local.Edges.size());
-    edges.insert(edges.end(), local.Edges.begin(), local.Edges.end());
-    local.Edges.clear();
-    local.Edges.shrink_to_fit();
   }
+  const size_t faceEdges = edges.size();
+  edges.reserve(faceEdges +
+    static_cast<size_t>(std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) {
+      return v != 0;
+    }))); // one allocation, not a doubling
+  std::vector<Edge> uncertain;
+  for (size_t k = 0; k < pairs.size(); ++k)
+  {
+    if (verdict[k] == 0)
+    {
+      continue;
+    }
+    const std::int32_t a = pairs[k].first, b = pairs[k].second;
+    edges.push_back(verdict[k] > 0 ? Edge(a, b) : Edge(b, a));
+    if (view.Extents[a].BehindEye || view.Extents[b].BehindEye)
+    {
+      uncertain.push_back(edges.back());
+    }
+  }
+  statistics.PairRelations += static_cast<long long>(edges.size() - faceEdges);
+  pairs.clear();
+  pairs.shrink_to_fit();
+  verdict.clear();
+  verdict.shrink_to_fit();
 
   std::sort(uncertain.begin(), uncertain.end());
 

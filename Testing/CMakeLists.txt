@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_executable(NNSVolumeUnitTests
   Unit/TestBadInput.cxx
+  Unit/TestDeterminism.cxx
   Unit/TestExactSort.cxx
   Unit/TestOracle.cxx
   Unit/TestPairTests.cxx
@@ -28,6 +29,38 @@ gtest_discover_tests(NNSVolumeUnitTests
   TEST_PREFIX "NNSVolumeUnit."
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "NNSVolume;GTest")
+
+# The same orders in separate processes: STDThread with 1 and 2 threads and the build's
+# default backend (Sequential in ParaView's VTK, TBB in Debian's 9.1) with 2 threads each
+# write a hash of every case's order (TestDeterminism.cxx); the last test compares them.
+set(_nns_fingerprints "${CMAKE_CURRENT_BINARY_DIR}/Determinism")
+file(MAKE_DIRECTORY "${_nns_fingerprints}")
+set(_nns_runs "STDThread-1;STDThread-2;default-2")
+set(_nns_compare)
+foreach(_run IN LISTS _nns_runs)
+  string(REPLACE "-" ";" _parts "${_run}")
+  list(GET _parts 0 _backend)
+  list(GET _parts 1 _threads)
+  set(_env "VTK_SMP_MAX_THREADS=${_threads}"
+    "NNSVOLUME_ORDER_FINGERPRINTS=${_nns_fingerprints}/${_run}.txt")
+  if(NOT _backend STREQUAL "default")
+    list(APPEND _env "VTK_SMP_BACKEND_IN_USE=${_backend}")
+  endif()
+  add_test(NAME NNSVolume.Determinism.${_run}
+    COMMAND NNSVolumeUnitTests
+      "--gtest_filter=Determinism.WriteOrderFingerprints:BadInput.HugeAndTinyCoordinatesGiveTheSameOrder")
+  set_tests_properties(NNSVolume.Determinism.${_run} PROPERTIES
+    ENVIRONMENT "${_env}"
+    FIXTURES_SETUP NNSVolumeFingerprints
+    LABELS "NNSVolume;GTest")
+  list(APPEND _nns_compare "${_nns_fingerprints}/${_run}.txt")
+endforeach()
+add_test(NAME NNSVolume.Determinism.SameOrderEveryRun
+  COMMAND "${CMAKE_COMMAND}" "-DFILES=${_nns_compare}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Unit/CompareFingerprints.cmake")
+set_tests_properties(NNSVolume.Determinism.SameOrderEveryRun PROPERTIES
+  FIXTURES_REQUIRED NNSVolumeFingerprints
+  LABELS "NNSVolume;GTest")
 
 add_subdirectory(Benchmarks)
 
