@@ -60,9 +60,16 @@ nnsvolume_find_vtk()
 # Where the system Python imports from under the install prefix, so that an install needs
 # no PYTHONPATH: on Debian lib/python3/dist-packages for /usr, lib/python3.X/dist-packages
 # for /usr/local -- not the lib/python3.X/site-packages that VTK's helper proposes.
+# It follows CMAKE_INSTALL_PREFIX when that changes (make install PREFIX=... on an existing
+# build tree) unless it was set by hand.
 nnsvolume_python_destination(nnsvolume_default_python_destination)
-set(NNSVOLUME_PYTHON_DESTINATION "${nnsvolume_default_python_destination}"
-  CACHE STRING "Where the nnsvolume Python package is installed, relative to the prefix")
+if (NOT DEFINED NNSVOLUME_PYTHON_DESTINATION OR
+    NNSVOLUME_PYTHON_DESTINATION STREQUAL "${NNSVOLUME_PYTHON_DESTINATION_DEFAULT}")
+  set(NNSVOLUME_PYTHON_DESTINATION "${nnsvolume_default_python_destination}"
+    CACHE STRING "Where the nnsvolume Python package is installed, relative to the prefix" FORCE)
+endif ()
+set(NNSVOLUME_PYTHON_DESTINATION_DEFAULT "${nnsvolume_default_python_destination}"
+  CACHE INTERNAL "NNSVOLUME_PYTHON_DESTINATION's default for the current prefix")
 set(NNSVOLUME_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/NNSVolume")
 set(NNSVOLUME_PYTHON_BUILD_DIR "${CMAKE_BINARY_DIR}/${NNSVOLUME_PYTHON_DESTINATION}")
 

@@ -3,20 +3,22 @@
 #   make demo      renders the built-in dataset to a PNG and prints its path
 #   make test      builds and runs the whole test suite headless (under Xvfb)
 #   make build     installs missing Debian packages, configures and builds into build/
-#   make install   installs into /usr/local (PREFIX=...)
+#   make install   installs into /usr/local, or PREFIX=... (also on an existing build)
 #   make test-vtk91  builds and tests against Debian's plain VTK 9.1 (part of make test)
 #   make test-sanitize  the whole suite with AddressSanitizer + UBSan (build-asan/)
 #   make test-fuzz   replays the fuzz corpus, then fuzzes the sort FUZZ_SECONDS (build-fuzz/)
 #
 # Debian's VTK and ParaView are built for X only (no OSMesa, no EGL), so every render, in
-# the tests too, runs on Mesa's llvmpipe inside an Xvfb server started by xvfb-run.
+# the tests too, runs on Mesa's llvmpipe inside an Xvfb server: each command below that
+# renders starts its own, on a display Xvfb picks itself (Module/with-xvfb.sh says why not
+# xvfb-run -a).  ctest runs every test once: a test that fails fails `make test`.
 
 BUILD_DIR ?= build
 PREFIX ?= /usr/local
 PYTHON := /usr/bin/python3
 CMAKE_ARGS ?=
 JOBS ?= $(shell nproc)
-XVFB := xvfb-run -a -s "-screen 0 1280x1024x24"
+XVFB := sh $(CURDIR)/Module/with-xvfb.sh
 DEMO_PNG := $(BUILD_DIR)/nnsvolume-demo.png
 # The plain-VTK configuration: Debian's VTK 9.1 unpacked into a private prefix.
 MULTIARCH := $(shell gcc -print-multiarch 2>/dev/null || echo x86_64-linux-gnu)
@@ -48,7 +50,7 @@ demo: build
 	@$(XVFB) $(BUILD_DIR)/bin/nnsvolume render -o $(DEMO_PNG)
 
 test: build
-	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
+	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS)
 	$(MAKE) test-vtk91
 
 # The same sources against Debian's plain VTK 9.1, for VTK users without ParaView.
@@ -62,7 +64,7 @@ test-vtk91: deps
 	  -DNNSVOLUME_TEST_PYTHONPATH=$(VTK91)/prefix/usr/lib/python3/dist-packages \
 	  -DNNSVOLUME_TEST_LIBRARY_PATH=$(VTK91_LIB)
 	$(VTK91_ENV) cmake --build $(VTK91)/build -j $(JOBS)
-	cd $(VTK91)/build && $(VTK91_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
+	cd $(VTK91)/build && $(VTK91_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS)
 
 # Our code built with ASan and UBSan (VTK's libraries are not instrumented); Python and
 # pvpython tests preload the runtimes (with detect_leaks=0: the interpreter does not free
@@ -79,7 +81,7 @@ test-sanitize: deps
 	  -DBUILD_TESTING=ON \
 	  -DNNSVOLUME_SANITIZE=ON
 	$(SANITIZE_ENV) cmake --build $(SANITIZE_DIR) -j $(JOBS)
-	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS) --repeat until-pass:3
+	cd $(SANITIZE_DIR) && $(SANITIZE_ENV) $(XVFB) ctest --output-on-failure -j $(JOBS)
 
 # libFuzzer on the sort (Testing/Fuzz/FuzzSort.cxx), our code built by Clang with ASan and
 # UBSan; only the harness and the Sorting module are built.  The corpus in the repository
@@ -113,7 +115,11 @@ test-fuzz: fuzz-deps
 	$(FUZZ_ENV) $(FUZZ_HARNESS) $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) \
 	  -artifact_prefix=$(CURDIR)/$(FUZZ_DIR)/findings/ $(FUZZ_DIR)/corpus
 
+# PREFIX on an existing build tree too: the tree is configured again for it (the
+# library's RPATH and the Python package's folder depend on the prefix), then installed.
 install: build
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_INSTALL_PREFIX=$(PREFIX)
+	cmake --build $(BUILD_DIR) -j $(JOBS)
 	cmake --install $(BUILD_DIR)
 	-ldconfig
 
