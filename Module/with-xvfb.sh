@@ -3,12 +3,16 @@
 #
 # Xvfb picks a free display itself (-displayfd: it takes the first display whose lock
 # file it can create, atomically, and writes the number when it accepts connections), so
-# runs started together never share a server or a display number.  -maxclients 2048: each
-# vtkRenderWindow holds its own X connection, and Xvfb's default of 256 clients is reached
-# by a test that opens many windows, or by tests running side by side on one server; the
-# next window then gets "Maximum number of clients reached" and VTK aborts with "bad X
-# server connection".  Only the server's start-up is retried; the command runs once and its
-# exit status is returned.
+# runs started together never share a server or a display number.  Two things made Xvfb
+# refuse clients, and VTK then aborts with "bad X server connection":
+# - the server reset: when its last client disconnects, an X server resets, and a client
+#   connecting meanwhile is refused (a test starting as the other one ends; one re-open in
+#   a few dozen, measured); -noreset;
+# - the client limit: each vtkRenderWindow holds its own X connection, and Xvfb's default
+#   of 256 clients is reached by a program that keeps many windows ("Maximum number of
+#   clients reached"); -maxclients 2048.
+# Only the server's start-up is retried; the command runs once and its exit status is
+# returned.
 set -u
 [ $# -gt 0 ] || { echo "usage: with-xvfb.sh COMMAND [ARGS...]" >&2; exit 2; }
 dir=$(mktemp -d "${TMPDIR:-/tmp}/nnsvolume-xvfb.XXXXXX")
@@ -23,7 +27,7 @@ trap 'exit 130' INT TERM
 display=
 for try in 1 2 3; do
   : >"$dir/display"
-  Xvfb -displayfd 3 -nolisten tcp -screen 0 1280x1024x24 -maxclients 2048 \
+  Xvfb -displayfd 3 -nolisten tcp -screen 0 1280x1024x24 -maxclients 2048 -noreset \
     3>"$dir/display" >"$dir/log" 2>&1 &
   pid=$!
   waited=0

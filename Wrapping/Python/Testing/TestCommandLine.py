@@ -276,10 +276,219 @@ class CommandLine(unittest.TestCase):
         code, out, err = run("render", "--compare", "--size", "120", "100", "--unit-distance", "0.05",
                              "-o", output, "-q")
         self.assertEqual(code, 0, err)
-        self.assertEqual(read_png(output).shape[:2], (100, 360))
+        panels = read_png(output)
+        self.assertEqual(panels.shape[:2], (100, 480))
+        top_down = panels[::-1]  # read_png's rows run bottom to top, as VTK's
+        for k in range(4):  # a label, white text, in each panel's top left corner
+            corner = top_down[:24, 120 * k:120 * k + 60, :3].astype(int)
+            self.assertGreater((corner.min(axis=2) > 200).sum(), 10, f"panel {k}")
+        error_map = top_down[30:, 360:, :3].astype(int)
+        self.assertTrue(np.all(error_map[:, :, 0] == error_map[:, :, 1]))
+        self.assertLess(error_map.mean(), 40)
         errors = [float(line.split("RMS")[1].split("/")[0]) for line in out.splitlines() if "RMS" in line]
         self.assertEqual(len(errors), 2)
         self.assertLess(errors[1], errors[0])  # nnsvolume closer to the reference than VTK's stock
+
+    # ------------------------------------------------------------------ what a new user tried
+    def assertOneLineError(self, code, err, message, label=""):
+        self.assertNotEqual(code, 0, f"{label}: {err}")
+        self.assertIn(message, err, label)
+        self.assertNotIn("Traceback", err, label)
+        self.assertEqual(len(err.strip().splitlines()), 1, f"{label}: {err}")
+
+    def test_nonsense_values_are_one_line_errors(self):
+        camera = self.path("degenerate-camera.json")
+        with open(camera, "w") as handle:
+            json.dump({"position": [1, 2, 3], "focal_point": [1, 2, 3], "view_up": [0, 0, 1]},
+                      handle)
+        cases = [
+            (["--azimuth", "nan"], "--azimuth: NaN or infinite"),
+            (["--elevation", "inf"], "--elevation: NaN or infinite"),
+            (["--range", "nan", "1"], "--range: NaN or infinite"),
+            (["--range", "5", "1"], "MIN must be less than MAX"),
+            (["--opacity", "2", "-1"], "--opacity: values must be between 0 and 1"),
+            (["--background", "2", "2", "2"], "--background: values must be between 0 and 1"),
+            (["--camera", camera], "position equals its focal point"),
+        ]
+        for arguments, message in cases:
+            output = self.path("nonsense.png")
+            if os.path.exists(output):
+                os.remove(output)
+            code, _out, err = run("render", *arguments, "-o", output, "--size", "64", "64")
+            self.assertOneLineError(code, err, message, " ".join(arguments))
+            self.assertFalse(os.path.exists(output), " ".join(arguments))
+
+    def test_picture_format_follows_the_extension(self):
+        magic = {"x.png": b"\x89PNG", "x.jpg": b"\xff\xd8\xff", "x.jpeg": b"\xff\xd8\xff",
+                 "x.tif": (b"II*\x00", b"MM\x00*"), "x.TIFF": (b"II*\x00", b"MM\x00*")}
+        for name, start in magic.items():
+            code, _out, err = run("render", "-o", self.path(name), "--size", "64", "48", "-q")
+            self.assertEqual(code, 0, f"{name}: {err}")
+            with open(self.path(name), "rb") as handle:
+                self.assertTrue(handle.read(4).startswith(start), name)
+        for name in ("x.bmp", "x.txt", "noextension"):
+            code, _out, err = run("render", "-o", self.path(name), "--size", "64", "48")
+            self.assertOneLineError(code, err, "unknown picture format", name)
+            self.assertFalse(os.path.exists(self.path(name)), name)
+
+    def test_unwritable_outputs_give_only_the_one_line(self):
+        os.makedirs(self.path("adir.png"), exist_ok=True)
+        cases = {self.path("adir.png"): "is a folder",
+                 "/proc/x.png": "cannot be written",
+                 self.path("nofolder/x.png"): "does not exist"}
+        for output, message in cases.items():
+            code, _out, err = run("render", "-o", output, "--size", "64", "48")
+            self.assertOneLineError(code, err, message, output)
+            self.assertNotIn("disk space", err)
+
+    def test_size_beyond_the_limits_is_refused_at_once(self):
+        import time
+        for size in (("16384", "16384"), ("5000", "4000"), ("1", "70000")):
+            start = time.monotonic()
+            code, _out, err = run("render", "-o", self.path("huge.png"), "--size", *size)
+            self.assertOneLineError(code, err, "--size", " ".join(size))
+            self.assertLess(time.monotonic() - start, 20)
+        code, _out, err = run("render", "--compare", "-o", self.path("huge.png"),
+                              "--size", "2100", "2100")
+        self.assertOneLineError(code, err, "in the four panels")
+
+    def test_render_without_a_display_raises(self):
+        script = ("import nnsvolume\n"
+                  "try:\n"
+                  "    nnsvolume.render(nnsvolume.demo_grid(), size=(32, 32))\n"
+                  "except RuntimeError as error:\n"
+                  "    print('RuntimeError:', error)\n")
+        for display in (None, ":987"):
+            env = os.environ.copy()
+            env.pop("DISPLAY", None)
+            if display:
+                env["DISPLAY"] = display
+            process = subprocess.run([sys.executable, "-c", script], capture_output=True,
+                                     text=True, env=env, timeout=120, cwd=tempfile.gettempdir())
+            self.assertEqual(process.returncode, 0, f"{display}: {process.stderr}")
+            self.assertIn("RuntimeError: ", process.stdout, display)
+            self.assertIn("xvfb-run", process.stdout, display)
+            code, _out, err = run("render", "-o", self.path("x.png"), env=env)
+            self.assertOneLineError(code, err, "xvfb-run", display)
+
+    def test_nonlinear_cells_are_named(self):
+        quadratic = vtk.vtkUnstructuredGrid()
+        points = vtk.vtkPoints()
+        corners = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+        edges = [(0, 1), (1, 2), (0, 2), (0, 3), (1, 3), (2, 3)]
+        for p in corners:
+            points.InsertNextPoint(p)
+        for a, b in edges:
+            points.InsertNextPoint([(corners[a][k] + corners[b][k]) / 2 for k in range(3)])
+        quadratic.SetPoints(points)
+        quadratic.InsertNextCell(vtk.VTK_QUADRATIC_TETRA, 10, list(range(10)))
+        values = vtk.vtkDoubleArray()
+        values.SetName("v")
+        for i in range(10):
+            values.InsertNextValue(i)
+        quadratic.GetPointData().SetScalars(values)
+        code, _out, err = run("render", self.write(quadratic, "quadratic.vtu"),
+                              "-o", self.path("x.png"), "--size", "64", "64")
+        self.assertOneLineError(code, err, "non-linear (quadratic or higher order)")
+
+    def test_image_data_and_structured_grids(self):
+        wavelet = vtk.vtkRTAnalyticSource()
+        wavelet.SetWholeExtent(-6, 6, -6, 6, -6, 6)
+        wavelet.Update()
+        image = wavelet.GetOutput()
+        structured = vtk.vtkImageDataToPointSet()
+        structured.SetInputData(image)
+        structured.Update()
+        files = []
+        for writer, data, name in ((vtk.vtkXMLImageDataWriter(), image, "wavelet.vti"),
+                                   (vtk.vtkXMLStructuredGridWriter(), structured.GetOutput(),
+                                    "wavelet.vts")):
+            writer.SetFileName(self.path(name))
+            writer.SetInputData(data)
+            writer.Write()
+            files.append(self.path(name))
+        pictures = []
+        for name in files:
+            code, _out, err, output = self.render(name)
+            self.assertEqual(code, 0, f"{name}: {err}")
+            self.assertPicture(output)
+            pictures.append(read_png(output).astype(int))
+        # The same voxels as hexahedra: the same picture.
+        self.assertLess((np.abs(pictures[0] - pictures[1]).max(axis=2) > 12).mean(), 0.01)
+
+    def test_help_and_version(self):
+        code, out, err = run("render", "--help")
+        self.assertEqual(code, 0, err)
+        self.assertNotIn("``", out)
+        options = [line.split()[0] for line in out.splitlines()
+                   if line.startswith("  -") and line.split()[0] != "-h,"]
+        self.assertGreater(len(options), 20)
+        # Every option has a description: argparse puts it on the line or the next one.
+        lines = out.splitlines()
+        for index, line in enumerate(lines):
+            if line.startswith("  -"):
+                words = line.split()
+                described = len(line) > 24 and line[24:].strip() and len(words) > 1
+                following = index + 1 < len(lines) and lines[index + 1].startswith(" " * 24)
+                self.assertTrue(described or following, line)
+        flat = " ".join(out.split())
+        for default in ("(default: (600, 600))", "(default: 30.0)", "(default: exact)",
+                        "(default: blackbody)", "(default: (0.08, 0.08, 0.12))"):
+            self.assertIn(default, flat)
+        code, out, err = run("--version")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(out.strip(), f"nnsvolume {nnsvolume.__version__}")
+        code, out, _err = run("--help")
+        self.assertNotIn("``", out)
+
+    def test_stats_name_the_papers_tests_and_time_the_first_render(self):
+        code, out, err, _output = self.render("--stats")
+        self.assertEqual(code, 0, err)
+        for name in ("test 1, x extents overlap", "test 2, y extents overlap",
+                     "test 3, P behind a back-facing face plane of Q",
+                     "test 4, Q in front of a front-facing face plane of P",
+                     "test 5, projected edges intersect"):
+            self.assertIn(name, out)
+        self.assertNotIn("test 6", out)
+        self.assertNotIn("test 7", out)
+        preparation = float(out.split("preparation ")[1].split(" s")[0])
+        self.assertGreater(preparation, 0.0)
+
+    def test_compare_warns_before_a_long_reference(self):
+        from nnsvolume.cli import reference_warning
+        self.assertIsNone(reference_warning(700, (300, 300)))
+        text = reference_warning(40000, (600, 600))
+        self.assertIn("40,000 tetrahedra", text)
+        self.assertIn("about 1 min", text)
+        self.assertIn("about 7 min", reference_warning(1000000, (300, 300)))
+
+    def test_import_without_vtk_says_what_to_use(self):
+        package = os.path.dirname(os.path.dirname(os.path.abspath(nnsvolume.__file__)))
+        env = os.environ.copy()
+        env["PYTHONPATH"] = package
+        # -S: no site-packages, so no VTK -- as with a python3 that has none.
+        process = subprocess.run([sys.executable, "-S", "-c", "import nnsvolume"],
+                                 capture_output=True, text=True, env=env, timeout=60,
+                                 cwd=tempfile.gettempdir())
+        self.assertNotEqual(process.returncode, 0)
+        last = process.stderr.strip().splitlines()[-1]
+        self.assertTrue(last.startswith("ImportError: nnsvolume needs VTK"), process.stderr)
+        self.assertIn("/usr/bin/python3", last)
+
+    def test_readme_python_example(self):
+        """The README's example, run as it stands, prints an error of about 1 to 2."""
+        readme = os.path.join(os.environ.get("NNSVOLUME_SOURCE_DIR", "."), "README.md")
+        with open(readme, encoding="utf-8") as handle:
+            text = handle.read()
+        section = text.split("## Using it from Python", 1)[1]
+        example = section.split("```python", 1)[1].split("```", 1)[0]
+        self.assertIn("print(", example)
+        process = subprocess.run([sys.executable, "-c", example], capture_output=True, text=True,
+                                 timeout=300, cwd=tempfile.gettempdir())
+        self.assertEqual(process.returncode, 0, process.stderr)
+        error = float(process.stdout.split("error =")[1].split()[0])
+        self.assertGreater(error, 0.5)
+        self.assertLess(error, 3.0)
 
 
 class Helpers(unittest.TestCase):

@@ -1,7 +1,8 @@
-"""The ``nnsvolume`` command line: ``python3 -m nnsvolume render [INPUT] -o OUT.png``.
+"""The nnsvolume command line:  nnsvolume render [INPUT] -o OUT.png [options]
 
-Volume-renders an unstructured grid (or, without INPUT, the built-in piston dataset) with
-vtkNNSProjectedTetrahedraMapper and the exact visibility sort, headless.
+Volume-renders an unstructured grid, image data or a structured grid (or, without INPUT,
+the built-in piston dataset) with vtkNNSProjectedTetrahedraMapper and the exact visibility
+sort of Stein, Becker & Max (1994), headless.
 """
 
 import argparse
@@ -21,6 +22,14 @@ COLORMAPS = {
                 (0.75, 1.0, 1.0, 0.0), (1.0, 1.0, 0.0, 0.0)],
     "grey": [(0.0, 0.0, 0.0, 0.0), (1.0, 1.0, 1.0, 1.0)],
 }
+INPUT_FORMATS = ".vtu .pvtu .vti .pvti .vts .pvts .vtr .pvtr .vtm .vtk .e .exo .ex2 .msh"
+IMAGE_WRITERS = {".png": "vtkPNGWriter", ".jpg": "vtkJPEGWriter", ".jpeg": "vtkJPEGWriter",
+                 ".tif": "vtkTIFFWriter", ".tiff": "vtkTIFFWriter"}
+# The largest picture: llvmpipe and most drivers allocate several full-size buffers (the
+# mapper's float framebuffer alone is 16 bytes per pixel), and 16384 x 16384 ran out of
+# memory after minutes; beyond this the command refuses at once.  Each side is also held
+# to the GL limits of the display (GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS).
+MAX_PIXELS = 4096 * 4096
 SORTS = {"exact": "SetMethodToExact", "nns-list": "SetMethodToNNSList", "rough": "SetMethodToRough"}
 OPACITY_METHODS = {"linear": 0, "texture": 1, "exact": 2}
 COLOR_METHODS = {"average": 0, "williams-max": 1, "per-fragment": 2}
@@ -100,7 +109,10 @@ def _read_meshio(path):
 def read_grid(path):
     """Read an unstructured grid from any format VTK reads (merged when in pieces)."""
     from vtkmodules.vtkIOLegacy import vtkDataSetReader
-    from vtkmodules.vtkIOXML import (vtkXMLMultiBlockDataReader, vtkXMLPUnstructuredGridReader,
+    from vtkmodules.vtkIOXML import (vtkXMLImageDataReader, vtkXMLMultiBlockDataReader,
+                                     vtkXMLPImageDataReader, vtkXMLPRectilinearGridReader,
+                                     vtkXMLPStructuredGridReader, vtkXMLPUnstructuredGridReader,
+                                     vtkXMLRectilinearGridReader, vtkXMLStructuredGridReader,
                                      vtkXMLUnstructuredGridReader)
 
     if not os.path.exists(path):
@@ -123,11 +135,15 @@ def read_grid(path):
         reader.SetAllArrayStatus(vtkExodusIIReader.NODAL, 1)
         reader.SetAllArrayStatus(vtkExodusIIReader.ELEM_BLOCK_ELEM_CONN, 1)
     else:
+        # Image data, rectilinear and structured grids become unstructured grids of voxels
+        # and hexahedra (_merge).
         readers = {".vtu": vtkXMLUnstructuredGridReader, ".pvtu": vtkXMLPUnstructuredGridReader,
+                   ".vti": vtkXMLImageDataReader, ".pvti": vtkXMLPImageDataReader,
+                   ".vts": vtkXMLStructuredGridReader, ".pvts": vtkXMLPStructuredGridReader,
+                   ".vtr": vtkXMLRectilinearGridReader, ".pvtr": vtkXMLPRectilinearGridReader,
                    ".vtm": vtkXMLMultiBlockDataReader, ".vtk": vtkDataSetReader}
         if extension not in readers:
-            raise UserError(f"{path}: unsupported format {extension!r} "
-                            "(.vtu .pvtu .vtm .vtk .e .exo .ex2 .msh)")
+            raise UserError(f"{path}: unsupported format {extension!r} ({INPUT_FORMATS})")
         reader = readers[extension]()
         if extension != ".vtk" and not reader.CanReadFile(path):
             raise UserError(f"{path}: not a valid {extension} file")
@@ -153,7 +169,8 @@ def read_grid(path):
     if failed or output is None:
         raise UserError(f"{path}: could not be read (corrupt or truncated?)")
     grid = _merge(output)
-    if grid.GetNumberOfCells() == 0 and extension in (".vtu", ".pvtu", ".vtm"):
+    if grid.GetNumberOfCells() == 0 and extension not in (".vtk", ".msh") and \
+            not extension.startswith(".e"):
         # VTK's XML readers give an empty grid, without an error, for a file cut short.
         with open(path, "rb") as handle:
             handle.seek(max(0, os.path.getsize(path) - 256))
@@ -191,8 +208,25 @@ def _choose_array(grid, name):
 
 
 def _count_3d(grid):
-    linear3d = {10, 11, 12, 13, 14, 15, 16, 42}
-    return sum(1 for i in range(grid.GetNumberOfCells()) if grid.GetCellType(i) in linear3d)
+    """(linear 3-D cells, non-linear 3-D cells) of the grid, counted by cell type."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkCellTypes, vtkGenericCell
+
+    if grid.GetNumberOfCells() == 0:
+        return 0, 0
+    cell_types = vtk_to_numpy(grid.GetCellTypesArray())
+    kinds, counts = np.unique(cell_types, return_counts=True)
+    linear = nonlinear = 0
+    cell = vtkGenericCell()
+    for kind, count in zip(kinds.tolist(), counts.tolist()):
+        cell.SetCellType(kind)
+        if cell.GetCellDimension() == 3:
+            if vtkCellTypes.IsLinear(kind):
+                linear += count
+            else:
+                nonlinear += count
+    return linear, nonlinear
 
 
 def _build_property(args, grid, kind, name, mapper):
@@ -240,6 +274,9 @@ def _set_camera(renderer, args):
             camera.SetParallelScale(saved.get("parallel_scale", 1.0))
         except (OSError, ValueError, KeyError, TypeError) as error:
             raise UserError(f"{args.camera}: not a camera file written by --save-camera ({error})") from None
+        problem = _camera_problem(camera)
+        if problem:
+            raise UserError(f"{args.camera}: {problem}")
         renderer.ResetCameraClippingRange()
         return camera
     camera.SetFocalPoint(0, 0, 0)
@@ -253,6 +290,29 @@ def _set_camera(renderer, args):
     camera.Zoom(args.zoom)
     renderer.ResetCameraClippingRange()
     return camera
+
+
+def _camera_problem(camera):
+    """What makes a camera unusable (None if nothing): VTK would give a blank picture."""
+    position, focal, up = camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp()
+    numbers = (*position, *focal, *up, camera.GetViewAngle(), camera.GetParallelScale())
+    if not all(math.isfinite(x) for x in numbers):
+        return "the camera has NaN or infinite values"
+    direction = [f - p for p, f in zip(position, focal)]
+    length = math.sqrt(sum(d * d for d in direction))
+    if length == 0:
+        return "the camera's position equals its focal point (no view direction)"
+    up_length = math.sqrt(sum(u * u for u in up))
+    cross = (direction[1] * up[2] - direction[2] * up[1], direction[2] * up[0] - direction[0] * up[2],
+             direction[0] * up[1] - direction[1] * up[0])
+    if up_length == 0 or math.sqrt(sum(c * c for c in cross)) <= 1e-12 * length * up_length:
+        return "the camera's view up is zero or along its view direction"
+    if camera.GetParallelProjection():
+        if not camera.GetParallelScale() > 0:
+            return "the camera's parallel scale is not positive"
+    elif not 0 < camera.GetViewAngle() < 180:
+        return "the camera's view angle is not between 0 and 180 degrees"
+    return None
 
 
 def _save_camera(camera, path):
@@ -274,9 +334,12 @@ class _Progress:
         self.label, self.enabled, self.shown = label, enabled and sys.stderr.isatty(), -1
 
     def __call__(self, caller, _event):
+        self.show(caller.GetProgress())
+
+    def show(self, fraction):
         if not self.enabled:
             return
-        percent = int(100 * caller.GetProgress())
+        percent = int(100 * fraction)
         if percent != self.shown:
             self.shown = percent
             bar = "#" * (percent // 4)
@@ -301,7 +364,7 @@ class _Messages:
             self.texts.append(text)
 
 
-def _render_with(mapper, grid, prop, args, kind, name, progress=None):
+def _render_with(mapper, grid, prop, args, kind, name, progress=None, after_render=None):
     from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume
 
     from .scene import grab_window
@@ -328,29 +391,141 @@ def _render_with(mapper, grid, prop, args, kind, name, progress=None):
         from vtkmodules.vtkCommonCore import vtkCommand
         mapper.AddObserver(vtkCommand.ProgressEvent, progress)
     window.Render()
+    if after_render is not None:
+        after_render()  # grabbing the picture renders again, with the sort's work cached
     pixels = grab_window(window)
     return pixels, camera, window
 
 
-def _write_png(pixels, path):
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonDataModel import vtkImageData
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-
+def _check_output(path):
+    """Refuse at once an output the render could not be written to (before minutes of work)."""
+    extension = os.path.splitext(path)[1].lower()
+    if extension not in IMAGE_WRITERS:
+        raise UserError(f"{path}: unknown picture format {extension or '(no extension)'!r}: "
+                        "name a .png, .jpg/.jpeg or .tif/.tiff file")
+    if os.path.isdir(path):
+        raise UserError(f"{path}: is a folder; name the picture file to write")
     directory = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(directory):
         raise UserError(f"{path}: the folder {directory} does not exist")
+    # Open it for writing now (without truncating a file that exists), so that a folder the
+    # OS will not write into is named here, with the OS's reason.
+    existed = os.path.exists(path)
+    try:
+        with open(path, "ab"):
+            pass
+    except OSError as error:
+        raise UserError(f"{path}: cannot be written ({error.strerror})") from None
+    if not existed:
+        os.remove(path)
+
+
+def _write_image(pixels, path):
+    """Write the picture in the format its extension names, VTK's own output silenced (its
+    writers' messages say "Ran out of disk space" for any failed write)."""
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonCore import vtkLogger, vtkObject
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    import vtkmodules.vtkIOImage as io_image
+
+    _check_output(path)
     height, width, components = pixels.shape
     image = vtkImageData()
     image.SetDimensions(width, height, 1)
     data = numpy_to_vtk(pixels[::-1].reshape(-1, components), deep=True)
     image.GetPointData().SetScalars(data)
-    writer = vtkPNGWriter()
+    writer = getattr(io_image, IMAGE_WRITERS[os.path.splitext(path)[1].lower()])()
     writer.SetFileName(path)
     writer.SetInputData(image)
-    writer.Write()
+    display = vtkObject.GetGlobalWarningDisplay()
+    verbosity = vtkLogger.GetCurrentVerbosityCutoff()
+    vtkObject.GlobalWarningDisplayOff()
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    try:
+        writer.Write()
+    finally:
+        vtkObject.SetGlobalWarningDisplay(display)
+        vtkLogger.SetStderrVerbosity(verbosity)
     if writer.GetErrorCode():
-        raise UserError(f"{path}: could not write the image")
+        raise UserError(f"{path}: could not write the picture")
+
+
+def _check_arguments(args):
+    """One-line errors for values that would give a blank or meaningless picture."""
+    for option, values in (("--azimuth", [args.azimuth]), ("--elevation", [args.elevation]),
+                           ("--range", args.range or []), ("--opacity", args.opacity),
+                           ("--background", args.background)):
+        if not all(math.isfinite(v) for v in values):
+            raise UserError(f"{option}: NaN or infinite values are not allowed")
+    if args.range and not args.range[0] < args.range[1]:
+        raise UserError(f"--range {args.range[0]:g} {args.range[1]:g}: MIN must be less than MAX")
+    for option, values in (("--opacity", args.opacity), ("--background", args.background)):
+        if not all(0 <= v <= 1 for v in values):
+            raise UserError(f"{option}: values must be between 0 and 1 "
+                            f"(got {' '.join(f'{v:g}' for v in values)})")
+    width, height = args.size
+    panels = 4 if args.compare else 1
+    if width < 1 or height < 1:
+        raise UserError(f"--size {width} {height}: both must be at least 1")
+    if width * panels * height > MAX_PIXELS:
+        raise UserError(f"--size {width} {height}: {width * panels * height:,} pixels "
+                        f"{'in the four panels ' if panels > 1 else ''}is more than this "
+                        f"command draws ({MAX_PIXELS:,}, 4096 x 4096)")
+    _check_output(args.output)
+
+
+def _check_size(args):
+    """Refuse a size beyond the display's GL limits (asked of a one-pixel window)."""
+    import ctypes
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(1, 1)
+    window.Render()
+    window.MakeCurrent()
+    try:
+        gl = ctypes.CDLL("libGL.so.1")
+        value = (ctypes.c_int * 2)()
+        gl.glGetIntegerv(0x84E8, value)  # GL_MAX_RENDERBUFFER_SIZE
+        renderbuffer = value[0]
+        gl.glGetIntegerv(0x0D3A, value)  # GL_MAX_VIEWPORT_DIMS
+        viewport = (value[0], value[1])
+    except (OSError, AttributeError):
+        return  # no libGL to ask: the pixel cap of _check_arguments stands
+    finally:
+        window.Finalize()
+    limit = [min(renderbuffer, viewport[0]), min(renderbuffer, viewport[1])]
+    if limit[0] > 0 and limit[1] > 0 and (args.size[0] > limit[0] or args.size[1] > limit[1]):
+        raise UserError(f"--size {args.size[0]} {args.size[1]}: this display's OpenGL draws at "
+                        f"most {limit[0]} x {limit[1]} pixels")
+
+
+def _statistics(sort, mapper):
+    """The sort's and the mapper's statistics, as lines."""
+    # The counters of vtkNNSVisibilitySort: 1 to 5 are the paper's fine-tuning tests
+    # (section "The Sorting Algorithm"), 6 and 7 this project's settling of what they leave.
+    tests = ("test 1, x extents overlap", "test 2, y extents overlap",
+             "test 3, P behind a back-facing face plane of Q",
+             "test 4, Q in front of a front-facing face plane of P",
+             "test 5, projected edges intersect",
+             "beyond the paper: ray through the overlap",
+             "beyond the paper: exact silhouette comparison")
+    lines = [f"cells: {sort.GetNumberOfSortedCells() + sort.GetNumberOfSkippedCells()} 3-D "
+             f"({sort.GetNumberOfSortedCells()} sorted, {sort.GetNumberOfSkippedCells()} skipped)",
+             f"sort: {sort.GetMethodAsString()}, cycles broken {sort.GetNumberOfCyclesBroken()}, "
+             f"face relations {sort.GetNumberOfFaceRelations()}, "
+             f"candidate pairs {sort.GetNumberOfCandidatePairs()}, moves {sort.GetNumberOfMoves()}"]
+    for number, label in enumerate(tests, 1):
+        lines.append(f"  {label}: {sort.GetNumberOfPairsTested(number)} pairs tested, "
+                     f"{sort.GetNumberOfPairsDecided(number)} decided")
+    lines.append(f"times: preparation {sort.GetPreparationTime():.4f} s, transform "
+                 f"{sort.GetTransformTime():.4f} s, rough sort {sort.GetRoughSortTime():.4f} s, "
+                 f"fine sort {sort.GetFineSortTime():.4f} s (first render)")
+    lines.append(f"tetrahedra drawn: {mapper.GetNumberOfRenderedTetrahedra()} "
+                 f"({mapper.GetNumberOfClippedTetrahedra()} clipped by the near plane), "
+                 f"methods {mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}")
+    return lines
 
 
 def _render(args):
@@ -358,14 +533,21 @@ def _render(args):
 
     from .NNSVolumeRendering import vtkNNSProjectedTetrahedraMapper
     from .NNSVolumeSorting import vtkNNSVisibilitySort
-    from .scene import demo_grid
+    from .scene import demo_grid, require_display
 
-    if not os.environ.get("DISPLAY"):
-        raise UserError("no X display: run under `xvfb-run -a` "
-                        "(this VTK is built for X only, without OSMesa or EGL)")
+    _check_arguments(args)
+    try:
+        require_display()
+    except RuntimeError as error:
+        raise UserError(str(error)) from None
+    _check_size(args)
     grid = read_grid(args.input) if args.input else demo_grid()
-    solid = _count_3d(grid)
+    solid, nonlinear = _count_3d(grid)
     if solid == 0:
+        if nonlinear:
+            raise UserError(f"{args.input or 'the grid'}: its {nonlinear} 3-D cells are "
+                            "non-linear (quadratic or higher order), which are not supported: "
+                            "tessellate them first (vtkTessellatorFilter, ParaView's Tessellate)")
         raise UserError(f"{args.input or 'the grid'}: no 3-D cells to volume-render")
     kind, name = _choose_array(grid, args.array)
     mapper = vtkNNSProjectedTetrahedraMapper()
@@ -382,7 +564,10 @@ def _render(args):
         source.AddObserver(vtkCommand.WarningEvent, warnings)
         source.AddObserver(vtkCommand.ErrorEvent, errors)
     progress = _Progress("rendering", not args.quiet)
-    pixels, camera, _window = _render_with(mapper, grid, prop, args, kind, name, progress)
+    statistics = []
+    pixels, camera, _window = _render_with(
+        mapper, grid, prop, args, kind, name, progress,
+        after_render=lambda: statistics.extend(_statistics(sort, mapper)))
     if errors.texts:
         raise UserError(f"{args.input or 'the grid'}: {errors.texts[0]}")
     if not args.quiet:
@@ -392,32 +577,59 @@ def _render(args):
     if args.save_camera:
         _save_camera(camera, args.save_camera)
     if args.stats:
-        print(f"cells: {grid.GetNumberOfCells()} ({sort.GetNumberOfSortedCells()} sorted, "
-              f"{sort.GetNumberOfSkippedCells()} skipped)")
-        print(f"sort: {sort.GetMethodAsString()}, cycles broken {sort.GetNumberOfCyclesBroken()}, "
-              f"face relations {sort.GetNumberOfFaceRelations()}, "
-              f"candidate pairs {sort.GetNumberOfCandidatePairs()}, moves {sort.GetNumberOfMoves()}")
-        for test in range(1, 8):
-            print(f"  test {test}: {sort.GetNumberOfPairsTested(test)} pairs tested, "
-                  f"{sort.GetNumberOfPairsDecided(test)} decided")
-        print(f"times: preparation {sort.GetPreparationTime():.4f} s, transform "
-              f"{sort.GetTransformTime():.4f} s, rough sort {sort.GetRoughSortTime():.4f} s, "
-              f"fine sort {sort.GetFineSortTime():.4f} s")
-        print(f"tetrahedra drawn: {mapper.GetNumberOfRenderedTetrahedra()} "
-              f"({mapper.GetNumberOfClippedTetrahedra()} clipped by the near plane), "
-              f"methods {mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}")
+        print("\n".join(statistics))
 
     if args.compare:
         pixels = _compare(args, grid, prop, kind, name, camera, mapper)
-    _write_png(pixels, args.output)
+    _write_image(pixels, args.output)
     print(os.path.abspath(args.output))
     return 0
 
 
+# The exact reference's cost, measured: 40,000 tetrahedra at 600 x 600 took 69 s (and 2.8 GB).
+REFERENCE_SECONDS_PER_TETRAHEDRON_PIXEL = 69.0 / (40000 * 600 * 600)
+
+
+def reference_warning(tetrahedra, size):
+    """What to say before an exact reference that takes more than 20 s (None otherwise)."""
+    seconds = REFERENCE_SECONDS_PER_TETRAHEDRON_PIXEL * tetrahedra * size[0] * size[1]
+    if seconds <= 20:
+        return None
+    return (f"the exact reference of {tetrahedra:,} tetrahedra at {size[0]} x {size[1]} will "
+            f"take about {max(1, round(seconds / 60))} min and gigabytes of memory "
+            "(a smaller --size is faster)")
+
+
+def _label(panel, text):
+    """The panel with text written in its top left corner (VTK's FreeType text renderer)."""
+    import numpy as np
+    import vtkmodules.vtkRenderingFreeType  # noqa: F401 (registers the text renderer)
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
+
+    style = vtkTextProperty()
+    style.SetFontSize(12)
+    style.SetColor(1, 1, 1)
+    style.SetBackgroundColor(0, 0, 0)
+    style.SetBackgroundOpacity(0.6)
+    image = vtkImageData()
+    if not vtkTextRenderer.GetInstance().RenderString(style, text, image, [0, 0], 96):
+        return panel
+    width, height, _ = image.GetDimensions()
+    rgba = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(height, width, 4)[::-1]
+    h, w = min(height, panel.shape[0]), min(width, panel.shape[1])
+    alpha = rgba[:h, :w, 3:4] / 255.0
+    labelled = panel.copy()
+    labelled[:h, :w] = np.rint(alpha * rgba[:h, :w, :3] + (1 - alpha) * panel[:h, :w])
+    return labelled
+
+
 def _compare(args, grid, prop, kind, name, camera, mapper):
-    """Three panels -- VTK's stock mapper, this project, the exact CPU reference -- all of the
-    same tetrahedra (VTK's tetrahedralisation of the grid), so that they show one volume;
-    each panel's RMS error against the reference is printed."""
+    """Four panels -- VTK's stock mapper, this project, the exact CPU reference, and this
+    project's error against the reference (amplified 8 times) -- all of the same tetrahedra
+    (VTK's tetrahedralisation of the grid), so that they show one volume; each renderer's RMS
+    error against the reference is printed."""
     import numpy as np
     from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
     from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLProjectedTetrahedraMapper
@@ -430,6 +642,9 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     tetrahedralise.TetrahedraOnlyOn()
     tetrahedralise.Update()
     tets = tetrahedralise.GetOutput()
+    warning = reference_warning(tets.GetNumberOfCells(), args.size)
+    if warning and not args.quiet:
+        print(f"nnsvolume: warning: {warning}", file=sys.stderr)
     stock, _camera, _window = _render_with(vtkOpenGLProjectedTetrahedraMapper(), tets, prop,
                                            args, kind, name)
     ours_mapper = vtkNNSProjectedTetrahedraMapper()
@@ -437,14 +652,22 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     ours_mapper.SetColorMethod(mapper.GetColorMethod())
     ours_mapper.SetVisibilitySort(mapper.GetVisibilitySort())
     ours, _camera, _window = _render_with(ours_mapper, tets, prop, args, kind, name)
+    bar = _Progress("exact reference", not args.quiet)
     reference, coverage = reference_image(tets, prop, camera, size=tuple(args.size),
                                           background=args.background, array=name,
-                                          cell_data=(kind == "cell"), with_coverage=True)
+                                          cell_data=(kind == "cell"), with_coverage=True,
+                                          progress=bar.show)
+    methods = f"{mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}"
+    errors = {}
     for label, panel in (("VTK stock (vtkOpenGLProjectedTetrahedraMapper)", stock),
-                         (f"nnsvolume ({mapper.GetOpacityMethodAsString()} + "
-                          f"{mapper.GetColorMethodAsString()})", ours)):
-        print(f"{label}: RMS {rms_error(panel, reference, coverage):.2f} / 255 against the exact reference")
-    return np.ascontiguousarray(np.concatenate([stock, ours, reference], axis=1))
+                         (f"nnsvolume ({methods})", ours)):
+        errors[label] = rms_error(panel, reference, coverage)
+        print(f"{label}: RMS {errors[label]:.2f} / 255 against the exact reference")
+    difference = np.abs(ours.astype(int) - reference.astype(int)).max(axis=2)
+    error_map = np.repeat(np.clip(difference * 8, 0, 255).astype(np.uint8)[:, :, None], 3, axis=2)
+    panels = [_label(stock, "VTK stock"), _label(ours, "nnsvolume"),
+              _label(reference, "exact reference"), _label(error_map, "nnsvolume error x8")]
+    return np.ascontiguousarray(np.concatenate(panels, axis=1))
 
 
 def _positive(value):
@@ -454,42 +677,82 @@ def _positive(value):
     return number
 
 
-def main(argv=None):
+class _HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Each option's default after its description, where it has one worth showing."""
+
+    def _get_help_string(self, action):
+        if action.default in (None, False) or "default" in (action.help or ""):
+            return action.help
+        return super()._get_help_string(action)
+
+
+def _parser():
+    from . import __version__
+
     parser = argparse.ArgumentParser(prog="nnsvolume", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"nnsvolume {__version__}")
     commands = parser.add_subparsers(dest="command", required=True)
-    render = commands.add_parser("render", help="volume-render a grid (default: the built-in piston) to a PNG")
-    render.add_argument("input", nargs="?", help=".vtu .pvtu .vtm .vtk .e .exo .ex2 .msh")
-    render.add_argument("-o", "--output", default="nnsvolume.png", help="the PNG to write")
-    render.add_argument("--array", help="point or cell array to colour by (default: active scalars)")
-    render.add_argument("--colormap", choices=sorted(COLORMAPS), default="blackbody")
+    render = commands.add_parser(
+        "render", help="volume-render a grid (default: the built-in piston) to a picture",
+        description="Volume-render a grid (default: the built-in piston) to a picture.",
+        formatter_class=_HelpFormatter)
+    render.add_argument("input", nargs="?", default=None,
+                        help=f"the mesh file ({INPUT_FORMATS}); none: the built-in piston")
+    render.add_argument("-o", "--output", default="nnsvolume.png",
+                        help="the picture to write: .png, .jpg/.jpeg or .tif/.tiff")
+    render.add_argument("--array", help="point or cell array to colour by "
+                        "(default: the active scalars, else the first array)")
+    render.add_argument("--colormap", choices=sorted(COLORMAPS), default="blackbody",
+                        help="colour map over the scalar range")
     render.add_argument("--range", nargs=2, type=float, metavar=("MIN", "MAX"),
-                        help="scalar range of the colour map and opacity ramp (default: the data's)")
-    render.add_argument("--opacity", nargs=2, type=float, default=(0.08, 0.6), metavar=("LOW", "HIGH"),
-                        help="scalar opacity at the two ends of the range")
+                        help="scalar range of the colour map and opacity ramp, MIN < MAX "
+                        "(default: the data's finite range)")
+    render.add_argument("--opacity", nargs=2, type=float, default=(0.08, 0.6),
+                        metavar=("LOW", "HIGH"),
+                        help="scalar opacity (0 to 1) at the two ends of the range")
     render.add_argument("--unit-distance", type=_positive,
-                        help="ScalarOpacityUnitDistance (default: a tenth of the diagonal)")
-    render.add_argument("--azimuth", type=float, default=30.0)
-    render.add_argument("--elevation", type=float, default=25.0)
-    render.add_argument("--zoom", type=_positive, default=1.0)
+                        help="ScalarOpacityUnitDistance: the length over which the opacity "
+                        "applies (default: a tenth of the grid's diagonal)")
+    render.add_argument("--azimuth", type=float, default=30.0,
+                        help="degrees the camera turns about the view up from -y")
+    render.add_argument("--elevation", type=float, default=25.0,
+                        help="degrees the camera rises after the azimuth")
+    render.add_argument("--zoom", type=_positive, default=1.0, help="camera magnification")
     projection = render.add_mutually_exclusive_group()
     projection.add_argument("--parallel", action="store_true", help="parallel projection")
-    projection.add_argument("--perspective", action="store_true", help="perspective projection (default)")
-    render.add_argument("--camera", help="a camera file written by --save-camera")
+    projection.add_argument("--perspective", action="store_true",
+                            help="perspective projection (the default)")
+    render.add_argument("--camera", metavar="FILE",
+                        help="read the camera from FILE (JSON written by --save-camera); "
+                        "overrides --azimuth, --elevation, --zoom and the projection")
     render.add_argument("--save-camera", metavar="FILE", help="write the camera used to FILE (JSON)")
-    render.add_argument("--size", nargs=2, type=int, default=(600, 600), metavar=("W", "H"))
+    render.add_argument("--size", nargs=2, type=int, default=(600, 600), metavar=("W", "H"),
+                        help="picture size in pixels (at most 4096 x 4096 pixels in all, and "
+                        "the display's OpenGL limits)")
     render.add_argument("--background", nargs=3, type=float, default=(0.08, 0.08, 0.12),
-                        metavar=("R", "G", "B"))
-    render.add_argument("--sort", choices=sorted(SORTS), default="exact")
-    render.add_argument("--opacity-method", choices=sorted(OPACITY_METHODS), default="texture")
-    render.add_argument("--color-method", choices=sorted(COLOR_METHODS), default="williams-max")
-    render.add_argument("--stats", action="store_true", help="print sort and render statistics")
+                        metavar=("R", "G", "B"), help="background colour, each 0 to 1")
+    render.add_argument("--sort", choices=sorted(SORTS), default="exact",
+                        help="visibility sort: exact, the paper's list algorithm, or the "
+                        "rough sort alone")
+    render.add_argument("--opacity-method", choices=sorted(OPACITY_METHODS), default="texture",
+                        help="per-tetrahedron opacity: Shirley-Tuckman linear, the paper's "
+                        "texture lookup, or exact")
+    render.add_argument("--color-method", choices=sorted(COLOR_METHODS), default="williams-max",
+                        help="colour along each ray: average, Williams-Max thick vertex, or the "
+                        "exact integral per fragment")
+    render.add_argument("--stats", action="store_true",
+                        help="print the sort's statistics (pairs per test of the paper, cycles, "
+                        "times of the first render) and the tetrahedra drawn")
     render.add_argument("--compare", action="store_true",
-                        help="three panels: VTK's stock mapper, nnsvolume, the exact CPU reference")
+                        help="four labelled panels: VTK's stock mapper, nnsvolume, the exact CPU "
+                        "reference and nnsvolume's error map; prints each one's RMS error")
     render.add_argument("-q", "--quiet", action="store_true", help="no warnings or progress bar")
-    args = parser.parse_args(argv)
-    if args.size[0] < 1 or args.size[1] < 1 or args.size[0] > 16384 or args.size[1] > 16384:
-        parser.error("--size must be between 1 and 16384")
+    return parser
+
+
+def main(argv=None):
+    args = _parser().parse_args(argv)
     try:
         return _render(args)
     except UserError as error:

@@ -92,14 +92,51 @@ def make_volume(grid, array=None, unit_distance=0.3, scalar_range=None):
     return volume
 
 
+def require_display():
+    """Raise RuntimeError unless an X display can be opened.
+
+    VTK's X render window aborts the whole interpreter ("bad X server connection") when it
+    cannot open the display; this asks Xlib first.
+    """
+    import ctypes
+    import ctypes.util
+    import os
+
+    if _DISPLAY_PROBES:
+        return
+    name = os.environ.get("DISPLAY")
+    if not name:
+        raise RuntimeError("no X display (DISPLAY is not set): run under xvfb-run -a "
+                           "(this VTK is built for X only, without OSMesa or EGL)")
+    library = ctypes.util.find_library("X11")
+    if library is None:
+        return  # no Xlib to ask; VTK will
+    xlib = ctypes.CDLL(library)
+    xlib.XOpenDisplay.restype = ctypes.c_void_p
+    xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    xlib.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    display = xlib.XOpenDisplay(name.encode())
+    if not display:
+        raise RuntimeError(f"cannot open the X display {name!r}: run under xvfb-run -a "
+                           "(this VTK is built for X only, without OSMesa or EGL)")
+    # Kept open: closing the server's last connection makes it reset, and VTK's window,
+    # connecting right after, would be refused (and abort) while it does.
+    _DISPLAY_PROBES.append(display)
+
+
+_DISPLAY_PROBES = []
+
+
 def render(grid, size=(400, 400), array=None, azimuth=30.0, elevation=25.0, zoom=1.0,
            background=(0.08, 0.08, 0.12), unit_distance=0.3, camera=None, offscreen=True):
     """Volume-render ``grid`` and return the picture as a ``(height, width, 3)`` uint8 array.
 
     The camera looks at the grid along -y with +z up, turned by ``azimuth`` and
     ``elevation`` degrees and magnified by ``zoom``, unless a ``vtkCamera`` is given.
-    Needs an X display (under ``xvfb-run`` when headless) on VTK builds without OSMesa/EGL.
+    Needs an X display (under xvfb-run when headless) on VTK builds without OSMesa/EGL:
+    raises RuntimeError when none can be opened.
     """
+    require_display()
     renderer = vtkRenderer()
     renderer.SetBackground(*background)
     renderer.AddVolume(make_volume(grid, array=array, unit_distance=unit_distance))
@@ -162,7 +199,7 @@ def _average_transparency(a, d, pieces=16):
 
 
 def reference_image(grid, volume_property, camera, size=(400, 400), background=(0, 0, 0),
-                    array=None, cell_data=False, with_coverage=False):
+                    array=None, cell_data=False, with_coverage=False, progress=None):
     """The exact picture of ``grid``'s tetrahedra, computed on the CPU with numpy.
 
     For each pixel-centre ray: the emission-absorption integral through every tetrahedron
@@ -171,7 +208,9 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
     model of vtkNNSProjectedTetrahedraMapper and VTK's projected-tetrahedra mappers.  Only
     VTK_TETRA cells are used (tetrahedralise other cells first).  Returns a
     ``(height, width, 3)`` uint8 array (and the per-pixel coverage 1 - transmittance when
-    ``with_coverage``).  Meant for comparisons: it is slow for large grids.
+    ``with_coverage``).  Meant for comparisons: it is slow for large grids (40,000
+    tetrahedra at 600 x 600 take about 70 s); ``progress``, a function, is called with the
+    fraction of the tetrahedra done.
     """
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -218,7 +257,10 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
     pixel_x = (ndc[:, 0] + 1) / 2 * width - 0.5
     pixel_y = (ndc[:, 1] + 1) / 2 * height - 0.5
     segments = []
+    step = max(1, len(tets) // 100)
     for t_index, tet in enumerate(tets):
+        if progress is not None and t_index % step == 0:
+            progress(t_index / len(tets))
         if np.any(homogeneous[tet, 3] <= 0):
             x0, x1, y0, y1 = 0, width - 1, 0, height - 1  # crosses the eye plane
         else:
@@ -267,6 +309,8 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
         segments.append((pixel, entry, leave - entry, w0 @ cols, w0 @ taus, w1 @ cols, w1 @ taus))
         del ids
 
+    if progress is not None:
+        progress(1.0)
     image = np.tile(np.asarray(background, float), (width * height, 1))
     coverage = np.zeros(width * height)
     if segments:
