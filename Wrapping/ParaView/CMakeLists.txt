@@ -27,8 +27,30 @@ if (BUILD_TESTING)
   set_tests_properties(NNSVolume-ParaViewPlugin PROPERTIES
     LABELS "NNSVolume;ParaView"
     ENVIRONMENT "NNSVOLUME_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")
+  # "NNS Volume" under `mpiexec -n 2 pvbatch` and in a pvserver driven by a pvpython
+  # client, each against one builtin pvbatch process (TestNNSVolumeParallel.py).
+  find_program(NNSVOLUME_MPIEXEC mpiexec REQUIRED)
+  find_program(NNSVOLUME_PVBATCH pvbatch REQUIRED)
+  find_program(NNSVOLUME_PVSERVER pvserver REQUIRED)
+  set(nnsvolume_paraview_tests NNSVolume-ParaViewPlugin)
+  foreach (mode IN ITEMS mpi client-server)
+    set(name "NNSVolume-ParaView-${mode}")
+    add_test(NAME "${name}"
+      COMMAND "${Python3_EXECUTABLE}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestNNSVolumeParallel.py" "${mode}"
+        "$<TARGET_FILE:NNSVolume>" "${CMAKE_BINARY_DIR}/Testing/Temporary")
+    # Three pvbatch/pvserver processes at a time on a 2-core machine: alone, so that the
+    # rest of the suite does not slow it past its timeouts.
+    set_tests_properties("${name}" PROPERTIES
+      LABELS "NNSVolume;ParaView"
+      RUN_SERIAL ON
+      TIMEOUT 600)
+    list(APPEND nnsvolume_paraview_tests "${name}")
+  endforeach ()
   if (NNSVOLUME_SANITIZER_PRELOAD)
-    set_property(TEST NNSVolume-ParaViewPlugin APPEND PROPERTY
-      ENVIRONMENT "LD_PRELOAD=${NNSVOLUME_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
+    foreach (name IN LISTS nnsvolume_paraview_tests)
+      set_property(TEST "${name}" APPEND PROPERTY
+        ENVIRONMENT "LD_PRELOAD=${NNSVOLUME_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
+    endforeach ()
   endif ()
 endif ()
