@@ -28,6 +28,8 @@ parser.add_argument("output")
 parser.add_argument("--connect", type=int, metavar="PORT")
 parser.add_argument("--frames", type=int, default=0)
 parser.add_argument("--extent", type=int, default=12)
+parser.add_argument("--representation", default="NNS Volume",
+                    help='"NNS Volume", or "Volume" (ParaView\'s own, projected tetrahedra)')
 args = parser.parse_args()
 
 if args.connect:
@@ -51,8 +53,11 @@ view.UseColorPaletteForBackground = 0
 view.Background = [0, 0, 0]
 display = Show(tets, view)
 ColorBy(display, ("POINTS", "RTData"))
-display.SetRepresentationType("NNS Volume")
-display.SortMethod = "Exact"
+display.SetRepresentationType(args.representation)
+if args.representation == "NNS Volume":
+    display.SortMethod = "Exact"
+else:
+    display.SelectMapper = "Projected tetra"
 lut = GetColorTransferFunction("RTData")
 lut.RescaleTransferFunction(150.0, 235.0)
 pwf = GetOpacityTransferFunction("RTData")
