@@ -333,7 +333,9 @@ class CommandLine(unittest.TestCase):
 
     def test_unwritable_outputs_give_only_the_one_line(self):
         os.makedirs(self.path("adir.png"), exist_ok=True)
+        os.makedirs(self.path("adir"), exist_ok=True)
         cases = {self.path("adir.png"): "is a folder",
+                 self.path("adir"): "is a folder",
                  "/proc/x.png": "cannot be written",
                  self.path("nofolder/x.png"): "does not exist"}
         for output, message in cases.items():

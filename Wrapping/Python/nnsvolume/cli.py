@@ -399,12 +399,12 @@ def _render_with(mapper, grid, prop, args, kind, name, progress=None, after_rend
 
 def _check_output(path):
     """Refuse at once an output the render could not be written to (before minutes of work)."""
+    if os.path.isdir(path):
+        raise UserError(f"{path}: is a folder; name the picture file to write")
     extension = os.path.splitext(path)[1].lower()
     if extension not in IMAGE_WRITERS:
         raise UserError(f"{path}: unknown picture format {extension or '(no extension)'!r}: "
                         "name a .png, .jpg/.jpeg or .tif/.tiff file")
-    if os.path.isdir(path):
-        raise UserError(f"{path}: is a folder; name the picture file to write")
     directory = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(directory):
         raise UserError(f"{path}: the folder {directory} does not exist")
@@ -501,7 +501,7 @@ def _check_size(args):
                         f"most {limit[0]} x {limit[1]} pixels")
 
 
-def _statistics(sort, mapper):
+def _statistics(grid, sort, mapper):
     """The sort's and the mapper's statistics, as lines."""
     # The counters of vtkNNSVisibilitySort: 1 to 5 are the paper's fine-tuning tests
     # (section "The Sorting Algorithm"), 6 and 7 this project's settling of what they leave.
@@ -511,8 +511,8 @@ def _statistics(sort, mapper):
              "test 5, projected edges intersect",
              "beyond the paper: ray through the overlap",
              "beyond the paper: exact silhouette comparison")
-    lines = [f"cells: {sort.GetNumberOfSortedCells() + sort.GetNumberOfSkippedCells()} 3-D "
-             f"({sort.GetNumberOfSortedCells()} sorted, {sort.GetNumberOfSkippedCells()} skipped)",
+    lines = [f"cells: {grid.GetNumberOfCells()} ({sort.GetNumberOfSortedCells()} sorted, "
+             f"{sort.GetNumberOfSkippedCells()} skipped)",
              f"sort: {sort.GetMethodAsString()}, cycles broken {sort.GetNumberOfCyclesBroken()}, "
              f"face relations {sort.GetNumberOfFaceRelations()}, "
              f"candidate pairs {sort.GetNumberOfCandidatePairs()}, moves {sort.GetNumberOfMoves()}"]
@@ -567,7 +567,7 @@ def _render(args):
     statistics = []
     pixels, camera, _window = _render_with(
         mapper, grid, prop, args, kind, name, progress,
-        after_render=lambda: statistics.extend(_statistics(sort, mapper)))
+        after_render=lambda: statistics.extend(_statistics(grid, sort, mapper)))
     if errors.texts:
         raise UserError(f"{args.input or 'the grid'}: {errors.texts[0]}")
     if not args.quiet:
