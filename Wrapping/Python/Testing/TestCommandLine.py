@@ -434,8 +434,8 @@ class CommandLine(unittest.TestCase):
                 following = index + 1 < len(lines) and lines[index + 1].startswith(" " * 24)
                 self.assertTrue(described or following, line)
         flat = " ".join(out.split())
-        for default in ("(default: (600, 600))", "(default: 30.0)", "(default: exact)",
-                        "(default: blackbody)", "(default: (0.08, 0.08, 0.12))"):
+        for default in ("(default: 600 600)", "(default: 30.0)", "(default: exact)",
+                        "(default: blackbody)", "(default: 0.08 0.08 0.12)"):
             self.assertIn(default, flat)
         code, out, err = run("--version")
         self.assertEqual(code, 0, err)

@@ -683,6 +683,8 @@ class _HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
     def _get_help_string(self, action):
         if action.default in (None, False) or "default" in (action.help or ""):
             return action.help
+        if isinstance(action.default, (tuple, list)):  # as it is typed: 600 600
+            return f"{action.help} (default: {' '.join(str(v) for v in action.default)})"
         return super()._get_help_string(action)
 
 
@@ -711,7 +713,7 @@ def _parser():
     render.add_argument("--opacity", nargs=2, type=float, default=(0.08, 0.6),
                         metavar=("LOW", "HIGH"),
                         help="scalar opacity (0 to 1) at the two ends of the range")
-    render.add_argument("--unit-distance", type=_positive,
+    render.add_argument("--unit-distance", type=_positive, metavar="D",
                         help="ScalarOpacityUnitDistance: the length over which the opacity "
                         "applies (default: a tenth of the grid's diagonal)")
     render.add_argument("--azimuth", type=float, default=30.0,
