@@ -48,7 +48,8 @@ foreach(_run IN LISTS _nns_runs)
   endif()
   add_test(NAME NNSVolume.Determinism.${_run}
     COMMAND NNSVolumeUnitTests
-      "--gtest_filter=Determinism.WriteOrderFingerprints:BadInput.HugeAndTinyCoordinatesGiveTheSameOrder")
+      "--gtest_filter=Determinism.WriteOrderFingerprints:\
+BadInput.HugeAndTinyCoordinatesGiveTheSameOrder")
   set_tests_properties(NNSVolume.Determinism.${_run} PROPERTIES
     ENVIRONMENT "${_env}"
     FIXTURES_SETUP NNSVolumeFingerprints

@@ -2,8 +2,8 @@
 `mpiexec -n N pvbatch`, N = 1, 2, 4, on the scene of the parallel tests
 (Wrapping/ParaView/Testing/NNSParallelScene.py, a thresholded wavelet shell), as a table.
 
-  python3 Testing/Benchmarks/BenchmarkParallel.py build/lib/paraview-5.11/plugins/NNSVolume/NNSVolume.so
-    [--extent E] [--frames K] [--ranks 1 2 4]
+  python3 Testing/Benchmarks/BenchmarkParallel.py \
+    build/lib/paraview-5.11/plugins/NNSVolume/NNSVolume.so [--extent E] [--frames K] [--ranks 1 2 4]
 
 Needs an X display (sh Module/with-xvfb.sh ...).  Each frame moves the camera, so each one
 sorts again; the time is the mean of K frames after the first (which prepares the cells).

@@ -127,7 +127,8 @@ TEST(Determinism, RepeatedSortsGiveTheSameOrder)
     for (int method : Methods)
     {
       const auto first = Sort(c.Grid, c.Camera, method);
-      ASSERT_EQ(static_cast<vtkIdType>(first.size()), c.Grid->GetNumberOfCells()) << Label(c, method);
+      ASSERT_EQ(static_cast<vtkIdType>(first.size()), c.Grid->GetNumberOfCells())
+        << Label(c, method);
       for (int run = 1; run < 4; ++run)
       {
         EXPECT_EQ(Sort(c.Grid, c.Camera, method), first) << Label(c, method) << ", run " << run;
@@ -179,7 +180,8 @@ TEST(Determinism, WriteOrderFingerprints)
     for (int method : Methods)
     {
       const auto order = Sort(c.Grid, c.Camera, method);
-      ASSERT_EQ(static_cast<vtkIdType>(order.size()), c.Grid->GetNumberOfCells()) << Label(c, method);
+      ASSERT_EQ(static_cast<vtkIdType>(order.size()), c.Grid->GetNumberOfCells())
+        << Label(c, method);
       lines << Label(c, method) << ' ' << std::hex << Hash(order) << std::dec << '\n';
     }
   }

@@ -303,7 +303,8 @@ def _camera_problem(camera):
     if length == 0:
         return "the camera's position equals its focal point (no view direction)"
     up_length = math.sqrt(sum(u * u for u in up))
-    cross = (direction[1] * up[2] - direction[2] * up[1], direction[2] * up[0] - direction[0] * up[2],
+    cross = (direction[1] * up[2] - direction[2] * up[1],
+             direction[2] * up[0] - direction[0] * up[2],
              direction[0] * up[1] - direction[1] * up[0])
     if up_length == 0 or math.sqrt(sum(c * c for c in cross)) <= 1e-12 * length * up_length:
         return "the camera's view up is zero or along its view direction"
@@ -728,7 +729,8 @@ def _parser():
     render.add_argument("--camera", metavar="FILE",
                         help="read the camera from FILE (JSON written by --save-camera); "
                         "overrides --azimuth, --elevation, --zoom and the projection")
-    render.add_argument("--save-camera", metavar="FILE", help="write the camera used to FILE (JSON)")
+    render.add_argument("--save-camera", metavar="FILE",
+                        help="write the camera used to FILE (JSON)")
     render.add_argument("--size", nargs=2, type=int, default=(600, 600), metavar=("W", "H"),
                         help="picture size in pixels (at most 4096 x 4096 pixels in all, and "
                         "the display's OpenGL limits)")
