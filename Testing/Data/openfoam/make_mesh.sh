@@ -1,0 +1,25 @@
+#!/bin/sh
+# Remake flange-whole.vtu and flange-decomposed.vtu from OpenFOAM 1912's snappyHexMesh
+# tutorial "flange" (Debian packages openfoam and openfoam-examples).  Developer tool: the
+# build never runs it.  Usage: sh Testing/Data/openfoam/make_mesh.sh [OUTDIR]
+set -eu
+HERE=$(cd "$(dirname "$0")" && pwd)
+OUT=${1:-$HERE}
+EXAMPLES=/usr/share/doc/openfoam-examples/examples
+if ! command -v snappyHexMesh >/dev/null || [ ! -d "$EXAMPLES/mesh/snappyHexMesh/flange" ]; then
+  apt-get install -y --no-install-recommends openfoam openfoam-examples
+fi
+# Debian's OpenFOAM finds its etc/controlDict through WM_PROJECT_DIR.
+export WM_PROJECT_DIR=/usr/share/openfoam
+CASE=$(mktemp -d)/flange
+trap 'rm -rf "$(dirname "$CASE")"' EXIT
+cp -r "$EXAMPLES/mesh/snappyHexMesh/flange" "$CASE"
+chmod -R u+w "$CASE"
+gunzip "$CASE/system/snappyHexMeshDict.gz"
+cp "$EXAMPLES/resources/geometry/flange.stl.gz" "$CASE/constant/triSurface/"
+# The tutorial's Allrun, as shipped (serial: the mesh does not depend on the machine).
+(cd "$CASE" && blockMesh > log.blockMesh 2>&1 && surfaceFeatureExtract > log.sfe 2>&1 &&
+  snappyHexMesh -overwrite > log.snappyHexMesh 2>&1) ||
+  { tail -20 "$CASE"/log.*; exit 1; }
+touch "$CASE/case.foam"
+/usr/bin/python3 "$HERE/write_vtu.py" "$CASE/case.foam" "$OUT"
