@@ -23,7 +23,8 @@ if (BUILD_TESTING)
     COMMAND "${NNSVOLUME_PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/Testing/TestNNSVolumePlugin.py"
       "$<TARGET_FILE:NNSVolume>"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline/TestNNSVolumePlugin.png")
+      "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data/Baseline/TestNNSVolumePlugin.png"
+      "${PROJECT_SOURCE_DIR}/Testing/Data/openfoam/flange-case/case.foam")
   set_tests_properties(NNSVolume-ParaViewPlugin PROPERTIES
     LABELS "NNSVolume;ParaView"
     ENVIRONMENT "NNSVOLUME_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary")

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Remake flange-whole.vtu and flange-decomposed.vtu from OpenFOAM 1912's snappyHexMesh
+# Remake flange-whole.vtu, flange-decomposed.vtu and flange-case/ from OpenFOAM 1912's snappyHexMesh
 # tutorial "flange" (Debian packages openfoam and openfoam-examples).  Developer tool: the
 # build never runs it.  Usage: sh Testing/Data/openfoam/make_mesh.sh [OUTDIR]
 set -eu
@@ -23,3 +23,10 @@ cp "$EXAMPLES/resources/geometry/flange.stl.gz" "$CASE/constant/triSurface/"
   { tail -20 "$CASE"/log.*; exit 1; }
 touch "$CASE/case.foam"
 /usr/bin/python3 "$HERE/write_vtu.py" "$CASE/case.foam" "$OUT"
+# The mesh as an OpenFOAM case too, for ParaView's own OpenFOAM reader (the plugin test):
+# the polyMesh files, gzipped (the reader reads them so), and an empty case.foam.
+mkdir -p "$OUT/flange-case/constant/polyMesh"
+for f in points faces owner neighbour boundary; do
+  gzip -9 -n -c "$CASE/constant/polyMesh/$f" > "$OUT/flange-case/constant/polyMesh/$f.gz"
+done
+: > "$OUT/flange-case/case.foam"

@@ -1,6 +1,6 @@
 """The NNSVolume ParaView plugin in ParaView 5.11 (builtin session).
 
-Usage: pvpython TestNNSVolumePlugin.py NNSVolume.so BASELINE.png
+Usage: pvpython TestNNSVolumePlugin.py NNSVolume.so BASELINE.png FLANGE/case.foam
 (NNSVOLUME_WRITE_BASELINE=1 writes the baseline instead)
 
 1. The NNS Visibility Order filter on a tetrahedralised wavelet gives every cell a distinct
@@ -11,6 +11,10 @@ Usage: pvpython TestNNSVolumePlugin.py NNSVolume.so BASELINE.png
    it matches ParaView's own
    "Volume" representation with the stock projected-tetrahedra mapper to within the
    opacity/colour differences the paper describes (same coverage, small mean difference).
+3. On a real snappyHexMesh mesh (Testing/Data/openfoam: hexahedra, wedges, polyhedra) read
+   by ParaView's OpenFOAM reader, with "Decompose polyhedra" off and on, "NNS Volume" gives
+   the mapper the dataset's own cells: the sort orders as many cells as the reader gives,
+   less those it reports skipped (ParaView's own path would hand it their tetrahedra).
 """
 import os
 import sys
@@ -18,7 +22,7 @@ import sys
 import numpy as np
 from paraview import servermanager
 from paraview.simple import (
-    Delete, GetActiveViewOrCreate, GetColorTransferFunction, GetOpacityTransferFunction,
+    Calculator, Delete, GetActiveViewOrCreate, OpenFOAMReader, GetColorTransferFunction, GetOpacityTransferFunction,
     LoadPlugin, Render, Show, Tetrahedralize, Wavelet)
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.util.numpy_support import numpy_to_vtk
@@ -28,6 +32,7 @@ from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 PLUGIN = sys.argv[1]
 BASELINE = sys.argv[2] if len(sys.argv) > 2 else None
+FOAM_CASE = sys.argv[3] if len(sys.argv) > 3 else None
 
 
 def fail(message):
@@ -210,4 +215,42 @@ if overlap < 0.9:
     fail("the NNS Volume footprint differs from the stock one (overlap %.3f)" % overlap)
 if mean_diff > 0.15:
     fail("the NNS Volume picture differs too much from the stock one (%.4f)" % mean_diff)
+
+# ----------------------------------------------------------------------------- a real mesh
+if FOAM_CASE is None:
+    fail("no OpenFOAM case given")
+Delete(tets)
+for decompose in (0, 1):
+    reader = OpenFOAMReader(FileName=FOAM_CASE)
+    reader.MeshRegions = ["internalMesh"]
+    reader.Decomposepolyhedra = decompose
+    mesh = servermanager.Fetch(reader).GetBlock(0)
+    cells = mesh.GetNumberOfCells()
+    types = {mesh.GetCellType(i) for i in range(cells)}
+    wanted = {12, 13, 42} if decompose == 0 else {10, 12, 13, 14}
+    if types != wanted:
+        fail("the OpenFOAM reader gave cell types %s, not %s" % (sorted(types), sorted(wanted)))
+    b = mesh.GetBounds()
+    centre = "(iHat*%r + jHat*%r + kHat*%r)" % tuple((b[2 * i] + b[2 * i + 1]) / 2 for i in range(3))
+    distance = Calculator(Input=reader, ResultArrayName="Distance",
+                          Function="mag(coords - %s)" % centre)
+    display = Show(distance, view)
+    display.ColorArrayName = ["POINTS", "Distance"]
+    display.SetRepresentationType("NNS Volume")
+    view.ResetCamera()
+    Render(view)
+    nns_vtk = display.GetClientSideObject().GetActiveRepresentation()
+    state = printed()
+    sorted_cells = int(state.get("NumberOfSortedCells", -1))
+    skipped = int(state.get("NumberOfSkippedCells", -1))
+    print("real mesh, Decompose polyhedra %d: %d cells, %d sorted, %d skipped"
+          % (decompose, cells, sorted_cells, skipped))
+    if state.get("ActiveVolumeMapper") != "vtkNNSProjectedTetrahedraMapper":
+        fail("the real mesh was drawn with %s" % state.get("ActiveVolumeMapper"))
+    if skipped < 0 or sorted_cells != cells - skipped:
+        fail("the NNS sort ordered %d cells (%d skipped) of the reader's %d"
+             % (sorted_cells, skipped, cells))
+    Delete(display)
+    Delete(distance)
+    Delete(reader)
 print("OK")

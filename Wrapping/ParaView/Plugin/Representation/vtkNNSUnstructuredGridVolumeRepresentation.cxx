@@ -5,7 +5,15 @@
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkAbstractVolumeMapper.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkExtractBlockUsingDataAssembly.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkMergeBlocks.h"
 #include "vtkObjectFactory.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolumeRepresentationPreprocessor.h"
 
 vtkStandardNewMacro(vtkNNSUnstructuredGridVolumeRepresentation);
 
@@ -24,6 +32,95 @@ vtkNNSUnstructuredGridVolumeRepresentation::~vtkNNSUnstructuredGridVolumeReprese
 {
   this->NNSMapper->Delete();
   this->NNSSort->Delete();
+}
+
+//------------------------------------------------------------------------------
+void vtkNNSUnstructuredGridVolumeRepresentation::SetActiveAssembly(const char* name)
+{
+  this->BlockExtractor->SetAssemblyName(name);
+  this->Superclass::SetActiveAssembly(name);
+}
+
+void vtkNNSUnstructuredGridVolumeRepresentation::AddBlockSelector(const char* selector)
+{
+  this->BlockExtractor->AddSelector(selector);
+  this->Superclass::AddBlockSelector(selector);
+}
+
+void vtkNNSUnstructuredGridVolumeRepresentation::RemoveAllBlockSelectors()
+{
+  this->BlockExtractor->ClearSelectors();
+  this->Superclass::RemoveAllBlockSelectors();
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkUnstructuredGrid> vtkNNSUnstructuredGridVolumeRepresentation::WholeCells(
+  vtkDataObject* input)
+{
+  vtkSmartPointer<vtkDataObject> data = input;
+  if (auto composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    // The blocks ParaView's preprocessor would take, merged the same way (points not merged).
+    this->BlockExtractor->SetInputData(composite);
+    this->BlockExtractor->Update();
+    this->BlockExtractor->SetInputData(nullptr);
+    vtkNew<vtkMergeBlocks> merger;
+    merger->SetInputData(this->BlockExtractor->GetOutputDataObject(0));
+    merger->MergePointsOff();
+    merger->Update();
+    data = merger->GetOutputDataObject(0);
+  }
+  auto dataset = vtkDataSet::SafeDownCast(data);
+  if (!dataset)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkUnstructuredGrid> grid;
+  if (auto unstructured = vtkUnstructuredGrid::SafeDownCast(dataset))
+  {
+    grid->ShallowCopy(unstructured);
+  }
+  else
+  {
+    // Another vtkUnstructuredGridBase (or a merged non-grid block): copied cell by cell.
+    grid->DeepCopy(dataset);
+  }
+  grid->RemoveGhostCells();
+  return grid;
+}
+
+//------------------------------------------------------------------------------
+int vtkNNSUnstructuredGridVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (this->GetActiveVolumeMapper() != this->NNSMapper ||
+    inputVector[0]->GetNumberOfInformationObjects() != 1)
+  {
+    return this->Superclass::RequestData(request, inputVector, outputVector);
+  }
+  // ParaView's RequestData, less the split into tetrahedra: the preprocessor's output, which
+  // ProcessViewRequest hands to the view as the piece to draw, gets the cells as they are.
+  // The preprocessor runs on an empty grid only so that its output exists.
+  vtkMath::UninitializeBounds(this->DataBounds);
+  vtkNew<vtkUnstructuredGrid> placeholder;
+  this->Preprocessor->RemoveAllInputs();
+  this->Preprocessor->SetInputData(0, placeholder);
+  this->Preprocessor->Update();
+  auto piece = vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0));
+  vtkSmartPointer<vtkUnstructuredGrid> whole =
+    this->WholeCells(vtkDataObject::GetData(inputVector[0], 0));
+  if (!whole)
+  {
+    vtkErrorMacro("Could not make an unstructured grid of the input.");
+    return 0;
+  }
+  piece->ShallowCopy(whole);
+  piece->GetBounds(this->DataBounds);
+  if (this->UseSeparateOpacityArray)
+  {
+    this->AppendOpacityComponent(piece);
+  }
+  return this->vtkVolumeRepresentation::RequestData(request, inputVector, outputVector);
 }
 
 //------------------------------------------------------------------------------
@@ -73,4 +170,5 @@ void vtkNNSUnstructuredGridVolumeRepresentation::PrintSelf(ostream& os, vtkInden
   os << indent << "ActiveVolumeMapper: " << (active ? active->GetClassName() : "(none)") << "\n";
   // Cells the NNS sort ordered for the last frame it drew (0 before the first).
   os << indent << "NumberOfSortedCells: " << this->NNSSort->GetNumberOfSortedCells() << "\n";
+  os << indent << "NumberOfSkippedCells: " << this->NNSSort->GetNumberOfSkippedCells() << "\n";
 }

@@ -7,6 +7,12 @@
  * with vtkNNSProjectedTetrahedraMapper registered as the volume mapper "NNS Projected Tetra"
  * (the default) and its sort, opacity and colour methods as properties.
  *
+ * ParaView's representation splits every cell into tetrahedra before its mapper
+ * (vtkVolumeRepresentationPreprocessor).  With the NNS mapper active this one gives the mapper
+ * the dataset's own cells instead, as the paper means it: the sort orders the cells whole and
+ * the mapper splits each one itself.  Composite input is merged from the selected blocks, as
+ * ParaView's does, and ghost cells are removed.
+ *
  * @sa vtkNNSProjectedTetrahedraMapper vtkNNSVisibilitySort
  */
 
@@ -14,7 +20,12 @@
 #define vtkNNSUnstructuredGridVolumeRepresentation_h
 
 #include "NNSVolumeParaViewModule.h" // For export macro
+#include "vtkNew.h"          // For vtkNew
+#include "vtkSmartPointer.h" // For vtkSmartPointer
 #include "vtkUnstructuredGridVolumeRepresentation.h"
+
+class vtkExtractBlockUsingDataAssembly;
+class vtkUnstructuredGrid;
 
 class vtkNNSProjectedTetrahedraMapper;
 class vtkNNSVisibilitySort;
@@ -40,12 +51,29 @@ public:
   int GetColorMethod();
   ///@}
 
+  ///@{
+  /**
+   * The blocks of composite input to draw, as in vtkUnstructuredGridVolumeRepresentation
+   * (these hide its methods so that this class's own block extraction follows them too).
+   */
+  void SetActiveAssembly(const char* name);
+  void AddBlockSelector(const char* selector);
+  void RemoveAllBlockSelectors();
+  ///@}
+
 protected:
   vtkNNSUnstructuredGridVolumeRepresentation();
   ~vtkNNSUnstructuredGridVolumeRepresentation() override;
 
+  /// With the NNS mapper active, the input's own cells become the piece to draw.
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The input's cells as one vtkUnstructuredGrid (composite input merged), or nullptr.
+  vtkSmartPointer<vtkUnstructuredGrid> WholeCells(vtkDataObject* input);
+
   vtkNNSProjectedTetrahedraMapper* NNSMapper;
   vtkNNSVisibilitySort* NNSSort;
+  vtkNew<vtkExtractBlockUsingDataAssembly> BlockExtractor;
 
 private:
   vtkNNSUnstructuredGridVolumeRepresentation(
