@@ -174,7 +174,8 @@ void CellTetrahedra::Order(vtkIdType c, const double* points, bool parallel, con
   // Kahn's algorithm over "drawn before" from the shared faces: the piece on the eye's
   // side of a shared face is in front.
   const int n = static_cast<int>(last - first);
-  int before[64] = { 0 };
+  ScratchArray<int, 64> before(n);
+  std::fill(before.data(), before.data() + n, 0);
   std::vector<std::pair<int, int>> edges;
   for (vtkIdType k = this->InnerOffsets[c]; k < this->InnerOffsets[c + 1]; ++k)
   {
@@ -208,14 +209,6 @@ void CellTetrahedra::Order(vtkIdType c, const double* points, bool parallel, con
     {
       edges.emplace_back(firstLocal, secondLocal);
     }
-  }
-  if (n > 64)
-  {
-    for (vtkIdType t = first; t < last; ++t)
-    {
-      order.push_back(t);
-    }
-    return;
   }
   for (const auto& e : edges)
   {

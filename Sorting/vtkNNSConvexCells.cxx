@@ -260,12 +260,13 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
 }
 
 /**
- * A polyhedron's faces in local indices, consistently oriented.  False unless the face
+ * A polyhedron's faces in local indices, consistently oriented.  BadFaces unless the face
  * list is a closed, orientable surface over the cell's points: every face has at least
  * three distinct points of the cell and every edge is shared by exactly two faces that walk
- * it in opposite directions (after faces are turned round where needed).
+ * it in opposite directions (after faces are turned round where needed); TooLarge for more
+ * faces, or larger faces, than the sort's 8-bit face indices and sizes hold.
  */
-bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkIdType* pts,
+CellDefect ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkIdType* pts,
   vtkIdType npts, PolyShape& poly)
 {
   // The stream must lie inside the face array: VTK does not check the face locations a
@@ -277,30 +278,38 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
     locations->GetValue(cellId) < 0 ||
     locations->GetValue(cellId) >= faceArray->GetNumberOfValues())
   {
-    return false;
+    return CellDefect::BadFaces;
   }
   const vtkIdType* streamEnd = faceArray->GetPointer(0) + faceArray->GetNumberOfValues();
   vtkIdType nfaces = 0;
   const vtkIdType* stream = nullptr;
   grid->GetFaceStream(cellId, nfaces, stream);
-  if (!stream || nfaces < 4 || nfaces >= 255)
+  if (!stream || nfaces < 4)
   {
-    return false;
+    return CellDefect::BadFaces;
+  }
+  if (nfaces >= 255)
+  {
+    return CellDefect::TooLarge; // face indices are kept in 8 bits
   }
   poly.FaceOffsets.assign(1, 0);
   for (vtkIdType f = 0; f < nfaces; ++f)
   {
     const vtkIdType nv = stream < streamEnd ? *stream++ : 0;
-    if (nv < 3 || nv > 255 || nv > streamEnd - stream)
+    if (nv < 3 || nv > streamEnd - stream)
     {
-      return false;
+      return CellDefect::BadFaces;
+    }
+    if (nv > 255)
+    {
+      return CellDefect::TooLarge; // face sizes are kept in 8 bits
     }
     for (vtkIdType k = 0; k < nv; ++k)
     {
       const vtkIdType* where = std::find(pts, pts + npts, stream[k]);
       if (where == pts + npts)
       {
-        return false;
+        return CellDefect::BadFaces;
       }
       poly.FaceVertices.push_back(static_cast<int>(where - pts));
     }
@@ -319,7 +328,7 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
       const int b = poly.FaceVertices[begin + (k + 1) % n];
       if (a == b)
       {
-        return false;
+        return CellDefect::BadFaces;
       }
       edges[std::minmax(a, b)].emplace_back(f, a < b);
     }
@@ -329,7 +338,7 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
   {
     if (edge.second.size() != 2 || edge.second[0].first == edge.second[1].first)
     {
-      return false;
+      return CellDefect::BadFaces;
     }
     poly.Edges.push_back(edge.first.first);
     poly.Edges.push_back(edge.first.second);
@@ -369,7 +378,7 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
           }
           else if (flip[use.first] != wanted)
           {
-            return false; // not orientable (or a face uses an edge twice)
+            return CellDefect::BadFaces; // not orientable (or a face uses an edge twice)
           }
         }
       }
@@ -383,7 +392,7 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
         poly.FaceVertices.begin() + poly.FaceOffsets[f + 1]);
     }
   }
-  return true;
+  return CellDefect::None;
 }
 }
 
@@ -495,7 +504,9 @@ const int* ConvexCells::Edge(vtkIdType c, int e) const
 std::string DescribeDefects(const vtkIdType counts[static_cast<int>(CellDefect::Count)])
 {
   static const char* const what[] = { "", "not linear 3-D cells", "with point ids out of range",
-    "polyhedra with a bad face list", "with NaN or infinite coordinates",
+    "polyhedra with a bad face list",
+    "polyhedra of more than 254 faces or with a face of more than 255 vertices",
+    "with NaN or infinite coordinates",
     "with coordinates beyond 1e100 or a size below 1e-100", "of zero volume",
     "not convex (faces fold over)" };
   std::string text;
@@ -551,9 +562,13 @@ CellDefect CellChecker::Check(vtkIdType cellId)
     return CellDefect::BadIds;
   }
   this->Poly = PolyShape();
-  if (!this->Shape && !ReadPolyhedronFaces(this->Grid, cellId, pts, npts, this->Poly))
+  if (!this->Shape)
   {
-    return CellDefect::BadFaces;
+    const CellDefect faces = ReadPolyhedronFaces(this->Grid, cellId, pts, npts, this->Poly);
+    if (faces != CellDefect::None)
+    {
+      return faces;
+    }
   }
 
   // The geometry, read now that the ids are known to be good.
@@ -770,15 +785,13 @@ bool ConvexCells::SharedFaceNormal(
 {
   const int* local;
   const int n = this->FaceVertices(s.A, s.FaceOfA, local);
-  double p[64][3];
-  for (int k = 0; k < n && k < 64; ++k)
+  ScratchArray<std::array<double, 3>, 64> p(n);
+  for (int k = 0; k < n; ++k)
   {
     const double* x = model + 3 * this->Points(s.A)[local[k]];
-    p[k][0] = x[0];
-    p[k][1] = x[1];
-    p[k][2] = x[2];
+    p[k] = { x[0], x[1], x[2] };
   }
-  NewellNormal(p, std::min(n, 64), normal, centroid);
+  NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), n, normal, centroid);
   normal[0] *= s.Sign;
   normal[1] *= s.Sign;
   normal[2] *= s.Sign;

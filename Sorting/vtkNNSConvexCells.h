@@ -80,6 +80,7 @@ enum class CellDefect
   NotLinear3D, // not a linear 3-D cell (2-D cells, lines, vertices, higher-order cells)
   BadIds,      // point ids out of range, or the wrong number of them
   BadFaces,    // a polyhedron whose faces are not a closed, orientable surface of its points
+  TooLarge,    // a polyhedron of more than 254 faces or with a face of more than 255 vertices
   NonFinite,   // a NaN or infinite coordinate
   OutOfRange,  // coordinates beyond 1e100, or a cell smaller than 1e-100 across
   ZeroVolume,  // repeated points, all points coplanar
@@ -217,6 +218,34 @@ private:
   std::string SkipReason;
   vtkIdType NumberOfWarped = 0;
   double LargestWarp = 0;
+};
+
+/**
+ * Scratch space for n elements of a cell (its points, a face's vertices, a projected
+ * outline): on the stack up to N, on the heap beyond, so that a cell of any size fits and
+ * the common small cell costs no allocation.
+ */
+template <typename T, int N>
+class ScratchArray
+{
+public:
+  explicit ScratchArray(int n)
+  {
+    if (n > N)
+    {
+      this->Heap.resize(n);
+      this->Data = this->Heap.data();
+    }
+  }
+  ScratchArray(const ScratchArray&) = delete;
+  ScratchArray& operator=(const ScratchArray&) = delete;
+  T* data() { return this->Data; }
+  T& operator[](int i) { return this->Data[i]; }
+
+private:
+  T Stack[N];
+  std::vector<T> Heap;
+  T* Data = this->Stack;
 };
 
 /**

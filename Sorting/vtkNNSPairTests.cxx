@@ -65,19 +65,17 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
   }
   zmin = -Infinity;
   zmax = Infinity;
-  double face[64][3];
   const int faces = cells.NumberOfFaces(q);
   for (int f = 0; f < faces; ++f)
   {
     const int* local;
-    const int nv = std::min(cells.FaceVertices(q, f, local), 64);
+    const int nv = cells.FaceVertices(q, f, local);
+    ScratchArray<std::array<double, 3>, 64> face(nv);
     double lo[2] = { Infinity, Infinity }, hi[2] = { -Infinity, -Infinity };
     for (int k = 0; k < nv; ++k)
     {
       const double* s = view.Point(ids[local[k]]);
-      face[k][0] = s[0];
-      face[k][1] = s[1];
-      face[k][2] = s[2];
+      face[k] = { s[0], s[1], s[2] };
       for (int j = 0; j < 2; ++j)
       {
         lo[j] = std::min(lo[j], s[j]);
@@ -85,7 +83,7 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
       }
     }
     double normal[3], centroid[3];
-    NewellNormal(face, nv, normal, centroid);
+    NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), nv, normal, centroid);
     double d = -(normal[0] * centroid[0] + normal[1] * centroid[1] + normal[2] * centroid[2]);
     if (normal[0] * centre[0] + normal[1] * centre[1] + normal[2] * centre[2] + d > 0)
     {
@@ -121,11 +119,13 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
   return NearerThan(zmin, zmax);
 }
 
-// 2-D convex hull (monotone chain), counterclockwise, of the projected vertices of cell c.
+// 2-D convex hull (monotone chain), counterclockwise, of the projected vertices of cell c;
+// hull has room for NumberOfPoints(c) + 1 points.
 int Hull(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double (*hull)[2])
 {
-  const int n = std::min(cells.NumberOfPoints(c), 64);
-  std::array<double, 2> p[64];
+  const int n = cells.NumberOfPoints(c);
+  ScratchArray<std::array<double, 2>, 64> scratch(n);
+  std::array<double, 2>* p = scratch.data();
   for (int i = 0; i < n; ++i)
   {
     const double* s = view.Point(cells.Points(c)[i]);
@@ -161,10 +161,20 @@ int Hull(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double (
 
 // Clip convex polygon `subject` (counterclockwise) by convex polygon `clip`
 // (counterclockwise), Sutherland-Hodgman; returns the vertex count of the intersection.
+// Each clip edge adds at most one vertex to a convex polygon, so the result has at most
+// ns + nc; IntersectionRoom(ns, nc) leaves twice that, for round-off, and out must hold it.
+int IntersectionRoom(int ns, int nc)
+{
+  return 2 * (ns + nc) + 2;
+}
+
 int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int nc,
   double (*out)[2])
 {
-  double a[132][2], b[132][2];
+  const int room = IntersectionRoom(ns, nc);
+  ScratchArray<std::array<double, 2>, 132> aStore(room), bStore(room);
+  auto a = reinterpret_cast<double(*)[2]>(aStore.data());
+  auto b = reinterpret_cast<double(*)[2]>(bStore.data());
   int n = ns;
   for (int i = 0; i < ns; ++i)
   {
@@ -179,7 +189,7 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
       return (q[0] - p[0]) * (x[1] - p[1]) - (q[1] - p[1]) * (x[0] - p[0]);
     };
     int m = 0;
-    for (int i = 0; i < n && m < 130; ++i)
+    for (int i = 0; i < n && m + 2 <= room; ++i)
     {
       const double* u = a[i];
       const double* v = a[(i + 1) % n];
@@ -218,7 +228,12 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
 bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
   double centroid[2])
 {
-  double ha[65][2], hb[65][2], overlap[132][2];
+  const int ma = cells.NumberOfPoints(a) + 1, mb = cells.NumberOfPoints(b) + 1;
+  ScratchArray<std::array<double, 2>, 65> haStore(ma), hbStore(mb);
+  ScratchArray<std::array<double, 2>, 132> overlapStore(IntersectionRoom(ma, mb));
+  auto ha = reinterpret_cast<double(*)[2]>(haStore.data());
+  auto hb = reinterpret_cast<double(*)[2]>(hbStore.data());
+  auto overlap = reinterpret_cast<double(*)[2]>(overlapStore.data());
   const int na = Hull(cells, view, a, ha);
   const int nb = Hull(cells, view, b, hb);
   if (na < 3 || nb < 3)

@@ -258,7 +258,32 @@ def seeds():
                                          [10, 10, 10]), raw=False)
     s["vtu-mixed-raw"] = vtu(piece(CUBE, [0, 1, 2, 0, 1, 0, 1, 2, 3, 4, 5, 6, 7], [3, 5, 13],
                                    [5, 3, 12]), flags=PARALLEL)
+    # Polyhedra larger than any fixed scratch array of 64 held: two prisms over a 72-gon
+    # (144 points, caps of 72 vertices) stacked on a shared cap, and one over a 260-gon
+    # (262 faces), which the sort refuses with its reason.
+    s["vtu-large-polyhedra-raw"] = vtu(large_polyhedra(72, 2), vector=(1, 2, 1.5))
+    s["vtu-polyhedron-too-large-raw"] = vtu(large_polyhedra(260, 1))
     return s
+
+
+def large_polyhedra(sides, height):
+    """A piece of `height` prisms over a regular `sides`-gon, stacked sharing their caps."""
+    rings = [[(round(2 * math.cos(2 * math.pi * k / sides), 6),
+               round(2 * math.sin(2 * math.pi * k / sides), 6), level - 1.0)
+              for k in range(sides)] for level in range(height + 1)]
+    points = [p for ring in rings for p in ring]
+    ring = lambda level: [level * sides + k for k in range(sides)]
+    connectivity, offsets, faces, faceoffsets = [], [], [], []
+    for level in range(height):
+        bottom, top = ring(level), ring(level + 1)
+        connectivity += bottom + top
+        offsets.append(len(connectivity))
+        stream = [sides + 2, sides] + bottom[::-1] + [sides] + top
+        for k in range(sides):
+            stream += [4, bottom[k], bottom[(k + 1) % sides], top[(k + 1) % sides], top[k]]
+        faces += stream
+        faceoffsets.append(len(faces))
+    return piece(points, connectivity, offsets, [42] * height, faces, faceoffsets)
 
 
 # Inputs the fuzzer found that once broke a check, as it wrote them (hex).

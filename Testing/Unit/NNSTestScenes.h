@@ -856,6 +856,54 @@ inline vtkSmartPointer<vtkUnstructuredGrid> InterlockingSticks(int sticks = 3)
 }
 
 /**
+ * Columns of convex polyhedra far larger than the common cells, for cells of any size: each a
+ * prism over a regular `sides`-gon (2 sides points, two caps of `sides` vertices, `sides`
+ * quadrilaterals), stacked `height` high in each of four columns that share their caps within
+ * a column, the columns side by side at different heights so that cells of different columns
+ * overlap on screen.
+ */
+inline vtkSmartPointer<vtkUnstructuredGrid> LargePolyhedra(int sides = 72, int height = 2)
+{
+  detail::Builder builder;
+  const double columns[4][3] = { { 0.0, 0.0, 0.0 }, { 2.3, 0.4, 0.35 }, { 0.5, 2.2, -0.3 },
+    { 2.6, 2.5, 0.6 } };
+  for (const auto& column : columns)
+  {
+    std::vector<std::vector<vtkIdType>> rings(height + 1);
+    for (int level = 0; level <= height; ++level)
+    {
+      for (int k = 0; k < sides; ++k)
+      {
+        const double angle = 2.0 * vtkMath::Pi() * (k) / sides;
+        rings[level].push_back(builder.AddPoint(column[0] + std::cos(angle),
+          column[1] + std::sin(angle), column[2] + 0.8 * level));
+      }
+    }
+    for (int level = 0; level < height; ++level)
+    {
+      const std::vector<vtkIdType>& bottom = rings[level];
+      const std::vector<vtkIdType>& top = rings[level + 1];
+      std::vector<vtkIdType> points(bottom);
+      points.insert(points.end(), top.begin(), top.end());
+      // Faces outward: the bottom cap clockwise seen from above, the top counterclockwise.
+      std::vector<vtkIdType> stream;
+      stream.push_back(sides);
+      stream.insert(stream.end(), bottom.rbegin(), bottom.rend());
+      stream.push_back(sides);
+      stream.insert(stream.end(), top.begin(), top.end());
+      for (int k = 0; k < sides; ++k)
+      {
+        const int next = (k + 1) % sides;
+        stream.insert(stream.end(), { 4, bottom[k], bottom[next], top[next], top[k] });
+      }
+      builder.AddPolyhedron(static_cast<vtkIdType>(points.size()), points.data(), sides + 2,
+        stream.data());
+    }
+  }
+  return builder.Finish();
+}
+
+/**
  * A perspective camera on the +z axis looking down -z at InterlockingSticks().
  */
 inline vtkSmartPointer<vtkCamera> InterlockingSticksCamera()

@@ -244,6 +244,55 @@ TEST(BadInput, BadCellsAreSkippedWithTheirReason)
   }
 }
 
+// A polyhedron larger than the sort's 8-bit face indices and sizes hold (a prism over a
+// 260-gon: 262 faces, two of 260 vertices) is refused with that reason, the rest sorted.
+TEST(BadInput, PolyhedraTooLargeAreSkippedWithTheirReason)
+{
+  auto grid = nnsscenes::FaceConnectedGrid(VTK_HEXAHEDRON, 2);
+  const vtkIdType good = grid->GetNumberOfCells();
+  auto huge = nnsscenes::LargePolyhedra(260, 1);
+  vtkPoints* points = grid->GetPoints();
+  const vtkIdType offset = points->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < huge->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    huge->GetPoint(i, p);
+    points->InsertNextPoint(p[0] + 5, p[1], p[2]);
+  }
+  vtkNew<vtkIdList> ids;
+  huge->GetFaceStream(0, ids);
+  std::vector<vtkIdType> stream(ids->begin(), ids->end());
+  for (size_t k = 1, f = 0; f < static_cast<size_t>(stream[0]); ++f)
+  {
+    for (vtkIdType v = 0; v < stream[k]; ++v)
+    {
+      stream[k + 1 + v] += offset;
+    }
+    k += 1 + stream[k];
+  }
+  vtkIdType npts;
+  const vtkIdType* pts;
+  huge->GetCellPoints(0, npts, pts);
+  std::vector<vtkIdType> cellPoints(pts, pts + npts);
+  for (vtkIdType& id : cellPoints)
+  {
+    id += offset;
+  }
+  grid->InsertNextCell(VTK_POLYHEDRON, npts, cellPoints.data(), stream[0], stream.data() + 1);
+  const auto camera = Camera({ 7, -9, 6 }, { 1.5, 1.5, 1.5 }, false);
+  for (int method : Methods)
+  {
+    const Sorted s = Sort(grid, camera, method);
+    EXPECT_TRUE(SameCells(s.Order, Range(0, good))) << method;
+    EXPECT_EQ(s.Skipped, 1);
+    ASSERT_EQ(s.Warnings.size(), 1u);
+    EXPECT_NE(s.Warnings[0].find(
+                "1 polyhedra of more than 254 faces or with a face of more than 255 vertices"),
+      std::string::npos)
+      << s.Warnings[0];
+  }
+}
+
 // Cells that are degenerate in their ids but not in volume (a hexahedron collapsed to a
 // wedge, one collapsed to a pyramid), cells of negative orientation, and a polyhedron whose
 // faces are listed with mixed orientations: all kept and ordered correctly.

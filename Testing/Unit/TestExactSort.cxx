@@ -238,6 +238,25 @@ TEST(ExactSort, RealMeshesFromGmsh)
   EXPECT_EQ(m.Exact, 0);
 }
 
+// Polyhedra of 144 points with faces of 72 vertices (more than any fixed scratch array of
+// 64 held): sorted whole, none skipped, in order by the ray oracle.
+TEST(ExactSort, PolyhedraOfAnySize)
+{
+  auto grid = nnsscenes::LargePolyhedra(72, 2);
+  ASSERT_EQ(grid->GetNumberOfCells(), 8);
+  ASSERT_EQ(grid->GetCell(0)->GetNumberOfPoints(), 144);
+  const Counts c = Check("polyhedra of 144 points, faces of 72", grid, 8, true, 64);
+  EXPECT_EQ(c.Exact, 0);
+  EXPECT_EQ(c.List, 0);
+  EXPECT_GT(c.Pairs, 0);
+  vtkNew<vtkNNSVisibilitySort> exact;
+  for (const auto& camera : Views(grid, false, 4))
+  {
+    EXPECT_EQ(Traverse(exact, grid, camera).size(), 8u);
+    EXPECT_EQ(exact->GetNumberOfSkippedCells(), 0);
+  }
+}
+
 // The model transform moves the cells before viewing; the oracle sees it too.
 TEST(ExactSort, HonoursTheModelTransform)
 {

@@ -17,7 +17,8 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
   TestNNSFigure7_parallel,TestNNSFigure7.cxx
   TestNNSFigure7_inside,TestNNSFigure7.cxx)
 vtk_test_cxx_executable(NNSVolumeRenderingCxxTests tests RENDERING_FACTORY)
-target_include_directories(NNSVolumeRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common")
+target_include_directories(NNSVolumeRenderingCxxTests
+  PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common" "${PROJECT_SOURCE_DIR}/Testing/Unit")
 target_compile_definitions(NNSVolumeRenderingCxxTests
   PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 

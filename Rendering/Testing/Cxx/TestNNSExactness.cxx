@@ -5,14 +5,15 @@
 // order).  RMS differences in 8-bit units over the volume's footprint, printed as a table.
 // Asserts: PER_FRAGMENT_COLOR within 1.5 on every scene and view; the default (texture
 // opacity, Williams-Max colour) at most half the stock mapper's error on the thick scene;
-// linear opacity worse than texture opacity; a mixed-cell grid within 3 of the reference
-// built on the same tetrahedra.
+// linear opacity worse than texture opacity; a mixed-cell grid and polyhedra of 144 points
+// (faces of 72 vertices) within 1.5 of the reference built on the same tetrahedra.
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "NNSReferenceImage.h"
 #include "NNSRenderScenes.h"
 #include "NNSTestCheck.h"
+#include "NNSTestScenes.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -55,6 +56,49 @@ double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
   const double error = nnsreference::RMSError(grab->GetOutput(), reference);
   window->RemoveRenderer(renderer);
   return error;
+}
+
+// The mapper on grid (cells of any type) against the reference built on the tetrahedra the
+// mapper splits it into: within 1.5/255 RMS (drawn in index order, the polyhedra's pieces
+// are off by 2.7-2.9).
+void SplitCells(const std::string& name, vtkUnstructuredGrid* grid, const double background[3])
+{
+  nnsvolume::CellTetrahedra split;
+  split.Build(grid);
+  vtkNew<vtkCellArray> tetrahedra;
+  for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
+  {
+    tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
+  }
+  vtkNew<vtkUnstructuredGrid> tetrahedral;
+  tetrahedral->SetPoints(grid->GetPoints());
+  tetrahedral->SetCells(VTK_TETRA, tetrahedra);
+  tetrahedral->GetPointData()->SetScalars(grid->GetPointData()->GetScalars());
+  double range[2];
+  grid->GetPointData()->GetScalars()->GetRange(range);
+  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+  colour->AddRGBPoint(range[0], 0.1, 0.2, 0.7);
+  colour->AddRGBPoint(range[1], 0.9, 0.5, 0.1);
+  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  opacity->AddPoint(range[0], 0.6);
+  opacity->AddPoint(range[1], 0.2);
+  double bounds[6];
+  grid->GetBounds(bounds);
+  auto property = nnsrenderscenes::MakeProperty(colour, opacity, 0.05 * (bounds[1] - bounds[0]));
+  for (int parallel = 0; parallel < 2; ++parallel)
+  {
+    auto camera = nnsrenderscenes::SceneCamera(grid, 30, 40, parallel != 0);
+    const auto reference = nnsreference::Render(tetrahedral, nullptr, colour, opacity,
+      property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    const double error = Error(mapper, grid, property, camera, reference);
+    std::printf("%s (%lld cells, %lld tetrahedra), %s: RMS %.2f\n", name.c_str(),
+      static_cast<long long>(grid->GetNumberOfCells()),
+      static_cast<long long>(split.GetNumberOfTetrahedra()),
+      parallel ? "parallel" : "perspective", error);
+    Check(split.GetNumberOfTetrahedra() > 0 && error <= 1.5,
+      name + " within 1.5/255 of the reference on the same tetrahedra");
+  }
 }
 
 struct SceneCase
@@ -160,48 +204,15 @@ int TestNNSExactness(int, char*[])
     }
   }
 
-  // A mixed-cell grid (hexahedra, wedges, pyramids, tetrahedra) against the reference built
-  // on the tetrahedra the mapper splits it into.
+  // A mixed-cell grid (hexahedra, wedges, pyramids, tetrahedra) and polyhedra of 144 points
+  // with faces of 72 vertices, each against the reference built on the tetrahedra the mapper
+  // splits it into.
   {
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(NNSVOLUME_TEST_DATA "/gmsh/part-mixed.vtu");
     reader->Update();
-    vtkUnstructuredGrid* mixed = reader->GetOutput();
-    nnsvolume::CellTetrahedra split;
-    split.Build(mixed);
-    vtkNew<vtkCellArray> tetrahedra;
-    for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
-    {
-      tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
-    }
-    vtkNew<vtkUnstructuredGrid> tetrahedral;
-    tetrahedral->SetPoints(mixed->GetPoints());
-    tetrahedral->SetCells(VTK_TETRA, tetrahedra);
-    tetrahedral->GetPointData()->SetScalars(mixed->GetPointData()->GetScalars());
-    double range[2];
-    mixed->GetPointData()->GetScalars()->GetRange(range);
-    auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-    colour->AddRGBPoint(range[0], 0.1, 0.2, 0.7);
-    colour->AddRGBPoint(range[1], 0.9, 0.5, 0.1);
-    auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
-    opacity->AddPoint(range[0], 0.6);
-    opacity->AddPoint(range[1], 0.2);
-    double bounds[6];
-    mixed->GetBounds(bounds);
-    auto property = nnsrenderscenes::MakeProperty(colour, opacity, 0.05 * (bounds[1] - bounds[0]));
-    for (int parallel = 0; parallel < 2; ++parallel)
-    {
-      auto camera = nnsrenderscenes::SceneCamera(mixed, 30, 40, parallel != 0);
-      const auto reference = nnsreference::Render(tetrahedral, nullptr, colour, opacity,
-        property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
-      vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
-      const double error = Error(mapper, mixed, property, camera, reference);
-      std::printf("mixed cells (%lld cells, %lld tetrahedra), %s: RMS %.2f\n",
-        static_cast<long long>(mixed->GetNumberOfCells()),
-        static_cast<long long>(split.GetNumberOfTetrahedra()),
-        parallel ? "parallel" : "perspective", error);
-      Check(error <= 3.0, "mixed cells within 3/255 of the reference on the same tetrahedra");
-    }
+    SplitCells("mixed cells", reader->GetOutput(), background);
+    SplitCells("polyhedra of 144 points", nnsscenes::LargePolyhedra(72, 2), background);
   }
 
   return nnstest::Result();
