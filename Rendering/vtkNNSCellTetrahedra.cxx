@@ -21,74 +21,29 @@ namespace nnsvolume
 void CellTetrahedra::Build(vtkDataSet* input)
 {
   const vtkIdType cells = input->GetNumberOfCells();
-  const vtkIdType points = input->GetNumberOfPoints();
   this->Offsets.assign(1, 0);
   this->Offsets.reserve(cells + 1);
   this->Tetrahedra.clear();
   this->InnerOffsets.assign(1, 0);
   this->InnerFaces.clear();
   this->MaximumEdgeLength = 0;
-  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(input);
   CellChecker checker(input);
   vtkIdType defects[static_cast<int>(CellDefect::Count)] = {};
-  std::vector<std::vector<vtkIdType>> faces;
-  std::vector<vtkIdType> face;
 
   for (vtkIdType c = 0; c < cells; ++c)
   {
     // The cells the sort leaves out (CellChecker) are not split either: nothing of them is
-    // drawn, and nothing of them (an edge length, say) affects how the rest is drawn.
+    // drawn, and nothing of them (an edge length, say) affects how the rest is drawn.  Cells
+    // that are not convex are split as the rest: the sort orders their tetrahedra.
     const CellDefect defect = checker.Check(c);
-    ++defects[static_cast<int>(defect)];
-    const bool valid = defect == CellDefect::None;
-    const CellShape* shape = checker.Shape;
-    const vtkIdType npts = checker.NumberOfPoints;
-    const vtkIdType* pts = checker.PointIds;
-    faces.clear();
-    if (valid && shape)
-    {
-      for (int f = 0; f < shape->NumberOfFaces; ++f)
-      {
-        face.clear();
-        for (int k = shape->FaceOffsets[f]; k < shape->FaceOffsets[f + 1]; ++k)
-        {
-          face.push_back(pts[shape->FaceVertices[k]]);
-        }
-        faces.push_back(face);
-      }
-    }
-    else if (valid)
-    {
-      vtkIdType nfaces = 0;
-      const vtkIdType* stream = nullptr;
-      grid->GetFaceStream(c, nfaces, stream);
-      for (vtkIdType f = 0; stream && f < nfaces; ++f)
-      {
-        const vtkIdType nv = *stream++;
-        faces.emplace_back(stream, stream + nv);
-        stream += nv;
-      }
-    }
-
     const vtkIdType firstTetrahedron = static_cast<vtkIdType>(this->Tetrahedra.size());
-    if (!faces.empty())
+    if (defect == CellDefect::None || defect == CellDefect::NonConvex)
     {
-      // The star from the smallest-id vertex over the fans of the faces away from it.
-      const vtkIdType apex = *std::min_element(pts, pts + npts);
-      for (const auto& f : faces)
-      {
-        if (f.size() < 3 || std::find(f.begin(), f.end(), apex) != f.end() ||
-          std::any_of(f.begin(), f.end(), [=](vtkIdType id) { return id < 0 || id >= points; }))
-        {
-          continue;
-        }
-        const size_t start = std::min_element(f.begin(), f.end()) - f.begin();
-        for (size_t k = 1; k + 1 < f.size(); ++k)
-        {
-          this->Tetrahedra.push_back({ apex, f[start], f[(start + k) % f.size()],
-            f[(start + k + 1) % f.size()] });
-        }
-      }
+      SplitCell(checker, input, c, this->Tetrahedra, defect == CellDefect::NonConvex);
+    }
+    else
+    {
+      ++defects[static_cast<int>(defect)];
     }
     const vtkIdType lastTetrahedron = static_cast<vtkIdType>(this->Tetrahedra.size());
     this->Offsets.push_back(lastTetrahedron);
@@ -155,6 +110,23 @@ void CellTetrahedra::Build(vtkDataSet* input)
     box.GetBounds(this->Bounds);
   }
   this->SkipReason = DescribeDefects(defects);
+}
+
+//------------------------------------------------------------------------------
+void CellTetrahedra::OrderPiece(vtkIdType c, vtkIdType piece, const double* points,
+  bool parallel, const double eye[3], const double direction[3],
+  std::vector<vtkIdType>& order) const
+{
+  if (piece < 0)
+  {
+    this->Order(c, points, parallel, eye, direction, order);
+    return;
+  }
+  order.clear();
+  if (piece < this->Offsets[c + 1] - this->Offsets[c])
+  {
+    order.push_back(this->Offsets[c] + piece);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -44,7 +44,8 @@ inline double Orientation(const double* a, const double* b, const double* c, con
 class CellTetrahedra
 {
 public:
-  /// Split every cell of input that the sort takes (CellChecker); others get no tetrahedra.
+  /// Split every cell of input that the sort takes (CellChecker: those it sorts whole and
+  /// those it sorts by their tetrahedra, SplitCell); others get no tetrahedra.
   void Build(vtkDataSet* input);
 
   /// The cells left out by the last Build, in words ("2 not linear 3-D cells, ..."), or "".
@@ -64,6 +65,14 @@ public:
    */
   void Order(vtkIdType c, const double* points, bool parallel, const double eye[3],
     const double direction[3], std::vector<vtkIdType>& order) const;
+
+  /**
+   * As Order() for piece -1 (a cell the sort took whole); for piece k >= 0 (the sort ordered
+   * the cell's tetrahedra one by one: vtkNNSVisibilitySort::GetLastCellPieces()) its k-th
+   * tetrahedron alone.
+   */
+  void OrderPiece(vtkIdType c, vtkIdType piece, const double* points, bool parallel,
+    const double eye[3], const double direction[3], std::vector<vtkIdType>& order) const;
 
   /// The largest edge length of any tetrahedron (for the opacity tables' ranges).
   double GetMaximumEdgeLength() const { return this->MaximumEdgeLength; }

@@ -1072,6 +1072,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   };
 
   std::vector<vtkIdType> pieces;
+  auto nnsSort = vtkNNSVisibilitySort::SafeDownCast(this->VisibilitySort);
   Corner corners[4];
   const vtkIdType totalCells = input->GetNumberOfCells();
   vtkIdType cellsDone = 0;
@@ -1090,11 +1091,13 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       nextProgress += 0.1;
     }
     const vtkIdType count = ids->GetNumberOfTuples();
+    // The NNS sort orders cells it cannot take whole by their tetrahedra, one at a time.
+    vtkIdTypeArray* cellPieces = nnsSort ? nnsSort->GetLastCellPieces() : nullptr;
     for (vtkIdType n = 0; n < count; ++n)
     {
       const vtkIdType cell = ids->GetValue(n);
-      internals.Tetrahedra.Order(
-        cell, internals.ModelPoints.data(), parallel, eye, direction, pieces);
+      internals.Tetrahedra.OrderPiece(cell, cellPieces ? cellPieces->GetValue(n) : -1,
+        internals.ModelPoints.data(), parallel, eye, direction, pieces);
       for (vtkIdType t : pieces)
       {
         const auto& tet = internals.Tetrahedra.Tetrahedron(t);

@@ -134,7 +134,6 @@ struct FaceKey
 // A face is "far from planar" when a vertex is off the face's Newell plane by more than
 // this fraction of the cell's size.  Such cells are still sorted (section "Non-planar
 // Faces": delta grows with the deviation) but the user is told.
-constexpr double WarpLimit = 0.05;
 
 /**
  * Can the sort treat this cell as a convex polyhedron?  x holds the cell's points; the
@@ -585,6 +584,138 @@ CellDefect CellChecker::Check(vtkIdType cellId)
 }
 
 //------------------------------------------------------------------------------
+void SplitCell(const CellChecker& checker, vtkDataSet* input, vtkIdType cellId,
+  std::vector<std::array<vtkIdType, 4>>& tetrahedra, bool anyApex)
+{
+  const CellShape* shape = checker.Shape;
+  const vtkIdType npts = checker.NumberOfPoints;
+  const vtkIdType* pts = checker.PointIds;
+  const vtkIdType points = input->GetNumberOfPoints();
+  std::vector<std::vector<vtkIdType>> faces;
+  std::vector<double> turn; // +1, or -1 where a polyhedron's face is listed inside out
+  if (shape)
+  {
+    for (int f = 0; f < shape->NumberOfFaces; ++f)
+    {
+      faces.emplace_back();
+      turn.push_back(1);
+      for (int k = shape->FaceOffsets[f]; k < shape->FaceOffsets[f + 1]; ++k)
+      {
+        faces.back().push_back(pts[shape->FaceVertices[k]]);
+      }
+    }
+  }
+  else if (auto grid = vtkUnstructuredGrid::SafeDownCast(input))
+  {
+    // The face stream as given (CellChecker has checked it, and oriented it in Poly).
+    vtkIdType nfaces = 0;
+    const vtkIdType* stream = nullptr;
+    grid->GetFaceStream(cellId, nfaces, stream);
+    const PolyShape& poly = checker.Poly;
+    for (vtkIdType f = 0; stream && f < nfaces; ++f)
+    {
+      const vtkIdType nv = *stream++;
+      faces.emplace_back(stream, stream + nv);
+      const bool oriented = static_cast<size_t>(f + 1) < poly.FaceOffsets.size() && nv >= 2 &&
+        pts[poly.FaceVertices[poly.FaceOffsets[f] + 1]] == stream[1];
+      turn.push_back(oriented ? 1 : -1);
+      stream += nv;
+    }
+  }
+  if (faces.empty() || npts < 1)
+  {
+    return;
+  }
+  // The star from apex over the fans of the faces away from it; false when its pieces do
+  // not all turn the same way (they overlap: the cell is not star-shaped from apex).
+  auto star = [&](vtkIdType apex) {
+    const size_t first = tetrahedra.size();
+    int positive = 0, negative = 0;
+    for (size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto& face = faces[f];
+      if (face.size() < 3 || std::find(face.begin(), face.end(), apex) != face.end() ||
+        std::any_of(face.begin(), face.end(), [=](vtkIdType id) { return id < 0 || id >= points; }))
+      {
+        continue;
+      }
+      const size_t start = std::min_element(face.begin(), face.end()) - face.begin();
+      for (size_t k = 1; k + 1 < face.size(); ++k)
+      {
+        const std::array<vtkIdType, 4> t = { apex, face[start],
+          face[(start + k) % face.size()], face[(start + k + 1) % face.size()] };
+        tetrahedra.push_back(t);
+        if (anyApex)
+        {
+          double x[4][3];
+          for (int i = 0; i < 4; ++i)
+          {
+            input->GetPoint(t[i], x[i]);
+          }
+          const double u[3] = { x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2] };
+          const double v[3] = { x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2] };
+          const double w[3] = { x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2] };
+          const double volume = turn[f] *
+            (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+              u[2] * (v[0] * w[1] - v[1] * w[0]));
+          positive += volume > 0;
+          negative += volume < 0;
+        }
+      }
+    }
+    if (positive > 0 && negative > 0)
+    {
+      tetrahedra.resize(first);
+      return false;
+    }
+    return true;
+  };
+  std::vector<vtkIdType> apexes(pts, pts + npts);
+  std::sort(apexes.begin(), apexes.end());
+  apexes.erase(std::unique(apexes.begin(), apexes.end()), apexes.end());
+  // The smallest id first (always, for a convex cell); for a cell that is not convex the
+  // first vertex by id from which the cell is star-shaped, else the smallest id after all.
+  for (size_t a = 0; a < (anyApex ? apexes.size() : 1); ++a)
+  {
+    if (star(apexes[a]))
+    {
+      return;
+    }
+  }
+  anyApex = false;
+  star(apexes[0]);
+}
+
+//------------------------------------------------------------------------------
+void ConvexCells::AddCell(vtkIdType cellId, const CellShape* shape, const vtkIdType* pts,
+  vtkIdType npts, PolyShape* poly, int piece)
+{
+  if (!shape)
+  {
+    this->PolyIndex.resize(this->CellIds.size(), -1);
+    this->PolyIndex.push_back(static_cast<std::int32_t>(this->PolyShapes.size()));
+    this->PolyShapes.push_back(std::move(*poly));
+  }
+  if (piece >= 0 || !this->Pieces.empty())
+  {
+    this->Pieces.resize(this->CellIds.size(), -1);
+    this->Pieces.push_back(piece);
+  }
+  this->CellIds.push_back(static_cast<std::int32_t>(cellId));
+  std::uint8_t index = 0;
+  while (shape && this->ShapeTable[index] != shape)
+  {
+    if (!this->ShapeTable[++index])
+    {
+      this->ShapeTable[index] = shape; // at most the 7 fixed-topology types
+    }
+  }
+  this->Shapes.push_back(index);
+  this->PointIds.insert(this->PointIds.end(), pts, pts + npts);
+  this->PointOffsets.push_back(static_cast<vtkIdType>(this->PointIds.size()));
+}
+
+//------------------------------------------------------------------------------
 vtkIdType ConvexCells::Build(vtkDataSet* input)
 {
   *this = ConvexCells();
@@ -605,9 +736,39 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   this->PointIds.reserve(4 * numberOfCells);
 
   CellChecker checker(input);
+  std::vector<std::array<vtkIdType, 4>> tetrahedra;
+  const CellShape* tetra = CellShape::ForType(VTK_TETRA);
   for (vtkIdType cellId = 0; cellId < numberOfCells; ++cellId)
   {
     const CellDefect defect = checker.Check(cellId);
+    if (defect == CellDefect::NonConvex)
+    {
+      // No plane test holds for the cell whole: its tetrahedra (the ones the mapper draws)
+      // are sorted instead, each a convex cell of its own.  Pieces of no volume are left
+      // out (they draw nothing).
+      ++this->NumberOfNonConvex;
+      ++this->NumberOfInputCells;
+      tetrahedra.clear();
+      SplitCell(checker, input, cellId, tetrahedra, true);
+      for (size_t k = 0; k < tetrahedra.size(); ++k)
+      {
+        double x[4][3];
+        for (int i = 0; i < 4; ++i)
+        {
+          input->GetPoint(tetrahedra[k][i], x[i]);
+        }
+        const double u[3] = { x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2] };
+        const double v[3] = { x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2] };
+        const double w[3] = { x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2] };
+        if (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+            u[2] * (v[0] * w[1] - v[1] * w[0]) !=
+          0)
+        {
+          this->AddCell(cellId, tetra, tetrahedra[k].data(), 4, nullptr, static_cast<int>(k));
+        }
+      }
+      continue;
+    }
     if (defect != CellDefect::None)
     {
       ++defects[static_cast<int>(defect)];
@@ -615,32 +776,14 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
     }
     if (checker.Warp > WarpLimit)
     {
+      // Kept whole, sorted with the paper's tolerance delta as large as the warp (splitting
+      // them as the cells above made the flange mesh's cycles go from 3 to 424).
       ++this->NumberOfWarped;
       this->LargestWarp = std::max(this->LargestWarp, checker.Warp);
     }
-    const CellShape* shape = checker.Shape;
-    const vtkIdType npts = checker.NumberOfPoints;
-    const vtkIdType* pts = checker.PointIds;
-
-    if (!shape)
-    {
-      this->PolyIndex.resize(this->CellIds.size(), -1);
-      this->PolyIndex.push_back(static_cast<std::int32_t>(this->PolyShapes.size()));
-      this->PolyShapes.push_back(std::move(checker.Poly));
-    }
-
-    this->CellIds.push_back(static_cast<std::int32_t>(cellId));
-    std::uint8_t index = 0;
-    while (shape && this->ShapeTable[index] != shape)
-    {
-      if (!this->ShapeTable[++index])
-      {
-        this->ShapeTable[index] = shape; // at most the 7 fixed-topology types
-      }
-    }
-    this->Shapes.push_back(index);
-    this->PointIds.insert(this->PointIds.end(), pts, pts + npts);
-    this->PointOffsets.push_back(static_cast<vtkIdType>(this->PointIds.size()));
+    ++this->NumberOfInputCells;
+    this->AddCell(cellId, checker.Shape, checker.PointIds, checker.NumberOfPoints,
+      checker.Shape ? nullptr : &checker.Poly, -1);
   }
   if (!this->PolyShapes.empty())
   {
@@ -899,6 +1042,7 @@ size_t ConvexCells::GetMemorySize() const
     this->PointOffsets.capacity() * sizeof(vtkIdType) +
     this->PointIds.capacity() * sizeof(PointId) + this->Shapes.capacity() +
     this->PolyIndex.capacity() * sizeof(std::int32_t) + this->Boundary.capacity() +
+    this->Pieces.capacity() * sizeof(std::int32_t) +
     this->SharedFaces.capacity() * sizeof(SharedFace) +
     this->PlaneOffsets.capacity() * sizeof(vtkIdType) +
     this->PlaneStore.capacity() * sizeof(FacePlane);

@@ -121,6 +121,22 @@ private:
   std::vector<std::array<double, 3>> Points;
 };
 
+/**
+ * The tetrahedra a cell is drawn as (vtkNNSCellTetrahedra) and, where it cannot be sorted
+ * whole, sorted as: the star from its smallest-id vertex over the fans of the faces away
+ * from it, each face fanned from its own smallest-id vertex, so that two cells sharing a face
+ * split it along the same diagonal.  With anyApex (cells that are not convex) the apex is
+ * the first vertex by id from which the pieces do not overlap (all turn the same way), the
+ * smallest id when there is none.  `checker` must just have checked `cellId` with a result
+ * of None or NonConvex (the ids are good); the tetrahedra are appended to `tetrahedra`.
+ */
+NNSVOLUMESORTING_EXPORT void SplitCell(const CellChecker& checker, vtkDataSet* input,
+  vtkIdType cellId, std::vector<std::array<vtkIdType, 4>>& tetrahedra, bool anyApex);
+
+/// Cells with a face off its plane by more than this fraction of the cell's size are
+/// reported (their order may be approximate).
+constexpr double WarpLimit = 0.05;
+
 class NNSVOLUMESORTING_EXPORT ConvexCells
 {
 public:
@@ -187,10 +203,16 @@ public:
     return this->PlaneStore.data() + this->PlaneOffsets[c];
   }
 
-  /// Cells kept although a face is far from planar (off its plane by more than 5% of the
-  /// cell's size), and the largest such deviation as a fraction of the cell's size.
+  /// Cells sorted by their tetrahedra (SplitCell) instead of whole: those not convex (faces
+  /// fold over).  Cells kept whole although a face is far from planar (off its plane by more
+  /// than WarpLimit of the cell's size), and the largest such deviation over the cell's size.
+  vtkIdType GetNumberOfNonConvex() const { return this->NumberOfNonConvex; }
   vtkIdType GetNumberOfWarped() const { return this->NumberOfWarped; }
   double GetLargestWarp() const { return this->LargestWarp; }
+  /// The input cells kept, whole or split (GetNumberOfCells() counts each piece).
+  vtkIdType GetNumberOfInputCells() const { return this->NumberOfInputCells; }
+  /// -1 when cell c is an input cell whole, else k: the k-th tetrahedron of its SplitCell.
+  int Piece(vtkIdType c) const { return this->Pieces.empty() ? -1 : this->Pieces[c]; }
 
   /// Bytes held, for the memory benchmark.
   size_t GetMemorySize() const;
@@ -214,8 +236,15 @@ private:
   std::vector<vtkIdType> PlaneOffsets;
   std::vector<FacePlane> PlaneStore;
 
+  // Per cell its piece (Piece()); empty while no cell is split.
+  std::vector<std::int32_t> Pieces;
+  void AddCell(vtkIdType cellId, const CellShape* shape, const vtkIdType* pts, vtkIdType npts,
+    PolyShape* poly, int piece);
+
   vtkIdType NumberOfSkipped = 0;
   std::string SkipReason;
+  vtkIdType NumberOfInputCells = 0;
+  vtkIdType NumberOfNonConvex = 0;
   vtkIdType NumberOfWarped = 0;
   double LargestWarp = 0;
 };

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 //------------------------------------------------------------------------------
@@ -37,6 +38,7 @@ struct vtkNNSVisibilitySort::vtkInternals
 
   // Traversal.
   vtkNew<vtkIdTypeArray> Batch;
+  vtkNew<vtkIdTypeArray> Pieces; // parallel to Batch
   vtkIdType Cursor = 0;
   bool Traversing = false;
 };
@@ -70,7 +72,25 @@ const char* vtkNNSVisibilitySort::GetMethodAsString()
 //------------------------------------------------------------------------------
 vtkIdType vtkNNSVisibilitySort::GetNumberOfSortedCells() const
 {
+  return this->Internals->HaveOrder ? this->Internals->Cells.GetNumberOfInputCells() : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetNumberOfSortedEntries() const
+{
   return this->Internals->HaveOrder ? static_cast<vtkIdType>(this->Internals->Order.size()) : 0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetNumberOfSplitCells() const
+{
+  return this->Internals->Cells.GetNumberOfNonConvex();
+}
+
+//------------------------------------------------------------------------------
+vtkIdTypeArray* vtkNNSVisibilitySort::GetLastCellPieces()
+{
+  return this->Internals->Pieces;
 }
 
 //------------------------------------------------------------------------------
@@ -227,6 +247,13 @@ void vtkNNSVisibilitySort::InitTraversal()
                       << this->Input->GetNumberOfCells()
                       << " cells: " << internals.Cells.GetSkipReason() << ".");
     }
+    const vtkIdType nonConvex = internals.Cells.GetNumberOfNonConvex();
+    if (nonConvex > 0)
+    {
+      vtkWarningMacro(<< nonConvex << " of " << this->Input->GetNumberOfCells()
+                      << " cells are not convex (faces fold over): they are sorted and drawn "
+                         "by their tetrahedra.");
+    }
     if (internals.Cells.GetNumberOfWarped() > 0)
     {
       vtkWarningMacro(<< internals.Cells.GetNumberOfWarped()
@@ -306,12 +333,16 @@ vtkIdTypeArray* vtkNNSVisibilitySort::GetNextCells()
   internals.Batch->SetNumberOfComponents(1);
   internals.Batch->SetNumberOfTuples(count);
   vtkIdType* out = internals.Batch->GetPointer(0);
+  internals.Pieces->SetNumberOfComponents(1);
+  internals.Pieces->SetNumberOfTuples(count);
+  vtkIdType* pieces = internals.Pieces->GetPointer(0);
   const bool backToFront = this->Direction == vtkVisibilitySort::BACK_TO_FRONT;
   for (vtkIdType i = 0; i < count; ++i)
   {
     const vtkIdType position = internals.Cursor + i;
     const vtkIdType index = backToFront ? position : total - 1 - position;
     out[i] = internals.Cells.InputId(internals.Order[index]);
+    pieces[i] = internals.Cells.Piece(internals.Order[index]);
   }
   internals.Cursor += count;
   return internals.Batch;
@@ -321,14 +352,44 @@ vtkIdTypeArray* vtkNNSVisibilitySort::GetNextCells()
 void vtkNNSVisibilitySort::GetSortedCellIds(vtkIdTypeArray* ids) const
 {
   const vtkInternals& internals = *this->Internals;
-  const vtkIdType total = this->GetNumberOfSortedCells();
+  const vtkIdType total = this->GetNumberOfSortedEntries();
+  ids->SetNumberOfComponents(1);
+  ids->SetNumberOfTuples(0);
+  const bool backToFront = this->Direction == vtkVisibilitySort::BACK_TO_FRONT;
+  std::vector<bool> seen;
+  for (vtkIdType i = 0; i < total; ++i)
+  {
+    const vtkIdType c = internals.Order[backToFront ? i : total - 1 - i];
+    const vtkIdType id = internals.Cells.InputId(c);
+    if (internals.Cells.Piece(c) >= 0)
+    {
+      // A split cell at the place of its first piece in this direction.
+      seen.resize(std::max<size_t>(seen.size(), id + 1), false);
+      if (seen[id])
+      {
+        continue;
+      }
+      seen[id] = true;
+    }
+    ids->InsertNextValue(id);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkNNSVisibilitySort::GetSortedEntries(vtkIdTypeArray* ids, vtkIdTypeArray* pieces) const
+{
+  const vtkInternals& internals = *this->Internals;
+  const vtkIdType total = this->GetNumberOfSortedEntries();
   ids->SetNumberOfComponents(1);
   ids->SetNumberOfTuples(total);
+  pieces->SetNumberOfComponents(1);
+  pieces->SetNumberOfTuples(total);
   const bool backToFront = this->Direction == vtkVisibilitySort::BACK_TO_FRONT;
   for (vtkIdType i = 0; i < total; ++i)
   {
-    const vtkIdType index = backToFront ? i : total - 1 - i;
-    ids->SetValue(i, internals.Cells.InputId(internals.Order[index]));
+    const vtkIdType c = internals.Order[backToFront ? i : total - 1 - i];
+    ids->SetValue(i, internals.Cells.InputId(c));
+    pieces->SetValue(i, internals.Cells.Piece(c));
   }
 }
 
@@ -340,6 +401,8 @@ void vtkNNSVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ToleranceFloor: " << this->ToleranceFloor << "\n";
   os << indent << "NumberOfSortedCells: " << this->GetNumberOfSortedCells() << "\n";
   os << indent << "NumberOfSkippedCells: " << this->GetNumberOfSkippedCells() << "\n";
+  os << indent << "NumberOfSplitCells: " << this->GetNumberOfSplitCells() << "\n";
+  os << indent << "NumberOfSortedEntries: " << this->GetNumberOfSortedEntries() << "\n";
   os << indent << "NumberOfCyclesBroken: " << this->GetNumberOfCyclesBroken() << "\n";
   os << indent << "NumberOfMoves: " << this->GetNumberOfMoves() << "\n";
   os << indent << "NumberOfFaceRelations: " << this->GetNumberOfFaceRelations() << "\n";

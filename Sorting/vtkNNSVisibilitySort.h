@@ -11,10 +11,11 @@
  * disconnected parts are handled like any other.
  *
  * The cells are tetrahedra, pyramids, wedges, hexahedra, voxels, pentagonal and hexagonal
- * prisms and convex VTK_POLYHEDRON cells.  Other cells (vertices, lines, polygons,
- * higher-order cells), cells whose point ids are out of range and polyhedra whose face list
- * is not a closed surface are not returned; one warning per input says how many were
- * skipped and why.
+ * prisms and convex VTK_POLYHEDRON cells; cells of these types that are not convex are
+ * sorted by their tetrahedra (GetNumberOfSplitCells()), with one warning.  Other cells (vertices, lines, polygons, higher-order cells), cells
+ * whose point ids are out of range, cells with no geometry (NaN or infinite coordinates,
+ * zero volume) and polyhedra whose face list is not a closed surface are not returned; one
+ * warning per input says how many were skipped and why.
  *
  * The paper sorts in three stages: (1) every vertex is taken to screen space by the whole
  * viewing transformation with a perspective-corrected Z; (2) the cells are roughly sorted
@@ -106,9 +107,22 @@ public:
   ///@}
 
   /**
-   * The number of cells in the last order: the input's cells that can be sorted.
+   * The number of input cells in the last order: the input's cells less those skipped.
    */
   vtkIdType GetNumberOfSortedCells() const;
+
+  /**
+   * Cells that are not convex (faces fold over) are sorted by their tetrahedra: the split of
+   * vtkNNSProjectedTetrahedraMapper (the star from the cell's smallest-id vertex over the
+   * fans of the faces away from it), each tetrahedron ordered on its own.  Such a cell comes
+   * back from GetNextCells() once per tetrahedron (less those of no volume);
+   * GetLastCellPieces() says which tetrahedron each id of the last batch stands for: -1 for a
+   * cell sorted whole, k for the k-th tetrahedron of the split.  The number of such cells in
+   * the last sort, and of entries in the order (sorted cells plus extra pieces).
+   */
+  vtkIdType GetNumberOfSplitCells() const;
+  vtkIdType GetNumberOfSortedEntries() const;
+  vtkIdTypeArray* GetLastCellPieces();
 
   /**
    * The number of input cells the last sort skipped (see the class description).
@@ -117,9 +131,16 @@ public:
 
   /**
    * Copy the whole order of the last InitTraversal(), in the traversal Direction, into ids
-   * (one component, one tuple per sorted cell).
+   * (one component, one tuple per sorted cell; a split cell at the place of its first
+   * tetrahedron in that direction).
    */
   void GetSortedCellIds(vtkIdTypeArray* ids) const;
+
+  /**
+   * The whole order as GetNextCells() hands it out, every piece of a split cell included:
+   * the input ids into ids, the pieces (as GetLastCellPieces()) into pieces.
+   */
+  void GetSortedEntries(vtkIdTypeArray* ids, vtkIdTypeArray* pieces) const;
 
   ///@{
   /**

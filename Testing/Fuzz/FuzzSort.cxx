@@ -478,8 +478,8 @@ bool WellFormed(vtkUnstructuredGrid* grid)
 // (3 to 255 vertices each, 4 to 254 faces, inside the face array) use only the cell's
 // points and form a closed surface (every edge in exactly two faces, no edge from a point
 // to itself).  Of those it skips cells with bad geometry (NaN/Inf or huge coordinates, zero
-// volume, faces that fold over); where that line lies is the sort's own choice, so the
-// harness only insists on cells plainly good: tetrahedra of clearly non-zero volume and
+// volume) and sorts those whose faces fold over by their tetrahedra; where those lines lie
+// is the sort's own choice, so the harness only insists on cells plainly good: tetrahedra of clearly non-zero volume and
 // hexahedra and voxels that are boxes, with moderate finite coordinates.
 enum class Verdict
 {
@@ -815,9 +815,13 @@ const char* MethodName(int method)
     : (method == vtkNNSVisibilitySort::NNS_LIST ? "NNS_LIST" : "ROUGH");
 }
 
+// The order as traversed: each cell once, at its first place (a cell that is not convex
+// comes back once per tetrahedron, each with its piece index, and no piece twice).
 std::vector<vtkIdType> Traverse(vtkNNSVisibilitySort* sort)
 {
   std::vector<vtkIdType> order;
+  std::set<std::pair<vtkIdType, vtkIdType>> entries;
+  std::set<vtkIdType> split;
   sort->InitTraversal();
   for (vtkIdTypeArray* ids = sort->GetNextCells(); ids; ids = sort->GetNextCells())
   {
@@ -828,10 +832,36 @@ std::vector<vtkIdType> Traverse(vtkNNSVisibilitySort* sort)
         "a batch of " + std::to_string(ids->GetNumberOfTuples()) + " ids, " +
           std::to_string(sort->GetMaxCellsReturned()) + " at most");
     }
-    order.insert(order.end(), ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfTuples());
-    if (order.size() > static_cast<size_t>(sort->GetInput()->GetNumberOfCells()))
+    vtkIdTypeArray* pieces = sort->GetLastCellPieces();
+    if (!pieces || pieces->GetNumberOfTuples() != ids->GetNumberOfTuples())
     {
-      Fail(sort->GetMethodAsString(), "more ids than cells");
+      Fail(sort->GetMethodAsString(), "no piece for every id of the batch");
+    }
+    for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+    {
+      const vtkIdType id = ids->GetValue(i), piece = pieces->GetValue(i);
+      if (piece < -1 || !entries.insert({ id, piece }).second)
+      {
+        Fail(sort->GetMethodAsString(),
+          "cell " + std::to_string(id) + " piece " + std::to_string(piece) + " returned twice");
+      }
+      const bool seen = std::find(order.begin(), order.end(), id) != order.end();
+      if (seen && (piece < 0 || !split.count(id)))
+      {
+        Fail(sort->GetMethodAsString(), "cell " + std::to_string(id) + " returned twice");
+      }
+      if (!seen)
+      {
+        order.push_back(id);
+        if (piece >= 0)
+        {
+          split.insert(id);
+        }
+      }
+    }
+    if (static_cast<vtkIdType>(entries.size()) > sort->GetNumberOfSortedEntries())
+    {
+      Fail(sort->GetMethodAsString(), "more ids than the sort's entries");
     }
   }
   return order;
@@ -1006,7 +1036,8 @@ void SortAndCheck(vtkUnstructuredGrid* grid, const View& view)
     sort->SetMethod(m);
     const std::vector<vtkIdType> order = Traverse(sort);
     CheckOrder(name, grid, verdicts, order, sort);
-    CheckStatistics(name, m, sort, static_cast<vtkIdType>(order.size()));
+    // The pair bounds count what the sort ordered: cells, and pieces of split cells.
+    CheckStatistics(name, m, sort, sort->GetNumberOfSortedEntries());
     // Which cells are sorted does not depend on the method.
     std::vector<vtkIdType> cells = order;
     std::sort(cells.begin(), cells.end());

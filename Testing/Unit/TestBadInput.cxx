@@ -5,6 +5,7 @@
 // long cycles, everything overlapping on screen, the eye inside the grid or on a face's
 // plane, huge and tiny coordinates) terminates within the O(n^2) pair bound.
 #include "NNSRayOracle.h"
+#include "NNSSortedPieces.h"
 #include "NNSTestGeometry.h"
 #include "NNSTestScenes.h"
 
@@ -28,6 +29,7 @@
 #include <limits>
 #include <numeric>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,9 @@ struct Sorted
   long long Cycles = 0;
   long long CycleCells = 0;
   long long Skipped = 0;
+  long long Split = 0;  // cells sorted by their tetrahedra
+  long long Sorted = 0; // GetNumberOfSortedCells()
+  std::vector<std::pair<vtkIdType, vtkIdType>> Entries; // (cell, piece) as returned
 };
 
 Sorted Sort(vtkUnstructuredGrid* grid, vtkCamera* camera, int method)
@@ -65,13 +70,28 @@ Sorted Sort(vtkUnstructuredGrid* grid, vtkCamera* camera, int method)
   sort->SetCamera(camera);
   sort->SetDirectionToBackToFront();
   sort->InitTraversal();
+  std::set<vtkIdType> returned;
   for (vtkIdTypeArray* ids = sort->GetNextCells(); ids; ids = sort->GetNextCells())
   {
+    vtkIdTypeArray* pieces = sort->GetLastCellPieces();
+    EXPECT_EQ(pieces->GetNumberOfTuples(), ids->GetNumberOfTuples());
     for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
     {
-      result.Order.push_back(ids->GetValue(i));
+      // A split cell comes back once per piece: its first place counts.
+      const vtkIdType id = ids->GetValue(i);
+      result.Entries.emplace_back(id, pieces->GetValue(i));
+      if (returned.insert(id).second)
+      {
+        result.Order.push_back(id);
+      }
+      else
+      {
+        EXPECT_GE(pieces->GetValue(i), 0) << "cell " << id << " returned twice whole";
+      }
     }
   }
+  result.Split = sort->GetNumberOfSplitCells();
+  result.Sorted = sort->GetNumberOfSortedCells();
   result.PairsTested = sort->GetNumberOfPairsTested(1);
   result.Moves = sort->GetNumberOfMoves();
   result.Cycles = sort->GetNumberOfCyclesBroken();
@@ -196,7 +216,7 @@ TEST(BadInput, BadCellsAreSkippedWithTheirReason)
   tetra(o, a, b, add(0.5, -inf, 0.5));
   tetra(o, a, b, add(0.5, 0.5, 1e120));
   // Not convex: a bow-tie hexahedron (two points swapped) and a twisted one (top turned
-  // half round).
+  // half round).  These are sorted (by their tetrahedra), not skipped.
   const vtkIdType e = add(0.2, 0.2, 0.8), f = add(0.8, 0.2, 0.8), g = add(0.8, 0.8, 0.8),
                   h = add(0.2, 0.8, 0.8);
   const vtkIdType bowTie[8] = { o, a, b, d, e, f, g, h };
@@ -220,27 +240,40 @@ TEST(BadInput, BadCellsAreSkippedWithTheirReason)
   grid->InsertNextCell(VTK_POLYHEDRON, 4, cellPoints, 2, fewFaces);
   const vtkIdType bad = grid->GetNumberOfCells() - good;
   ASSERT_EQ(bad, 23);
+  const vtkIdType bowTieId = good + 15, twistedId = good + 16;
+  ASSERT_EQ(grid->GetCellType(bowTieId), VTK_HEXAHEDRON);
+  ASSERT_EQ(grid->GetCellType(twistedId), VTK_HEXAHEDRON);
+  std::vector<vtkIdType> kept = Range(0, good);
+  kept.push_back(bowTieId);
+  kept.push_back(twistedId);
 
   const auto camera = Camera({ 7, -9, 6 }, { 1.5, 1.5, 1.5 }, false);
   for (int method : Methods)
   {
     const Sorted s = Sort(grid, camera, method);
-    EXPECT_TRUE(SameCells(s.Order, Range(0, good))) << method;
-    EXPECT_EQ(s.Skipped, bad);
+    EXPECT_TRUE(SameCells(s.Order, kept)) << method;
+    EXPECT_EQ(s.Skipped, bad - 2);
+    EXPECT_EQ(s.Sorted, good + 2);
+    EXPECT_EQ(s.Split, 2);
     EXPECT_TRUE(s.Errors.empty());
-    ASSERT_EQ(s.Warnings.size(), 1u);
+    ASSERT_EQ(s.Warnings.size(), 2u);
     const std::string& w = s.Warnings[0];
     const std::string skipped =
-      "Skipped 23 of " + std::to_string(good + bad) + " cells: ";
+      "Skipped 21 of " + std::to_string(good + bad) + " cells: ";
     for (const std::string reason : { skipped, std::string("6 not linear 3-D cells"),
            std::string("3 with point ids out of range"),
            std::string("6 polyhedra with a bad face list"),
            std::string("2 with NaN or infinite coordinates"),
-           std::string("1 with coordinates beyond 1e100"), std::string("3 of zero volume"),
-           std::string("2 not convex") })
+           std::string("1 with coordinates beyond 1e100"), std::string("3 of zero volume") })
     {
       EXPECT_NE(w.find(reason), std::string::npos) << "'" << reason << "' not in: " << w;
     }
+    EXPECT_EQ(w.find("not convex"), std::string::npos) << w;
+    EXPECT_NE(s.Warnings[1].find("2 of " + std::to_string(good + bad) +
+                " cells are not convex (faces fold over): they are sorted and drawn by their "
+                "tetrahedra"),
+      std::string::npos)
+      << s.Warnings[1];
   }
 }
 
@@ -361,12 +394,113 @@ TEST(BadInput, FacesFarFromPlanarAreSortedWithAWarning)
     EXPECT_TRUE(SameCells(s.Order, Range(0, grid->GetNumberOfCells())));
     ASSERT_EQ(s.Warnings.size(), 1u);
     EXPECT_NE(s.Warnings[0].find("faces far from planar"), std::string::npos) << s.Warnings[0];
+    EXPECT_EQ(s.Split, 0);
     ExpectWithinBound(s, grid->GetNumberOfCells(), method);
   }
   // Slightly non-planar faces (within 5% of the cell's size) raise no warning.
   const Sorted mild =
     Sort(nnsscenes::NonPlanarHexahedra(3, 0.02), camera, vtkNNSVisibilitySort::EXACT);
   EXPECT_TRUE(mild.Warnings.empty());
+}
+
+// Cells that are not convex (a corner pushed past the cell's centre: faces that fold over):
+// sorted by their tetrahedra, the pieces in order for the ray oracle from every side, with
+// EXACT and NNS_LIST; ROUGH's order of the same pieces shows that the oracle sees mistakes.
+TEST(BadInput, NonConvexCellsArePiecesInOrder)
+{
+  auto dented = nnsscenes::NonPlanarHexahedra(3, 0.0);
+  {
+    // Each corner of the block belongs to one cell: push it 20% past that cell's centre,
+    // into the cell, whose faces then fold over (the split's apex is a vertex the cell is
+    // star-shaped from).
+    double bounds[6];
+    dented->GetBounds(bounds);
+    for (vtkIdType p = 0; p < dented->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      dented->GetPoint(p, x);
+      const bool corner = (x[0] == bounds[0] || x[0] == bounds[1]) &&
+        (x[1] == bounds[2] || x[1] == bounds[3]) && (x[2] == bounds[4] || x[2] == bounds[5]);
+      for (vtkIdType c = 0; corner && c < dented->GetNumberOfCells(); ++c)
+      {
+        vtkIdType npts;
+        const vtkIdType* pts;
+        dented->GetCellPoints(c, npts, pts);
+        if (std::find(pts, pts + npts, p) == pts + npts)
+        {
+          continue;
+        }
+        double centre[3] = { 0, 0, 0 };
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          double y[3];
+          dented->GetPoint(pts[k], y);
+          for (int j = 0; j < 3; ++j)
+          {
+            centre[j] += y[j] / npts;
+          }
+        }
+        for (int j = 0; j < 3; ++j)
+        {
+          x[j] += 1.2 * (centre[j] - x[j]);
+        }
+        dented->GetPoints()->SetPoint(p, x);
+        break;
+      }
+    }
+    dented->GetPoints()->Modified();
+  }
+  struct Case
+  {
+    const char* Name;
+    vtkSmartPointer<vtkUnstructuredGrid> Grid;
+    vtkIdType NonConvex;
+  };
+  const Case cases[] = { { "dented corners", dented, 8 } };
+  for (const Case& test : cases)
+  {
+    const vtkIdType n = test.Grid->GetNumberOfCells();
+    double bounds[6];
+    test.Grid->GetBounds(bounds);
+    const std::array<double, 3> centre = { (bounds[0] + bounds[1]) / 2,
+      (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2 };
+    const std::array<double, 3> eyes[] = { { 8, -7, 5 }, { -6, 5, 9 }, { 1.4, 1.6, -9 },
+      { 9, 9, 1.4 } };
+    long long roughViolations = 0;
+    for (int method : Methods)
+    {
+      for (const auto& eye : eyes)
+      {
+        for (bool parallel : { false, true })
+        {
+          const auto camera = Camera(eye, centre, parallel);
+          vtkNew<vtkNNSVisibilitySort> sort;
+          sort->SetMethod(method);
+          sort->SetInput(test.Grid);
+          sort->SetCamera(camera);
+          sort->SetDirectionToBackToFront();
+          sort->GlobalWarningDisplayOff();
+          sort->InitTraversal();
+          EXPECT_EQ(sort->GetNumberOfSkippedCells(), 0) << test.Name;
+          EXPECT_EQ(sort->GetNumberOfSortedCells(), n) << test.Name;
+          EXPECT_GE(sort->GetNumberOfSplitCells(), test.NonConvex) << test.Name;
+          EXPECT_GT(sort->GetNumberOfSplitCells(), 0) << test.Name;
+          vtkIdType pieces = 0;
+          const auto result = nnspieces::CountViolations(test.Grid, sort, camera, 48, &pieces);
+          EXPECT_GT(pieces, sort->GetNumberOfSplitCells()) << test.Name;
+          EXPECT_GT(result.PairsChecked, 0) << test.Name;
+          if (method == vtkNNSVisibilitySort::ROUGH)
+          {
+            roughViolations += result.Violations;
+            continue;
+          }
+          EXPECT_EQ(result.Violations, 0)
+            << test.Name << ", " << sort->GetMethodAsString() << (parallel ? " parallel" : "");
+        }
+      }
+    }
+    EXPECT_GT(roughViolations, 0) << test.Name << ": the oracle sees no mistake at all";
+  }
 }
 
 // Cells that intersect each other, all in one small region (every pair overlapping on

@@ -232,16 +232,19 @@ TEST_P(PairTests, DeltaAbsorbsNonPlanarFaces)
   EXPECT_EQ(scene.Compare(0, 1), Order::FirstBehind);
 }
 
-// A vertex pushed 0.3 into the other cell is far beyond delta: the separating-plane tests
-// must not accept it.
+// A vertex pushed 0.06 into the other cell is well beyond delta (a quarter of that): the
+// separating-plane tests must not accept it.  (Pushed further, the cell's faces would be
+// more than 5% of its size off their planes and it would be sorted by its tetrahedra.)
 TEST_P(PairTests, DeltaDoesNotHidePenetration)
 {
   Nudge nudge;
   nudge.Cell = 0;
   nudge.Point = 6; // the back cell's top corner rises into the front cell
-  nudge.D[2] = 0.3;
+  nudge.D[2] = 0.06;
   auto grid = Hexahedra({ { 0, 1, 0, 1, -1, 0 }, { 0, 1, 0, 1, 0, 1 } }, { nudge });
   Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
+  ASSERT_EQ(scene.Cells.GetNumberOfCells(), 2);
+  ASSERT_EQ(scene.Cells.Piece(0), -1);
   EXPECT_FALSE(BehindBackPlane(scene.Cells, scene.View, 0, 1));
 }
 

@@ -7,6 +7,7 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
   NO_DATA
   TestNNSProjectedTetrahedraMapper.cxx
   TestNNSExactness.cxx,NO_VALID
+  TestNNSRealMeshes.cxx,NO_VALID
   TestNNSProjectedTetrahedraFeatures.cxx,NO_VALID
   TestNNSBadInput.cxx,NO_VALID
   TestNNSFigure7_a,TestNNSFigure7.cxx

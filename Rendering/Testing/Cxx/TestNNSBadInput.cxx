@@ -244,11 +244,6 @@ int TestNNSBadInput(int, char*[])
         { { { 0, 0, c }, { 3, 0, c }, { 0, 3, c }, { 3, 3, c } },
           { { VTK_TETRA, { P(0), P(1), P(2), P(3) } } } },
         "1 of zero volume" },
-      { "a bow-tie hexahedron",
-        { { { 0.5, 0.5, 0.5 }, { 2.5, 0.5, 0.5 }, { 2.5, 2.5, 0.5 }, { 0.5, 2.5, 0.5 },
-            { 0.5, 0.5, 2.5 }, { 2.5, 0.5, 2.5 }, { 2.5, 2.5, 2.5 }, { 0.5, 2.5, 2.5 } },
-          { { VTK_HEXAHEDRON, { P(0), P(1), P(3), P(2), P(4), P(5), P(6), P(7) } } } },
-        "1 not convex" },
       { "point ids out of range",
         { {}, { { VTK_TETRA, { 0, 1, 5, 1000000 } }, { VTK_TETRA, { 0, 1, 5, -3 } },
                 { VTK_HEXAHEDRON, { 0, 1, 5, 4, 16, 17, 21, 20000 } } } },
@@ -283,7 +278,7 @@ int TestNNSBadInput(int, char*[])
       }
     }
     std::vector<Case> runs = cases;
-    runs.push_back({ "all of them together", all, "Skipped 15 of" });
+    runs.push_back({ "all of them together", all, "Skipped 14 of" });
     for (const Case& k : runs)
     {
       // A polyhedron needs its face stream: InsertNextCell(VTK_POLYHEDRON, ...) takes it as
@@ -332,6 +327,30 @@ int TestNNSBadInput(int, char*[])
       Check(r.Sorted == cells, std::string(k.Name) + ": every good cell is sorted");
       Check(rms == 0, std::string(k.Name) + ": the rest is drawn as without the bad cells");
     }
+  }
+
+  // A cell that is not convex (a bow-tie hexahedron: faces that fold over) is not dropped:
+  // drawn by its tetrahedra, the sort ordering them, with one warning saying so.
+  {
+    auto bowTie = WithPoints(grid, { { 0.5, 0.5, 0.5 }, { 2.5, 0.5, 0.5 }, { 2.5, 2.5, 0.5 },
+      { 0.5, 2.5, 0.5 }, { 0.5, 0.5, 2.5 }, { 2.5, 0.5, 2.5 }, { 2.5, 2.5, 2.5 },
+      { 0.5, 2.5, 2.5 } });
+    const vtkIdType n = grid->GetNumberOfPoints();
+    const vtkIdType ids[8] = { n, n + 1, n + 3, n + 2, n + 4, n + 5, n + 6, n + 7 };
+    bowTie->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+    const Result r = Render(bowTie, camera, property);
+    const double rms = RMS(r.Picture, clean.Picture);
+    std::printf("a bow-tie hexahedron: RMS %.3f against the clean grid, %zu warning(s)%s%s\n",
+      rms, r.Warnings.size(), r.Warnings.empty() ? "" : ": ",
+      r.Warnings.empty() ? "" : r.Warnings[0].c_str());
+    Check(r.Errors.empty(), "a bow-tie hexahedron: no error");
+    Check(r.Warnings.size() == 1 &&
+        Messages::Has(r.Warnings, "1 of " + std::to_string(cells + 1) +
+            " cells are not convex (faces fold over): they are sorted and drawn by their "
+            "tetrahedra"),
+      "a bow-tie hexahedron: one warning saying it is drawn by its tetrahedra");
+    Check(r.Sorted == cells + 1, "a bow-tie hexahedron: sorted with the rest");
+    Check(rms > 0, "a bow-tie hexahedron: drawn");
   }
 
   // Inverted cells (negative orientation) draw as the positive ones.

@@ -213,6 +213,48 @@ int TestNNSExactness(int, char*[])
     reader->Update();
     SplitCells("mixed cells", reader->GetOutput(), background);
     SplitCells("polyhedra of 144 points", nnsscenes::LargePolyhedra(72, 2), background);
+    // Cells that are not convex (a corner of each pushed past the cell's centre), which the
+    // sort orders by their tetrahedra.
+    auto dented = nnsscenes::NonPlanarHexahedra(2, 0.0);
+    for (vtkIdType c = 0; c < dented->GetNumberOfCells(); ++c)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      dented->GetCellPoints(c, npts, pts);
+      double centre[3] = { 0, 0, 0 }, x[3];
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        dented->GetPoint(pts[k], x);
+        for (int j = 0; j < 3; ++j)
+        {
+          centre[j] += x[j] / npts;
+        }
+      }
+      // The cell's corner that is a corner of the block (its point shared by no other).
+      double bounds[6];
+      dented->GetBounds(bounds);
+      vtkIdType corner = -1;
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        dented->GetPoint(pts[k], x);
+        if ((x[0] == bounds[0] || x[0] == bounds[1]) && (x[1] == bounds[2] || x[1] == bounds[3]) &&
+          (x[2] == bounds[4] || x[2] == bounds[5]))
+        {
+          corner = pts[k];
+        }
+      }
+      if (corner < 0)
+      {
+        continue;
+      }
+      dented->GetPoint(corner, x);
+      for (int j = 0; j < 3; ++j)
+      {
+        x[j] += 1.2 * (centre[j] - x[j]);
+      }
+      dented->GetPoints()->SetPoint(corner, x);
+    }
+    SplitCells("cells that are not convex", dented, background);
   }
 
   return nnstest::Result();

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A real CFD mesh (Testing/Data/openfoam: OpenFOAM's snappyHexMesh tutorial "flange", with
+// polyhedra whole and decomposed by the reader), drawn by vtkNNSProjectedTetrahedraMapper
+// from its own cells and by VTK's stock projected-tetrahedra mapper from
+// vtkDataSetTriangleFilter's tetrahedra (what ParaView gives it, sorted by
+// vtkCellCenterDepthSort), each against the exact reference (NNSReferenceImage.h) on the
+// tetrahedra it draws.  Printed as a table: RMS and pixels off by more than 16/255.
+// Asserts: the sort drops nothing VTK draws (no cell skipped), its order has no more
+// violations on the ray oracle (whole cells and the pieces of split cells) than VTK's
+// vtkCellCenterDepthSort of the same cells, and the NNS picture has no more pixels off by
+// more than 16/255 and no larger RMS than the stock one.
+#include "vtkNNSCellTetrahedra.h"
+#include "vtkNNSProjectedTetrahedraMapper.h"
+#include "vtkNNSVisibilitySort.h"
+
+#include "NNSReferenceImage.h"
+#include "NNSRenderScenes.h"
+#include "NNSSortedPieces.h"
+#include "NNSTestCheck.h"
+
+#include "vtkCamera.h"
+#include "vtkCellCenterDepthSort.h"
+#include "vtkCellArray.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkOpenGLProjectedTetrahedraMapper.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLUnstructuredGridReader.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using nnstest::Check;
+
+namespace
+{
+constexpr int Size = 200;
+
+struct PictureError
+{
+  double RMS = 0;
+  long long Off = 0; // pixels with a channel off by more than 16/255
+};
+
+PictureError Compare(vtkImageData* image, const nnsreference::ReferenceImage& reference)
+{
+  PictureError error;
+  error.RMS = nnsreference::RMSError(image, reference);
+  auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int components = pixels->GetNumberOfComponents();
+  for (size_t p = 0; p < reference.Coverage.size(); ++p)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double expected = 255.0 * std::min(1.0, std::max(0.0, reference.RGB[3 * p + c]));
+      if (std::abs(pixels->GetValue(static_cast<vtkIdType>(p) * components + c) - expected) > 16)
+      {
+        ++error.Off;
+        break;
+      }
+    }
+  }
+  return error;
+}
+
+PictureError Draw(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
+  vtkVolumeProperty* property, vtkCamera* camera, const nnsreference::ReferenceImage& reference)
+{
+  auto renderer = nnsrenderscenes::VolumeRenderer(mapper, grid, property, camera);
+  vtkRenderWindow* window = nnsrenderscenes::SharedWindow(Size);
+  window->GetRenderers()->RemoveAllItems();
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  window->RemoveRenderer(renderer);
+  return Compare(grab->GetOutput(), reference);
+}
+
+// The tetrahedra vtkNNSProjectedTetrahedraMapper draws grid as, as a grid.
+vtkSmartPointer<vtkUnstructuredGrid> MapperTetrahedra(vtkUnstructuredGrid* grid)
+{
+  nnsvolume::CellTetrahedra split;
+  split.Build(grid);
+  vtkNew<vtkCellArray> tetrahedra;
+  for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
+  {
+    tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
+  }
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->SetPoints(grid->GetPoints());
+  out->SetCells(VTK_TETRA, tetrahedra);
+  out->GetPointData()->SetScalars(grid->GetPointData()->GetScalars());
+  return out;
+}
+
+void Mesh(const char* file)
+{
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/openfoam/" + file).c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  vtkNew<vtkDataSetTriangleFilter> triangulate;
+  triangulate->SetInputData(grid);
+  triangulate->Update();
+  vtkUnstructuredGrid* tetrahedra = triangulate->GetOutput();
+  auto ours = MapperTetrahedra(grid);
+
+  double range[2];
+  grid->GetPointData()->GetScalars()->GetRange(range);
+  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+  colour->AddRGBPoint(range[0], 0.9, 0.5, 0.1);
+  colour->AddRGBPoint(range[1], 0.1, 0.3, 0.9);
+  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  opacity->AddPoint(range[0], 0.8);
+  opacity->AddPoint(range[1], 0.3);
+  double bounds[6];
+  grid->GetBounds(bounds);
+  auto property = nnsrenderscenes::MakeProperty(colour, opacity, 0.05 * (bounds[1] - bounds[0]));
+  const double background[3] = { 0, 0, 0 };
+
+  std::printf("| mesh | view | cells | split | skipped | cycles | EXACT violations | centre "
+              "sort violations | stock RMS | stock >16 | NNS RMS | NNS >16 |\n");
+  for (int view = 0; view < 2; ++view)
+  {
+    auto camera = nnsrenderscenes::SceneCamera(grid, view ? -55 : 30, view ? 35 : 20, false);
+    const auto stockReference = nnsreference::Render(tetrahedra, nullptr, colour, opacity,
+      property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
+    const auto ourReference = nnsreference::Render(ours, nullptr, colour, opacity,
+      property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
+    vtkNew<vtkOpenGLProjectedTetrahedraMapper> stockMapper;
+    const PictureError stock = Draw(stockMapper, tetrahedra, property, camera, stockReference);
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    const PictureError nns = Draw(mapper, grid, property, camera, ourReference);
+
+    auto sort = vtkNNSVisibilitySort::SafeDownCast(mapper->GetVisibilitySort());
+    const auto order = nnspieces::CountViolations(grid, sort, camera, 40);
+    // VTK's centre sort of the same cells, by the same oracle.
+    vtkNew<vtkCellCenterDepthSort> centre;
+    centre->SetInput(grid);
+    centre->SetCamera(camera);
+    centre->SetDirectionToBackToFront();
+    centre->InitTraversal();
+    std::vector<vtkIdType> centreOrder;
+    for (vtkIdTypeArray* ids = centre->GetNextCells(); ids; ids = centre->GetNextCells())
+    {
+      centreOrder.insert(centreOrder.end(), ids->GetPointer(0),
+        ids->GetPointer(0) + ids->GetNumberOfTuples());
+    }
+    const auto centreViolations =
+      nnsoracle::CountViolations(grid, camera, nullptr, centreOrder, 40, 40).Violations;
+    std::printf("| %s | %d | %lld | %lld | %lld | %lld | %lld (%lld pairs) | %lld | %.2f | "
+                "%lld | %.2f | %lld |\n",
+      file, view, static_cast<long long>(grid->GetNumberOfCells()),
+      static_cast<long long>(sort->GetNumberOfSplitCells()),
+      static_cast<long long>(sort->GetNumberOfSkippedCells()),
+      static_cast<long long>(sort->GetNumberOfCyclesBroken()), order.Violations,
+      order.PairsChecked, centreViolations, stock.RMS, stock.Off, nns.RMS, nns.Off);
+    std::fflush(stdout);
+    const std::string label = std::string(file) + " view " + std::to_string(view);
+    Check(sort->GetNumberOfSkippedCells() == 0, label + ": no cell skipped");
+    Check(sort->GetNumberOfSortedCells() == grid->GetNumberOfCells(), label + ": all sorted");
+    Check(order.PairsChecked > 0 && order.Violations <= centreViolations,
+      label + ": no more order violations than the centre sort");
+    Check(nns.Off <= stock.Off, label + ": no more pixels off by >16/255 than the stock mapper");
+    Check(nns.RMS <= stock.RMS, label + ": RMS no larger than the stock mapper's");
+  }
+}
+}
+
+int TestNNSRealMeshes(int, char*[])
+{
+  Mesh("flange-whole.vtu");
+  Mesh("flange-decomposed.vtu");
+  return nnstest::Result();
+}
