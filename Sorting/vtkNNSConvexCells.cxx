@@ -746,10 +746,9 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
       // No plane test holds for the cell whole: its tetrahedra (the ones the mapper draws)
       // are sorted instead, each a convex cell of its own.  Pieces of no volume are left
       // out (they draw nothing).
-      ++this->NumberOfNonConvex;
-      ++this->NumberOfInputCells;
       tetrahedra.clear();
       SplitCell(checker, input, cellId, tetrahedra, true);
+      const vtkIdType before = this->GetNumberOfCells();
       for (size_t k = 0; k < tetrahedra.size(); ++k)
       {
         double x[4][3];
@@ -767,6 +766,10 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
           this->AddCell(cellId, tetra, tetrahedra[k].data(), 4, nullptr, static_cast<int>(k));
         }
       }
+      // Skipped (as not convex) only when no piece has a volume.
+      const bool kept = this->GetNumberOfCells() > before;
+      ++(kept ? this->NumberOfNonConvex : defects[static_cast<int>(defect)]);
+      this->NumberOfInputCells += kept ? 1 : 0;
       continue;
     }
     if (defect != CellDefect::None)

@@ -8,7 +8,10 @@ target_link_libraries(NNSVolumeBenchmarkSort
     VTK::CommonSystem
     VTK::FiltersGeneral
     VTK::ImagingCore
+    VTK::IOXML
     VTK::RenderingCore)
+target_compile_definitions(NNSVolumeBenchmarkSort
+  PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 
 add_executable(NNSVolumeBenchmarkRender BenchmarkRender.cxx)
 target_link_libraries(NNSVolumeBenchmarkRender
