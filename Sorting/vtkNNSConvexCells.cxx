@@ -880,7 +880,8 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
   matchFaces(PointId{});
 
   // Orient each shared face once: does the Newell normal of A's vertex order point out of
-  // A?  A face of no area cannot order its cells; both become boundary cells instead.
+  // A?  A face of no area, or one with both cells on the same side, cannot order its cells;
+  // both become boundary cells instead.
   std::vector<SharedFace> kept;
   kept.reserve(this->SharedFaces.size());
   for (SharedFace& shared : this->SharedFaces)
@@ -905,11 +906,25 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
     }
     const double side = normal[0] * (centre[0] - centroid[0]) +
       normal[1] * (centre[1] - centroid[1]) + normal[2] * (centre[2] - centroid[2]);
-    if (side < 0)
+    // B's centre too: where both lie on one side (an inverted cell folded over its
+    // neighbour) the face's plane does not separate them.
+    double other[3] = { 0, 0, 0 };
+    const int mb = this->NumberOfPoints(shared.B);
+    for (int k = 0; k < mb; ++k)
+    {
+      double x[3];
+      input->GetPoint(this->Points(shared.B)[k], x);
+      other[0] += x[0] / mb;
+      other[1] += x[1] / mb;
+      other[2] += x[2] / mb;
+    }
+    const double otherSide = normal[0] * (other[0] - centroid[0]) +
+      normal[1] * (other[1] - centroid[1]) + normal[2] * (other[2] - centroid[2]);
+    if (side < 0 && otherSide > 0)
     {
       shared.Sign = 1;
     }
-    else if (side > 0)
+    else if (side > 0 && otherSide < 0)
     {
       shared.Sign = -1;
     }

@@ -129,7 +129,9 @@ void Mesh(const char* file)
   opacity->AddPoint(range[1], 0.3);
   double bounds[6];
   grid->GetBounds(bounds);
-  auto property = nnsrenderscenes::MakeProperty(colour, opacity, 0.05 * (bounds[1] - bounds[0]));
+  // Dense enough that a wrong order shows: with the face relations of folded cell pairs
+  // kept, the decomposed mesh gave RMS 1.28 and 5 pixels off by >16/255 (stock: 0.47, 0).
+  auto property = nnsrenderscenes::MakeProperty(colour, opacity, 0.01 * (bounds[1] - bounds[0]));
   const double background[3] = { 0, 0, 0 };
 
   std::printf("| mesh | view | cells | split | skipped | cycles | EXACT violations | centre "
