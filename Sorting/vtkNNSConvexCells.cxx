@@ -134,7 +134,6 @@ struct FaceKey
 // A face is "far from planar" when a vertex is off the face's Newell plane by more than
 // this fraction of the cell's size.  Such cells are still sorted (section "Non-planar
 // Faces": delta grows with the deviation) but the user is told.
-constexpr double WarpLimit = 0.05;
 
 /**
  * Can the sort treat this cell as a convex polyhedron?  x holds the cell's points; the
@@ -260,12 +259,13 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
 }
 
 /**
- * A polyhedron's faces in local indices, consistently oriented.  False unless the face
+ * A polyhedron's faces in local indices, consistently oriented.  BadFaces unless the face
  * list is a closed, orientable surface over the cell's points: every face has at least
  * three distinct points of the cell and every edge is shared by exactly two faces that walk
- * it in opposite directions (after faces are turned round where needed).
+ * it in opposite directions (after faces are turned round where needed); TooLarge for more
+ * faces, or larger faces, than the sort's 8-bit face indices and sizes hold.
  */
-bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkIdType* pts,
+CellDefect ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkIdType* pts,
   vtkIdType npts, PolyShape& poly)
 {
   // The stream must lie inside the face array: VTK does not check the face locations a
@@ -277,30 +277,38 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
     locations->GetValue(cellId) < 0 ||
     locations->GetValue(cellId) >= faceArray->GetNumberOfValues())
   {
-    return false;
+    return CellDefect::BadFaces;
   }
   const vtkIdType* streamEnd = faceArray->GetPointer(0) + faceArray->GetNumberOfValues();
   vtkIdType nfaces = 0;
   const vtkIdType* stream = nullptr;
   grid->GetFaceStream(cellId, nfaces, stream);
-  if (!stream || nfaces < 4 || nfaces >= 255)
+  if (!stream || nfaces < 4)
   {
-    return false;
+    return CellDefect::BadFaces;
+  }
+  if (nfaces >= 255)
+  {
+    return CellDefect::TooLarge; // face indices are kept in 8 bits
   }
   poly.FaceOffsets.assign(1, 0);
   for (vtkIdType f = 0; f < nfaces; ++f)
   {
     const vtkIdType nv = stream < streamEnd ? *stream++ : 0;
-    if (nv < 3 || nv > 255 || nv > streamEnd - stream)
+    if (nv < 3 || nv > streamEnd - stream)
     {
-      return false;
+      return CellDefect::BadFaces;
+    }
+    if (nv > 255)
+    {
+      return CellDefect::TooLarge; // face sizes are kept in 8 bits
     }
     for (vtkIdType k = 0; k < nv; ++k)
     {
       const vtkIdType* where = std::find(pts, pts + npts, stream[k]);
       if (where == pts + npts)
       {
-        return false;
+        return CellDefect::BadFaces;
       }
       poly.FaceVertices.push_back(static_cast<int>(where - pts));
     }
@@ -319,7 +327,7 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
       const int b = poly.FaceVertices[begin + (k + 1) % n];
       if (a == b)
       {
-        return false;
+        return CellDefect::BadFaces;
       }
       edges[std::minmax(a, b)].emplace_back(f, a < b);
     }
@@ -329,7 +337,7 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
   {
     if (edge.second.size() != 2 || edge.second[0].first == edge.second[1].first)
     {
-      return false;
+      return CellDefect::BadFaces;
     }
     poly.Edges.push_back(edge.first.first);
     poly.Edges.push_back(edge.first.second);
@@ -369,7 +377,7 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
           }
           else if (flip[use.first] != wanted)
           {
-            return false; // not orientable (or a face uses an edge twice)
+            return CellDefect::BadFaces; // not orientable (or a face uses an edge twice)
           }
         }
       }
@@ -383,7 +391,7 @@ bool ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkI
         poly.FaceVertices.begin() + poly.FaceOffsets[f + 1]);
     }
   }
-  return true;
+  return CellDefect::None;
 }
 }
 
@@ -495,7 +503,9 @@ const int* ConvexCells::Edge(vtkIdType c, int e) const
 std::string DescribeDefects(const vtkIdType counts[static_cast<int>(CellDefect::Count)])
 {
   static const char* const what[] = { "", "not linear 3-D cells", "with point ids out of range",
-    "polyhedra with a bad face list", "with NaN or infinite coordinates",
+    "polyhedra with a bad face list",
+    "polyhedra of more than 254 faces or with a face of more than 255 vertices",
+    "with NaN or infinite coordinates",
     "with coordinates beyond 1e100 or a size below 1e-100", "of zero volume",
     "not convex (faces fold over)" };
   std::string text;
@@ -551,9 +561,13 @@ CellDefect CellChecker::Check(vtkIdType cellId)
     return CellDefect::BadIds;
   }
   this->Poly = PolyShape();
-  if (!this->Shape && !ReadPolyhedronFaces(this->Grid, cellId, pts, npts, this->Poly))
+  if (!this->Shape)
   {
-    return CellDefect::BadFaces;
+    const CellDefect faces = ReadPolyhedronFaces(this->Grid, cellId, pts, npts, this->Poly);
+    if (faces != CellDefect::None)
+    {
+      return faces;
+    }
   }
 
   // The geometry, read now that the ids are known to be good.
@@ -567,6 +581,138 @@ CellDefect CellChecker::Check(vtkIdType cellId)
                      : CheckGeometry(this->Points, this->Poly.FaceOffsets.data(),
                          this->Poly.FaceVertices.data(),
                          static_cast<int>(this->Poly.FaceOffsets.size()) - 1, this->Warp);
+}
+
+//------------------------------------------------------------------------------
+void SplitCell(const CellChecker& checker, vtkDataSet* input, vtkIdType cellId,
+  std::vector<std::array<vtkIdType, 4>>& tetrahedra, bool anyApex)
+{
+  const CellShape* shape = checker.Shape;
+  const vtkIdType npts = checker.NumberOfPoints;
+  const vtkIdType* pts = checker.PointIds;
+  const vtkIdType points = input->GetNumberOfPoints();
+  std::vector<std::vector<vtkIdType>> faces;
+  std::vector<double> turn; // +1, or -1 where a polyhedron's face is listed inside out
+  if (shape)
+  {
+    for (int f = 0; f < shape->NumberOfFaces; ++f)
+    {
+      faces.emplace_back();
+      turn.push_back(1);
+      for (int k = shape->FaceOffsets[f]; k < shape->FaceOffsets[f + 1]; ++k)
+      {
+        faces.back().push_back(pts[shape->FaceVertices[k]]);
+      }
+    }
+  }
+  else if (auto grid = vtkUnstructuredGrid::SafeDownCast(input))
+  {
+    // The face stream as given (CellChecker has checked it, and oriented it in Poly).
+    vtkIdType nfaces = 0;
+    const vtkIdType* stream = nullptr;
+    grid->GetFaceStream(cellId, nfaces, stream);
+    const PolyShape& poly = checker.Poly;
+    for (vtkIdType f = 0; stream && f < nfaces; ++f)
+    {
+      const vtkIdType nv = *stream++;
+      faces.emplace_back(stream, stream + nv);
+      const bool oriented = static_cast<size_t>(f + 1) < poly.FaceOffsets.size() && nv >= 2 &&
+        pts[poly.FaceVertices[poly.FaceOffsets[f] + 1]] == stream[1];
+      turn.push_back(oriented ? 1 : -1);
+      stream += nv;
+    }
+  }
+  if (faces.empty() || npts < 1)
+  {
+    return;
+  }
+  // The star from apex over the fans of the faces away from it; false when its pieces do
+  // not all turn the same way (they overlap: the cell is not star-shaped from apex).
+  auto star = [&](vtkIdType apex) {
+    const size_t first = tetrahedra.size();
+    int positive = 0, negative = 0;
+    for (size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto& face = faces[f];
+      if (face.size() < 3 || std::find(face.begin(), face.end(), apex) != face.end() ||
+        std::any_of(face.begin(), face.end(), [=](vtkIdType id) { return id < 0 || id >= points; }))
+      {
+        continue;
+      }
+      const size_t start = std::min_element(face.begin(), face.end()) - face.begin();
+      for (size_t k = 1; k + 1 < face.size(); ++k)
+      {
+        const std::array<vtkIdType, 4> t = { apex, face[start],
+          face[(start + k) % face.size()], face[(start + k + 1) % face.size()] };
+        tetrahedra.push_back(t);
+        if (anyApex)
+        {
+          double x[4][3];
+          for (int i = 0; i < 4; ++i)
+          {
+            input->GetPoint(t[i], x[i]);
+          }
+          const double u[3] = { x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2] };
+          const double v[3] = { x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2] };
+          const double w[3] = { x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2] };
+          const double volume = turn[f] *
+            (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+              u[2] * (v[0] * w[1] - v[1] * w[0]));
+          positive += volume > 0;
+          negative += volume < 0;
+        }
+      }
+    }
+    if (positive > 0 && negative > 0)
+    {
+      tetrahedra.resize(first);
+      return false;
+    }
+    return true;
+  };
+  std::vector<vtkIdType> apexes(pts, pts + npts);
+  std::sort(apexes.begin(), apexes.end());
+  apexes.erase(std::unique(apexes.begin(), apexes.end()), apexes.end());
+  // The smallest id first (always, for a convex cell); for a cell that is not convex the
+  // first vertex by id from which the cell is star-shaped, else the smallest id after all.
+  for (size_t a = 0; a < (anyApex ? apexes.size() : 1); ++a)
+  {
+    if (star(apexes[a]))
+    {
+      return;
+    }
+  }
+  anyApex = false;
+  star(apexes[0]);
+}
+
+//------------------------------------------------------------------------------
+void ConvexCells::AddCell(vtkIdType cellId, const CellShape* shape, const vtkIdType* pts,
+  vtkIdType npts, PolyShape* poly, int piece)
+{
+  if (!shape)
+  {
+    this->PolyIndex.resize(this->CellIds.size(), -1);
+    this->PolyIndex.push_back(static_cast<std::int32_t>(this->PolyShapes.size()));
+    this->PolyShapes.push_back(std::move(*poly));
+  }
+  if (piece >= 0 || !this->Pieces.empty())
+  {
+    this->Pieces.resize(this->CellIds.size(), -1);
+    this->Pieces.push_back(piece);
+  }
+  this->CellIds.push_back(static_cast<std::int32_t>(cellId));
+  std::uint8_t index = 0;
+  while (shape && this->ShapeTable[index] != shape)
+  {
+    if (!this->ShapeTable[++index])
+    {
+      this->ShapeTable[index] = shape; // at most the 7 fixed-topology types
+    }
+  }
+  this->Shapes.push_back(index);
+  this->PointIds.insert(this->PointIds.end(), pts, pts + npts);
+  this->PointOffsets.push_back(static_cast<vtkIdType>(this->PointIds.size()));
 }
 
 //------------------------------------------------------------------------------
@@ -590,9 +736,42 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   this->PointIds.reserve(4 * numberOfCells);
 
   CellChecker checker(input);
+  std::vector<std::array<vtkIdType, 4>> tetrahedra;
+  const CellShape* tetra = CellShape::ForType(VTK_TETRA);
   for (vtkIdType cellId = 0; cellId < numberOfCells; ++cellId)
   {
     const CellDefect defect = checker.Check(cellId);
+    if (defect == CellDefect::NonConvex)
+    {
+      // No plane test holds for the cell whole: its tetrahedra (the ones the mapper draws)
+      // are sorted instead, each a convex cell of its own.  Pieces of no volume are left
+      // out (they draw nothing).
+      tetrahedra.clear();
+      SplitCell(checker, input, cellId, tetrahedra, true);
+      const vtkIdType before = this->GetNumberOfCells();
+      for (size_t k = 0; k < tetrahedra.size(); ++k)
+      {
+        double x[4][3];
+        for (int i = 0; i < 4; ++i)
+        {
+          input->GetPoint(tetrahedra[k][i], x[i]);
+        }
+        const double u[3] = { x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2] };
+        const double v[3] = { x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2] };
+        const double w[3] = { x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2] };
+        if (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+            u[2] * (v[0] * w[1] - v[1] * w[0]) !=
+          0)
+        {
+          this->AddCell(cellId, tetra, tetrahedra[k].data(), 4, nullptr, static_cast<int>(k));
+        }
+      }
+      // Skipped (as not convex) only when no piece has a volume.
+      const bool kept = this->GetNumberOfCells() > before;
+      ++(kept ? this->NumberOfNonConvex : defects[static_cast<int>(defect)]);
+      this->NumberOfInputCells += kept ? 1 : 0;
+      continue;
+    }
     if (defect != CellDefect::None)
     {
       ++defects[static_cast<int>(defect)];
@@ -600,32 +779,14 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
     }
     if (checker.Warp > WarpLimit)
     {
+      // Kept whole, sorted with the paper's tolerance delta as large as the warp (splitting
+      // them as the cells above made the flange mesh's cycles go from 3 to 424).
       ++this->NumberOfWarped;
       this->LargestWarp = std::max(this->LargestWarp, checker.Warp);
     }
-    const CellShape* shape = checker.Shape;
-    const vtkIdType npts = checker.NumberOfPoints;
-    const vtkIdType* pts = checker.PointIds;
-
-    if (!shape)
-    {
-      this->PolyIndex.resize(this->CellIds.size(), -1);
-      this->PolyIndex.push_back(static_cast<std::int32_t>(this->PolyShapes.size()));
-      this->PolyShapes.push_back(std::move(checker.Poly));
-    }
-
-    this->CellIds.push_back(static_cast<std::int32_t>(cellId));
-    std::uint8_t index = 0;
-    while (shape && this->ShapeTable[index] != shape)
-    {
-      if (!this->ShapeTable[++index])
-      {
-        this->ShapeTable[index] = shape; // at most the 7 fixed-topology types
-      }
-    }
-    this->Shapes.push_back(index);
-    this->PointIds.insert(this->PointIds.end(), pts, pts + npts);
-    this->PointOffsets.push_back(static_cast<vtkIdType>(this->PointIds.size()));
+    ++this->NumberOfInputCells;
+    this->AddCell(cellId, checker.Shape, checker.PointIds, checker.NumberOfPoints,
+      checker.Shape ? nullptr : &checker.Poly, -1);
   }
   if (!this->PolyShapes.empty())
   {
@@ -719,7 +880,8 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
   matchFaces(PointId{});
 
   // Orient each shared face once: does the Newell normal of A's vertex order point out of
-  // A?  A face of no area cannot order its cells; both become boundary cells instead.
+  // A?  A face of no area, or one with both cells on the same side, cannot order its cells;
+  // both become boundary cells instead.
   std::vector<SharedFace> kept;
   kept.reserve(this->SharedFaces.size());
   for (SharedFace& shared : this->SharedFaces)
@@ -744,11 +906,25 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
     }
     const double side = normal[0] * (centre[0] - centroid[0]) +
       normal[1] * (centre[1] - centroid[1]) + normal[2] * (centre[2] - centroid[2]);
-    if (side < 0)
+    // B's centre too: where both lie on one side (an inverted cell folded over its
+    // neighbour) the face's plane does not separate them.
+    double other[3] = { 0, 0, 0 };
+    const int mb = this->NumberOfPoints(shared.B);
+    for (int k = 0; k < mb; ++k)
+    {
+      double x[3];
+      input->GetPoint(this->Points(shared.B)[k], x);
+      other[0] += x[0] / mb;
+      other[1] += x[1] / mb;
+      other[2] += x[2] / mb;
+    }
+    const double otherSide = normal[0] * (other[0] - centroid[0]) +
+      normal[1] * (other[1] - centroid[1]) + normal[2] * (other[2] - centroid[2]);
+    if (side < 0 && otherSide > 0)
     {
       shared.Sign = 1;
     }
-    else if (side > 0)
+    else if (side > 0 && otherSide < 0)
     {
       shared.Sign = -1;
     }
@@ -770,15 +946,13 @@ bool ConvexCells::SharedFaceNormal(
 {
   const int* local;
   const int n = this->FaceVertices(s.A, s.FaceOfA, local);
-  double p[64][3];
-  for (int k = 0; k < n && k < 64; ++k)
+  ScratchArray<std::array<double, 3>, 64> p(n);
+  for (int k = 0; k < n; ++k)
   {
     const double* x = model + 3 * this->Points(s.A)[local[k]];
-    p[k][0] = x[0];
-    p[k][1] = x[1];
-    p[k][2] = x[2];
+    p[k] = { x[0], x[1], x[2] };
   }
-  NewellNormal(p, std::min(n, 64), normal, centroid);
+  NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), n, normal, centroid);
   normal[0] *= s.Sign;
   normal[1] *= s.Sign;
   normal[2] *= s.Sign;
@@ -886,6 +1060,7 @@ size_t ConvexCells::GetMemorySize() const
     this->PointOffsets.capacity() * sizeof(vtkIdType) +
     this->PointIds.capacity() * sizeof(PointId) + this->Shapes.capacity() +
     this->PolyIndex.capacity() * sizeof(std::int32_t) + this->Boundary.capacity() +
+    this->Pieces.capacity() * sizeof(std::int32_t) +
     this->SharedFaces.capacity() * sizeof(SharedFace) +
     this->PlaneOffsets.capacity() * sizeof(vtkIdType) +
     this->PlaneStore.capacity() * sizeof(FacePlane);

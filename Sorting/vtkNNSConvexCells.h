@@ -80,6 +80,7 @@ enum class CellDefect
   NotLinear3D, // not a linear 3-D cell (2-D cells, lines, vertices, higher-order cells)
   BadIds,      // point ids out of range, or the wrong number of them
   BadFaces,    // a polyhedron whose faces are not a closed, orientable surface of its points
+  TooLarge,    // a polyhedron of more than 254 faces or with a face of more than 255 vertices
   NonFinite,   // a NaN or infinite coordinate
   OutOfRange,  // coordinates beyond 1e100, or a cell smaller than 1e-100 across
   ZeroVolume,  // repeated points, all points coplanar
@@ -119,6 +120,22 @@ private:
   vtkNew<vtkIdList> IdList;
   std::vector<std::array<double, 3>> Points;
 };
+
+/**
+ * The tetrahedra a cell is drawn as (vtkNNSCellTetrahedra) and, where it cannot be sorted
+ * whole, sorted as: the star from its smallest-id vertex over the fans of the faces away
+ * from it, each face fanned from its own smallest-id vertex, so that two cells sharing a face
+ * split it along the same diagonal.  With anyApex (cells that are not convex) the apex is
+ * the first vertex by id from which the pieces do not overlap (all turn the same way), the
+ * smallest id when there is none.  `checker` must just have checked `cellId` with a result
+ * of None or NonConvex (the ids are good); the tetrahedra are appended to `tetrahedra`.
+ */
+NNSVOLUMESORTING_EXPORT void SplitCell(const CellChecker& checker, vtkDataSet* input,
+  vtkIdType cellId, std::vector<std::array<vtkIdType, 4>>& tetrahedra, bool anyApex);
+
+/// Cells with a face off its plane by more than this fraction of the cell's size are
+/// reported (their order may be approximate).
+constexpr double WarpLimit = 0.05;
 
 class NNSVOLUMESORTING_EXPORT ConvexCells
 {
@@ -186,10 +203,16 @@ public:
     return this->PlaneStore.data() + this->PlaneOffsets[c];
   }
 
-  /// Cells kept although a face is far from planar (off its plane by more than 5% of the
-  /// cell's size), and the largest such deviation as a fraction of the cell's size.
+  /// Cells sorted by their tetrahedra (SplitCell) instead of whole: those not convex (faces
+  /// fold over).  Cells kept whole although a face is far from planar (off its plane by more
+  /// than WarpLimit of the cell's size), and the largest such deviation over the cell's size.
+  vtkIdType GetNumberOfNonConvex() const { return this->NumberOfNonConvex; }
   vtkIdType GetNumberOfWarped() const { return this->NumberOfWarped; }
   double GetLargestWarp() const { return this->LargestWarp; }
+  /// The input cells kept, whole or split (GetNumberOfCells() counts each piece).
+  vtkIdType GetNumberOfInputCells() const { return this->NumberOfInputCells; }
+  /// -1 when cell c is an input cell whole, else k: the k-th tetrahedron of its SplitCell.
+  int Piece(vtkIdType c) const { return this->Pieces.empty() ? -1 : this->Pieces[c]; }
 
   /// Bytes held, for the memory benchmark.
   size_t GetMemorySize() const;
@@ -213,10 +236,45 @@ private:
   std::vector<vtkIdType> PlaneOffsets;
   std::vector<FacePlane> PlaneStore;
 
+  // Per cell its piece (Piece()); empty while no cell is split.
+  std::vector<std::int32_t> Pieces;
+  void AddCell(vtkIdType cellId, const CellShape* shape, const vtkIdType* pts, vtkIdType npts,
+    PolyShape* poly, int piece);
+
   vtkIdType NumberOfSkipped = 0;
   std::string SkipReason;
+  vtkIdType NumberOfInputCells = 0;
+  vtkIdType NumberOfNonConvex = 0;
   vtkIdType NumberOfWarped = 0;
   double LargestWarp = 0;
+};
+
+/**
+ * Scratch space for n elements of a cell (its points, a face's vertices, a projected
+ * outline): on the stack up to N, on the heap beyond, so that a cell of any size fits and
+ * the common small cell costs no allocation.
+ */
+template <typename T, int N>
+class ScratchArray
+{
+public:
+  explicit ScratchArray(int n)
+  {
+    if (n > N)
+    {
+      this->Heap.resize(n);
+      this->Data = this->Heap.data();
+    }
+  }
+  ScratchArray(const ScratchArray&) = delete;
+  ScratchArray& operator=(const ScratchArray&) = delete;
+  T* data() { return this->Data; }
+  T& operator[](int i) { return this->Data[i]; }
+
+private:
+  T Stack[N];
+  std::vector<T> Heap;
+  T* Data = this->Stack;
 };
 
 /**

@@ -258,11 +258,39 @@ def seeds():
                                          [10, 10, 10]), raw=False)
     s["vtu-mixed-raw"] = vtu(piece(CUBE, [0, 1, 2, 0, 1, 0, 1, 2, 3, 4, 5, 6, 7], [3, 5, 13],
                                    [5, 3, 12]), flags=PARALLEL)
+    # Polyhedra larger than any fixed scratch array of 64 held: two prisms over a 72-gon
+    # (144 points, caps of 72 vertices) stacked on a shared cap, and one over a 260-gon
+    # (262 faces), which the sort refuses with its reason.
+    s["vtu-large-polyhedra-raw"] = vtu(large_polyhedra(72, 2), vector=(1, 2, 1.5))
+    s["vtu-polyhedron-too-large-raw"] = vtu(large_polyhedra(260, 1))
     return s
+
+
+def large_polyhedra(sides, height):
+    """A piece of `height` prisms over a regular `sides`-gon, stacked sharing their caps."""
+    rings = [[(round(2 * math.cos(2 * math.pi * k / sides), 6),
+               round(2 * math.sin(2 * math.pi * k / sides), 6), level - 1.0)
+              for k in range(sides)] for level in range(height + 1)]
+    points = [p for ring in rings for p in ring]
+    ring = lambda level: [level * sides + k for k in range(sides)]
+    connectivity, offsets, faces, faceoffsets = [], [], [], []
+    for level in range(height):
+        bottom, top = ring(level), ring(level + 1)
+        connectivity += bottom + top
+        offsets.append(len(connectivity))
+        stream = [sides + 2, sides] + bottom[::-1] + [sides] + top
+        for k in range(sides):
+            stream += [4, bottom[k], bottom[(k + 1) % sides], top[(k + 1) % sides], top[k]]
+        faces += stream
+        faceoffsets.append(len(faces))
+    return piece(points, connectivity, offsets, [42] * height, faces, faceoffsets)
 
 
 # Inputs the fuzzer found that once broke a check, as it wrote them (hex).
 REGRESSIONS = {
+    # A cell whose faces fold over and whose tetrahedra all have no volume counted as
+    # sorted though none of it was returned.
+    "regression-split-cell-no-volume": "00000001028000090a0b00000a0808080976746b54797065496e74363408080809080808090a0a08e00808e10909e3e408e5e5e5b4b408080000000102000001020900000201030004010203000501020300060708030100010203000102030000010203",
     # NNS_LIST tested 3 pairs of 2 cells in a cycle: more than the n(n-1) once stated.
     "regression-list-cycle-bound": "000f0203008004090a0b0000300404040504040604040704040405040505040605040705040406040506040606040706040407040507040607040707040404050531040506040507040504050505050506070606040706050706060706070706120100010504101115140101020605111216150102030706121317160104050908141519180105060a0915161a190106070b0a16171b1a0108090d0c18191d1c01090a0e0d191a1e1d010a0b0f0e1a1b1f1e0110111514202125240111121615212226250112131716222327260114151918242529280115161a1925262a290116171b1a26272b2a0118191d1c28292d2c01191a1e1d292a2e1b011f1a2d1e2a2b2f2e",
 }
