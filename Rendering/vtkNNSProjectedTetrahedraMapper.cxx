@@ -793,60 +793,102 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     }
     // Class 1 of Shirley and Tuckman: one vertex projects inside the triangle of the
     // others; it is the thick vertex, and A1 lies on the opposite face.  Class 2: two
-    // opposite edges cross; the thick vertex is the crossing.
+    // opposite edges cross; the thick vertex is the crossing.  A face seen edge-on puts a
+    // vertex on an edge of the others' triangle (or two edges' crossing at a vertex), where
+    // round-off decides the tests' signs: each test is scored by how far inside it is
+    // (barycentric coordinates, edge parameters), the best of class 1 is taken when it is
+    // inside up to a relative tolerance, else the best of class 2, and the parameters are
+    // clamped to the triangle or the edges.  Otherwise such a tetrahedron was dropped as if
+    // it had no area, leaving dark wedges in axis-aligned views.
+    constexpr double inside = -1e-7; // relative: barycentric coordinates, edge parameters
     Corner front, back;
     int thin[4];
     int thinCount = 0;
-    for (int i = 0; i < 4 && thinCount == 0; ++i)
     {
-      const int j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
-      const double area = (x[k] - x[j]) * (y[m] - y[j]) - (x[m] - x[j]) * (y[k] - y[j]);
-      if (!(std::abs(area) > 1e-300))
+      double extent = 0;
+      for (int i = 1; i < 4; ++i)
       {
-        continue;
+        extent = std::max(extent, std::max(std::abs(x[i] - x[0]), std::abs(y[i] - y[0])));
       }
-      const double bj = ((x[k] - x[i]) * (y[m] - y[i]) - (x[m] - x[i]) * (y[k] - y[i])) / area;
-      const double bk = ((x[m] - x[i]) * (y[j] - y[i]) - (x[j] - x[i]) * (y[m] - y[i])) / area;
-      const double bm = 1 - bj - bk;
-      if (bj < 0 || bk < 0 || bm < 0)
+      // Areas and cross products below this are those of points that coincide on screen.
+      const double degenerate = 1e-14 * extent * extent;
+      int best = -1;
+      double bestScore = -VTK_DOUBLE_MAX, bestWeights[3] = { 0, 0, 0 };
+      for (int i = 0; i < 4; ++i)
       {
-        continue;
+        const int j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
+        const double area = (x[k] - x[j]) * (y[m] - y[j]) - (x[m] - x[j]) * (y[k] - y[j]);
+        if (!(std::abs(area) > degenerate))
+        {
+          continue;
+        }
+        const double bj = ((x[k] - x[i]) * (y[m] - y[i]) - (x[m] - x[i]) * (y[k] - y[i])) / area;
+        const double bk = ((x[m] - x[i]) * (y[j] - y[i]) - (x[j] - x[i]) * (y[m] - y[i])) / area;
+        const double bm = 1 - bj - bk;
+        const double score = std::min(bj, std::min(bk, bm));
+        if (score > bestScore)
+        {
+          best = i;
+          bestScore = score;
+          bestWeights[0] = bj;
+          bestWeights[1] = bk;
+          bestWeights[2] = bm;
+        }
       }
-      // Perspective-correct: screen weights over w are the weights in space.
-      double lj = bj / c[j]->Clip[3], lk = bk / c[k]->Clip[3], lm = bm / c[m]->Clip[3];
-      const double sum = lj + lk + lm;
-      lj /= sum;
-      lk /= sum;
-      lm /= sum;
-      Corner face = Lerp(*c[j], *c[k], lk / std::max(lj + lk, 1e-300));
-      face = Lerp(face, *c[m], lm);
-      const bool vertexInFront = c[i]->Eye[2] >= face.Eye[2];
-      front = vertexInFront ? *c[i] : face;
-      back = vertexInFront ? face : *c[i];
-      thin[0] = j;
-      thin[1] = k;
-      thin[2] = m;
-      thinCount = 3;
+      if (best >= 0 && bestScore >= inside)
+      {
+        const int i = best, j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
+        const double bj = std::max(0.0, bestWeights[0]), bk = std::max(0.0, bestWeights[1]),
+                     bm = std::max(0.0, bestWeights[2]);
+        // Perspective-correct: screen weights over w are the weights in space.
+        double lj = bj / c[j]->Clip[3], lk = bk / c[k]->Clip[3], lm = bm / c[m]->Clip[3];
+        const double sum = lj + lk + lm;
+        lj /= sum;
+        lk /= sum;
+        lm /= sum;
+        Corner face = Lerp(*c[j], *c[k], lj + lk > 0 ? lk / (lj + lk) : 0.0);
+        face = Lerp(face, *c[m], lm);
+        const bool vertexInFront = c[i]->Eye[2] >= face.Eye[2];
+        front = vertexInFront ? *c[i] : face;
+        back = vertexInFront ? face : *c[i];
+        thin[0] = j;
+        thin[1] = k;
+        thin[2] = m;
+        thinCount = 3;
+      }
     }
     if (thinCount == 0)
     {
       static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
-      for (const auto& p : pairs)
+      int best = -1;
+      double bestScore = -VTK_DOUBLE_MAX, bestS = 0, bestT = 0;
+      for (int p = 0; p < 3; ++p)
       {
-        const int a = p[0], b = p[1], cc = p[2], d = p[3];
+        const int a = pairs[p][0], b = pairs[p][1], cc = pairs[p][2], d = pairs[p][3];
         const double rx = x[b] - x[a], ry = y[b] - y[a], sx = x[d] - x[cc], sy = y[d] - y[cc];
         const double denominator = rx * sy - ry * sx;
-        if (!(std::abs(denominator) > 1e-300))
+        // Parallel on screen (relative to the edges' lengths): they do not cross.
+        if (!(std::abs(denominator) > 1e-14 * (rx * rx + ry * ry + sx * sx + sy * sy)))
         {
           continue;
         }
         const double qx = x[cc] - x[a], qy = y[cc] - y[a];
         const double s = (qx * sy - qy * sx) / denominator;
         const double t = (qx * ry - qy * rx) / denominator;
-        if (!(s >= 0 && s <= 1 && t >= 0 && t <= 1))
+        const double score = std::min(std::min(s, 1 - s), std::min(t, 1 - t));
+        if (score > bestScore)
         {
-          continue;
+          best = p;
+          bestScore = score;
+          bestS = s;
+          bestT = t;
         }
+      }
+      if (best >= 0 && bestScore >= inside)
+      {
+        const int a = pairs[best][0], b = pairs[best][1], cc = pairs[best][2], d = pairs[best][3];
+        const double s = std::min(1.0, std::max(0.0, bestS));
+        const double t = std::min(1.0, std::max(0.0, bestT));
         // Screen parameters to parameters in space: s w_a / ((1 - s) w_b + s w_a).
         const double wa = c[a]->Clip[3], wb = c[b]->Clip[3], wc = c[cc]->Clip[3], wd = c[d]->Clip[3];
         const Corner first = Lerp(*c[a], *c[b], s * wa / ((1 - s) * wb + s * wa));
@@ -859,7 +901,6 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         thin[2] = b;
         thin[3] = d;
         thinCount = 4;
-        break;
       }
     }
     if (thinCount == 0)
