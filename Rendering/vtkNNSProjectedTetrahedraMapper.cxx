@@ -6,6 +6,7 @@
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -21,6 +22,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -34,6 +36,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -45,7 +48,8 @@ struct Corner
   double Eye[3];  // eye coordinates
   double Clip[4]; // clip coordinates
   double Colour[3];
-  double Tau; // extinction per world unit
+  double Tau;    // extinction per world unit
+  double Scalar; // for PRE_INTEGRATED_COLOR: (s - offset) / scale of the node table
 };
 
 Corner Lerp(const Corner& a, const Corner& b, double t)
@@ -61,8 +65,49 @@ Corner Lerp(const Corner& a, const Corner& b, double t)
     c.Clip[k] = a.Clip[k] + t * (b.Clip[k] - a.Clip[k]);
   }
   c.Tau = a.Tau + t * (b.Tau - a.Tau);
+  c.Scalar = a.Scalar + t * (b.Scalar - a.Scalar);
   return c;
 }
+
+// Shared by the per-fragment shaders (at //VTK::AverageTransparency::Impl).
+const char* AverageTransparencySource = R"glsl(// zeta = (1/l) int T over pieces of the segment where the optical depth from the front
+// rises by at most 2 (4-point Gauss-Legendre each), as in vtkNNSRayIntegral.h; past an
+// optical depth of 16 the rest is below float precision.
+float averageTransparency(float a, float d)
+{
+  float b = 0.5 * (d - a);
+  float c = 0.5 * (a + d);
+  if (abs(b) <= 1e-6 * (1.0 + c))
+  {
+    return (1.0 - exp(-c)) / c;
+  }
+  float nodes[2] = float[2](0.3399810436, 0.8611363116);
+  float weights[2] = float[2](0.6521451549, 0.3478548451);
+  float last = min(c, 16.0);
+  int pieces = max(1, int(ceil(last / 2.0)));
+  float sum = 0.0;
+  float x0 = 0.0;
+  for (int k = 1; k <= 8; ++k)
+  {
+    if (k > pieces)
+    {
+      break;
+    }
+    float p = last * float(k) / float(pieces);
+    float x1 = (k == pieces && last == c) ? 1.0 : 2.0 * p / (a + sqrt(max(0.0, a * a + 4.0 * b * p)));
+    float width = 0.5 * (x1 - x0);
+    float middle = 0.5 * (x1 + x0);
+    for (int i = 0; i < 2; ++i)
+    {
+      float xm = middle - width * nodes[i];
+      float xp = middle + width * nodes[i];
+      sum += width * weights[i] * (exp(-(a * xm + b * xm * xm)) + exp(-(a * xp + b * xp * xp)));
+    }
+    x0 = x1;
+  }
+  return sum;
+}
+)glsl";
 
 // Shaders.  The thick vertex's position is its front point A0, so fragments are depth
 // tested against opaque geometry at the front of the volume, as with VTK's mapper.  The
@@ -164,43 +209,7 @@ in vec4 fBack;
 in vec3 fFrontEye;
 in vec3 fBackEye;
 in vec2 fInverseW;
-// zeta = (1/l) int T over pieces of the segment where the optical depth from the front
-// rises by at most 2 (4-point Gauss-Legendre each), as in vtkNNSRayIntegral.h; past an
-// optical depth of 16 the rest is below float precision.
-float averageTransparency(float a, float d)
-{
-  float b = 0.5 * (d - a);
-  float c = 0.5 * (a + d);
-  if (abs(b) <= 1e-6 * (1.0 + c))
-  {
-    return (1.0 - exp(-c)) / c;
-  }
-  float nodes[2] = float[2](0.3399810436, 0.8611363116);
-  float weights[2] = float[2](0.6521451549, 0.3478548451);
-  float last = min(c, 16.0);
-  int pieces = max(1, int(ceil(last / 2.0)));
-  float sum = 0.0;
-  float x0 = 0.0;
-  for (int k = 1; k <= 8; ++k)
-  {
-    if (k > pieces)
-    {
-      break;
-    }
-    float p = last * float(k) / float(pieces);
-    float x1 = (k == pieces && last == c) ? 1.0 : 2.0 * p / (a + sqrt(max(0.0, a * a + 4.0 * b * p)));
-    float width = 0.5 * (x1 - x0);
-    float middle = 0.5 * (x1 + x0);
-    for (int i = 0; i < 2; ++i)
-    {
-      float xm = middle - width * nodes[i];
-      float xp = middle + width * nodes[i];
-      sum += width * weights[i] * (exp(-(a * xm + b * xm * xm)) + exp(-(a * xp + b * xp * xp)));
-    }
-    x0 = x1;
-  }
-  return sum;
-}
+//VTK::AverageTransparency::Impl
 void main()
 {
   vec4 front = fFront / fInverseW.x;
@@ -232,6 +241,229 @@ void main()
 }
 )glsl";
 
+// PRE_INTEGRATED_COLOR: the same vertex shader, with the scalar (in the node table's units)
+// in place of the front and back colours' red.  The segment from the entry scalar to the exit
+// scalar is cut at every node of the table that it crosses; in each piece colour and
+// extinction are linear in the ray parameter (both transfer functions are linear in the
+// scalar there, and the scalar is linear along the ray), so each piece's emission and
+// absorption is the exact Williams-Max integral of vtkNNSRayIntegral.h; pieces are
+// composited front to back.  The table holds, per node k, its scalar in row 0 and its RGB and
+// extinction in row 1; two nodes at one scalar make a jump.
+const char* PreIntegratedFragmentShader = R"glsl(//VTK::System::Dec
+//VTK::Output::Dec
+in vec4 fFront;
+in vec4 fBack;
+in vec3 fFrontEye;
+in vec3 fBackEye;
+in vec2 fInverseW;
+uniform sampler2D nodeTable;
+uniform int nodeCount;
+//VTK::AverageTransparency::Impl
+float nodeScalar(int k)
+{
+  return texelFetch(nodeTable, ivec2(clamp(k, 0, nodeCount - 1), 0), 0).r;
+}
+vec4 nodeValue(int k)
+{
+  return texelFetch(nodeTable, ivec2(clamp(k, 0, nodeCount - 1), 1), 0);
+}
+// Piece k runs from node k to node k + 1; piece -1 and piece nodeCount - 1 extend the end
+// values to all scalars beyond the table.
+float pieceLow(int k) { return k < 0 ? -3.0e38 : nodeScalar(k); }
+float pieceHigh(int k) { return k + 1 >= nodeCount ? 3.0e38 : nodeScalar(k + 1); }
+vec4 pieceValue(int k, float s)
+{
+  float s0 = nodeScalar(k);
+  float s1 = nodeScalar(k + 1);
+  float t = (k >= 0 && k + 1 < nodeCount && s1 > s0) ? clamp((s - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
+  return mix(nodeValue(k), nodeValue(k + 1), t);
+}
+// The number of nodes below s (at or below when `inclusive`): a binary search.
+int nodesBelow(float s, bool inclusive)
+{
+  int low = 0;
+  int high = nodeCount;
+  while (low < high)
+  {
+    int middle = (low + high) / 2;
+    float x = nodeScalar(middle);
+    if (inclusive ? x <= s : x < s)
+    {
+      low = middle + 1;
+    }
+    else
+    {
+      high = middle;
+    }
+  }
+  return low;
+}
+void main()
+{
+  float sFront = fFront.x / fInverseW.x;
+  float sBack = fBack.x / fInverseW.y;
+  float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
+  bool up = sBack >= sFront;
+  // The piece holding the entry, on the side the scalar moves to (at a jump: past it).
+  int k = nodesBelow(sFront, up) - 1;
+  float span = sBack - sFront;
+  vec3 colour = vec3(0.0);
+  float transmittance = 1.0;
+  float x0 = 0.0;
+  vec4 v0 = pieceValue(k, sFront);
+  for (int step = 0; step <= nodeCount; ++step)
+  {
+    float edge = up ? pieceHigh(k) : pieceLow(k);
+    bool last = up ? edge >= sBack : edge <= sBack;
+    float x1 = last ? 1.0 : clamp((edge - sFront) / span, x0, 1.0);
+    vec4 v1 = pieceValue(k, last ? sBack : edge);
+    if (x1 > x0)
+    {
+      float length = (x1 - x0) * l;
+      float a = max(v0.a, 0.0) * length;
+      float d = max(v1.a, 0.0) * length;
+      float depth = 0.5 * (a + d);
+      float w0;
+      float w1;
+      if (depth < 1e-3)
+      {
+        w0 = (2.0 * a + d) / 6.0;
+        w1 = (a + 2.0 * d) / 6.0;
+      }
+      else
+      {
+        float zeta = averageTransparency(a, d);
+        w0 = max(0.0, 1.0 - zeta);
+        w1 = max(0.0, zeta - exp(-depth));
+      }
+      colour += transmittance * (w0 * v0.rgb + w1 * v1.rgb);
+      transmittance *= exp(-depth);
+    }
+    if (last)
+    {
+      break;
+    }
+    x0 = x1;
+    k += up ? 1 : -1;
+    v0 = pieceValue(k, edge);
+  }
+  float alpha = 1.0 - transmittance;
+  if (alpha <= 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = vec4(colour / alpha, alpha);
+}
+)glsl";
+
+// Both transfer functions' control points merged into one sorted table of scalars with the
+// colour and extinction there (see vtkNNSProjectedTetrahedraMapper.h); 5 doubles per node:
+// scalar, R, G, B, extinction per world unit.
+std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
+  vtkPiecewiseFunction* opacity, double unitDistance, const double dataRange[2])
+{
+  constexpr int maximumNodes = 4096;
+  std::vector<double> colourX, opacityX;
+  bool linear = colour->GetColorSpace() == VTK_CTF_RGB && colour->GetScale() == VTK_CTF_LINEAR;
+  for (int i = 0; i < colour->GetSize(); ++i)
+  {
+    double node[6];
+    colour->GetNodeValue(i, node);
+    colourX.push_back(node[0]);
+    linear = linear && node[4] == 0.5 && node[5] == 0.0;
+  }
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    opacityX.push_back(node[0]);
+    linear = linear && node[2] == 0.5 && node[3] == 0.0;
+  }
+  std::vector<double> xs = colourX;
+  xs.insert(xs.end(), opacityX.begin(), opacityX.end());
+  for (int k = 0; k < 2; ++k)
+  {
+    if (std::isfinite(dataRange[k]))
+    {
+      xs.push_back(dataRange[k]);
+    }
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  if (!linear && xs.size() > 1)
+  {
+    // Not linear between the points: sample each interval.
+    const int parts = static_cast<int>(std::max<size_t>(1,
+      std::min<size_t>(32, maximumNodes / (2 * xs.size()))));
+    std::vector<double> sampled;
+    for (size_t i = 0; i + 1 < xs.size(); ++i)
+    {
+      for (int p = 0; p < parts; ++p)
+      {
+        sampled.push_back(xs[i] + (xs[i + 1] - xs[i]) * p / parts);
+      }
+    }
+    sampled.push_back(xs.back());
+    xs.swap(sampled);
+  }
+  // A function's values just below and just above x: its own nodes at x where it has them
+  // (the first and the last of two at one scalar), else its value there.
+  auto colourAt = [&](double x, bool above, double rgb[3]) {
+    int found = -1;
+    for (int i = 0; i < colour->GetSize(); ++i)
+    {
+      if (colourX[i] == x && (found < 0 || above))
+      {
+        found = i;
+      }
+    }
+    if (found < 0)
+    {
+      colour->GetColor(x, rgb);
+      return;
+    }
+    double node[6];
+    colour->GetNodeValue(found, node);
+    std::copy(node + 1, node + 4, rgb);
+  };
+  auto opacityAt = [&](double x, bool above) {
+    int found = -1;
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      if (opacityX[i] == x && (found < 0 || above))
+      {
+        found = i;
+      }
+    }
+    if (found < 0)
+    {
+      return opacity->GetValue(x);
+    }
+    double node[4];
+    opacity->GetNodeValue(found, node);
+    return node[1];
+  };
+  std::vector<double> nodes;
+  for (double x : xs)
+  {
+    if (nodes.size() / 5 + 2 > static_cast<size_t>(maximumNodes))
+    {
+      break;
+    }
+    double below[5] = { x, 0, 0, 0, 0 }, above[5] = { x, 0, 0, 0, 0 };
+    colourAt(x, false, below + 1);
+    colourAt(x, true, above + 1);
+    below[4] = std::max(0.0, opacityAt(x, false)) / unitDistance;
+    above[4] = std::max(0.0, opacityAt(x, true)) / unitDistance;
+    nodes.insert(nodes.end(), below, below + 5);
+    if (!std::equal(below, below + 5, above))
+    {
+      nodes.insert(nodes.end(), above, above + 5);
+    }
+  }
+  return nodes;
+}
+
 }
 
 //------------------------------------------------------------------------------
@@ -256,13 +488,70 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   int TableSize = 0;
   double TableRange = 0, TableTau = 0, TableLength = 0;
 
+  // PRE_INTEGRATED_COLOR: the merged transfer functions (5 doubles per node: scalar, RGB,
+  // extinction), the point scalars in the table's units (s - NodeOffset) / NodeScale, and the
+  // table as a texture of NodeCount x 2 texels.
+  std::vector<double> Nodes;
+  std::vector<double> Scalars;
+  double NodeOffset = 0, NodeScale = 1;
+  vtkNew<vtkTextureObject> NodeTable;
+  int NodesVersion = 0, NodesUploaded = -1;
+  double NodesLength = 0;
+  void PrepareNodes(vtkDataArray* scalars, vtkVolumeProperty* property, double unit);
+
+  int ColorMethod = WILLIAMS_MAX_COLOR; // the one drawn: PRE_INTEGRATED may fall back
   int ProgramKey = -1;
   bool WarnedNoCells = false;
   vtkTimeStamp NoScalarsReported;
   vtkUnstructuredGridBase* AnalyzedInput = nullptr; // compared only, never dereferenced
 
-  int Stride() const { return this->ProgramKey % 3 == PER_FRAGMENT_COLOR ? 20 : 10; }
+  int Stride() const { return this->ProgramKey % 4 >= PER_FRAGMENT_COLOR ? 20 : 10; }
 };
+
+//------------------------------------------------------------------------------
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
+  vtkDataArray* scalars, vtkVolumeProperty* property, double unit)
+{
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double value = scalars->GetComponent(i, 0);
+    if (std::isfinite(value))
+    {
+      range[0] = std::min(range[0], value);
+      range[1] = std::max(range[1], value);
+    }
+  }
+  vtkSmartPointer<vtkColorTransferFunction> colour = property->GetRGBTransferFunction(0);
+  if (property->GetColorChannels(0) == 1)
+  {
+    // A grey transfer function, as an RGB one.
+    vtkPiecewiseFunction* grey = property->GetGrayTransferFunction(0);
+    colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+    colour->AllowDuplicateScalarsOn();
+    colour->SetClamping(grey->GetClamping());
+    for (int i = 0; i < grey->GetSize(); ++i)
+    {
+      double node[4];
+      grey->GetNodeValue(i, node);
+      colour->AddRGBPoint(node[0], node[1], node[1], node[1], node[2], node[3]);
+    }
+  }
+  this->Nodes = MergeTransferFunctions(colour, property->GetScalarOpacity(0), unit, range);
+  const size_t count = this->Nodes.size() / 5;
+  this->NodeOffset = count > 0 ? this->Nodes[0] : 0.0;
+  const double width = count > 0 ? this->Nodes[5 * (count - 1)] - this->NodeOffset : 0.0;
+  this->NodeScale = width > 0 && std::isfinite(width) ? width : 1.0;
+  this->Scalars.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double value = scalars->GetComponent(i, 0);
+    this->Scalars[i] = std::isfinite(value) ? (value - this->NodeOffset) / this->NodeScale
+                                            : std::numeric_limits<double>::quiet_NaN();
+  }
+  ++this->NodesVersion;
+}
 
 //------------------------------------------------------------------------------
 vtkStandardNewMacro(vtkNNSProjectedTetrahedraMapper);
@@ -304,6 +593,8 @@ const char* vtkNNSProjectedTetrahedraMapper::GetColorMethodAsString()
       return "AVERAGE_COLOR";
     case PER_FRAGMENT_COLOR:
       return "PER_FRAGMENT_COLOR";
+    case PRE_INTEGRATED_COLOR:
+      return "PRE_INTEGRATED_COLOR";
     default:
       return "WILLIAMS_MAX_COLOR";
   }
@@ -328,6 +619,8 @@ void vtkNNSProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window
   {
     this->Internals->Table1D->ReleaseGraphicsResources(window);
     this->Internals->Table2D->ReleaseGraphicsResources(window);
+    this->Internals->NodeTable->ReleaseGraphicsResources(window);
+    this->Internals->NodesUploaded = -1;
     this->Internals->TableSize = 0;
     this->Internals->ProgramKey = -1;
   }
@@ -523,6 +816,22 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
       internals.Tau[i] = std::isfinite(tau) ? tau : 0.0;
       internals.TauScale = std::max(internals.TauScale, internals.Tau[i]);
     }
+    internals.ColorMethod = this->ColorMethod;
+    if (this->ColorMethod == PRE_INTEGRATED_COLOR)
+    {
+      if (this->UsingCellColors || !property->GetIndependentComponents())
+      {
+        vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: with "
+                        << (this->UsingCellColors ? "cell scalars (constant in each cell)"
+                                                  : "colours given directly (dependent components)")
+                        << " there is nothing to pre-integrate; drawing with PER_FRAGMENT_COLOR.");
+        internals.ColorMethod = PER_FRAGMENT_COLOR;
+      }
+      else
+      {
+        internals.PrepareNodes(mapped, property, unit);
+      }
+    }
     this->ColorsMappedTime.Modified();
     this->LastProperty = property;
   }
@@ -569,12 +878,16 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   }
 
   // The shader program of the methods.
-  const int key = 3 * this->OpacityMethod + this->ColorMethod;
+  const int colourMethod = internals.ColorMethod;
+  const bool perFragment = colourMethod >= PER_FRAGMENT_COLOR;
+  const bool preIntegrated = colourMethod == PRE_INTEGRATED_COLOR;
+  const int key = 4 * this->OpacityMethod + colourMethod;
   if (!this->Tris.Program || internals.ProgramKey != key)
   {
-    const bool perFragment = this->ColorMethod == PER_FRAGMENT_COLOR;
     std::string vs = perFragment ? FragmentVertexShader : PaperVertexShader;
-    std::string fs = perFragment ? FragmentFragmentShader : PaperFragmentShader;
+    std::string fs = preIntegrated ? PreIntegratedFragmentShader
+                                   : (perFragment ? FragmentFragmentShader : PaperFragmentShader);
+    vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", AverageTransparencySource);
     const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) + "\n";
     fs.insert(fs.find('\n'), defines);
     vtkShaderProgram* program =
@@ -607,8 +920,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // floating-point framebuffer, Mesa's llvmpipe draws nothing (seen with VTK 9.2 / Mesa
   // 22.3); binding them costs nothing.
   const bool textures = true;
-  const bool sampled =
-    this->OpacityMethod == TEXTURE_OPACITY && this->ColorMethod != PER_FRAGMENT_COLOR;
+  const bool sampled = this->OpacityMethod == TEXTURE_OPACITY && !perFragment;
   const double tauScale = internals.TauScale > 0 ? internals.TauScale : 1.0;
   const double lengthScale = internals.Tetrahedra.GetMaximumEdgeLength() > 0
     ? internals.Tetrahedra.GetMaximumEdgeLength()
@@ -661,6 +973,38 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   {
     internals.Table1D->Activate();
     internals.Table2D->Activate();
+  }
+  if (preIntegrated)
+  {
+    const int count = static_cast<int>(internals.Nodes.size() / 5);
+    if (internals.NodesUploaded != internals.NodesVersion || internals.NodesLength != lengthScale)
+    {
+      // Row 0: the node's scalar in the table's units; row 1: RGB and the extinction per
+      // unit of lengthScale (the shader's lengths are in those units).
+      std::vector<float> texels(8 * static_cast<size_t>(std::max(count, 1)), 0.0f);
+      for (int k = 0; k < count; ++k)
+      {
+        const double* node = internals.Nodes.data() + 5 * k;
+        texels[4 * k] = static_cast<float>((node[0] - internals.NodeOffset) / internals.NodeScale);
+        float* value = texels.data() + 4 * (count + k);
+        for (int c = 0; c < 3; ++c)
+        {
+          value[c] = static_cast<float>(node[1 + c]);
+        }
+        value[3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
+      }
+      internals.NodeTable->SetContext(window);
+      internals.NodeTable->SetWrapS(vtkTextureObject::ClampToEdge);
+      internals.NodeTable->SetWrapT(vtkTextureObject::ClampToEdge);
+      internals.NodeTable->SetMinificationFilter(vtkTextureObject::Nearest);
+      internals.NodeTable->SetMagnificationFilter(vtkTextureObject::Nearest);
+      internals.NodeTable->Create2DFromRaw(std::max(count, 1), 2, 4, VTK_FLOAT, texels.data());
+      internals.NodesUploaded = internals.NodesVersion;
+      internals.NodesLength = lengthScale;
+    }
+    internals.NodeTable->Activate();
+    program->SetUniformi("nodeTable", internals.NodeTable->GetTextureUnit());
+    program->SetUniformi("nodeCount", count);
   }
   if (sampled)
   {
@@ -735,9 +1079,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   const int stride = internals.Stride();
-  const bool perFragment = this->ColorMethod == PER_FRAGMENT_COLOR;
   const int opacityMethod = this->OpacityMethod;
-  const int colourMethod = this->ColorMethod;
   const float* colours = internals.Colours->GetPointer(0);
   const bool cellColours = this->UsingCellColors != 0;
   internals.Rendered = internals.Clipped = 0;
@@ -781,6 +1123,12 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     }
     v[7] = static_cast<float>(front.Tau * lengthScale * wf);
     v[11] = static_cast<float>(back.Tau * lengthScale * wb);
+    if (preIntegrated)
+    {
+      // The scalar in place of the red: the shader applies the transfer functions.
+      v[4] = static_cast<float>(front.Scalar * wf);
+      v[8] = static_cast<float>(back.Scalar * wb);
+    }
     v[18] = static_cast<float>(wf);
     v[19] = static_cast<float>(wb);
   };
@@ -959,6 +1307,12 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // The near plane: clip z + w >= 0 is in front of it.  A tetrahedron crossing it is cut
   // there and its part beyond the plane drawn as up to three tetrahedra.
   auto drawTetrahedron = [&](const Corner* c[4]) {
+    if (preIntegrated &&
+      !(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
+        std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
+    {
+      return; // no scalar to integrate through
+    }
     const bool constantTau =
       c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
     double h[4];
@@ -1152,6 +1506,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
             k.Colour[j] = colours[4 * colourIndex + j];
           }
           k.Tau = internals.Tau[colourIndex];
+          k.Scalar = preIntegrated ? internals.Scalars[p] : 0.0;
           c[i] = &k;
         }
         drawTetrahedron(c);
@@ -1166,6 +1521,10 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   {
     internals.Table1D->Deactivate();
     internals.Table2D->Deactivate();
+  }
+  if (preIntegrated)
+  {
+    internals.NodeTable->Deactivate();
   }
   if (framebuffer)
   {

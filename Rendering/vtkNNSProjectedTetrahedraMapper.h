@@ -23,7 +23,19 @@
  *   segment A0A1 with colour and extinction linear along it (Williams and Max 1992) instead
  *   of AVERAGE_COLOR's (C0 + C1) / 2; PER_FRAGMENT_COLOR, beyond the paper, evaluates that
  *   integral (colour and opacity) in the fragment shader from the interpolated front and
- *   back values, so each pixel is the ray integral through the tetrahedron.
+ *   back values, so each pixel is the ray integral through the tetrahedron;
+ *   PRE_INTEGRATED_COLOR, beyond that, interpolates the scalar (not the colour) to where
+ *   the pixel's ray enters and leaves the tetrahedron and integrates the emission-absorption
+ *   model through the transfer functions themselves, exactly for piecewise-linear ones: the
+ *   segment is cut at every control point its scalar range crosses, colour and extinction
+ *   are linear in each piece, and each piece's Williams-Max integral is composited front to
+ *   back (as Moreland and Angel 2004's partial pre-integration, without its table).  The
+ *   control points of both functions go to the shader as one sorted 1-D table (scalars
+ *   with the RGB and extinction there; two entries at a jump), so discontinuous functions
+ *   and functions with many points are exact.  Functions that are not piecewise linear
+ *   in RGB (a midpoint or sharpness other than 0.5 and 0, a colour space other than RGB,
+ *   log scale) are sampled 32 times between their points.  A tetrahedron with a NaN or
+ *   infinite scalar at a vertex is left out by this method.
  *
  * The optical model is VTK's: per point (or cell) colour from the colour transfer function
  * and extinction tau = scalar opacity / ScalarOpacityUnitDistance per world unit, source
@@ -66,7 +78,8 @@ public:
   {
     AVERAGE_COLOR = 0,
     WILLIAMS_MAX_COLOR = 1,
-    PER_FRAGMENT_COLOR = 2
+    PER_FRAGMENT_COLOR = 2,
+    PRE_INTEGRATED_COLOR = 3
   };
 
   ///@{
@@ -84,13 +97,17 @@ public:
 
   ///@{
   /**
-   * How colour is computed.  Default WILLIAMS_MAX_COLOR.
+   * How colour is computed.  Default WILLIAMS_MAX_COLOR.  PRE_INTEGRATED_COLOR applies the
+   * transfer functions along each ray rather than at the vertices (see the class comment);
+   * with cell scalars or dependent components (colours given directly) there is nothing to
+   * pre-integrate, and it draws as PER_FRAGMENT_COLOR, with one warning.
    */
-  vtkSetClampMacro(ColorMethod, int, AVERAGE_COLOR, PER_FRAGMENT_COLOR);
+  vtkSetClampMacro(ColorMethod, int, AVERAGE_COLOR, PRE_INTEGRATED_COLOR);
   vtkGetMacro(ColorMethod, int);
   void SetColorMethodToAverage() { this->SetColorMethod(AVERAGE_COLOR); }
   void SetColorMethodToWilliamsMax() { this->SetColorMethod(WILLIAMS_MAX_COLOR); }
   void SetColorMethodToPerFragment() { this->SetColorMethod(PER_FRAGMENT_COLOR); }
+  void SetColorMethodToPreIntegrated() { this->SetColorMethod(PRE_INTEGRATED_COLOR); }
   const char* GetColorMethodAsString();
   ///@}
 

@@ -10,6 +10,7 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
   TestNNSProjectedTetrahedraFeatures.cxx,NO_VALID
   TestNNSBadInput.cxx,NO_VALID
   TestNNSEdgeOn.cxx,NO_VALID
+  TestNNSPreIntegrated.cxx,NO_VALID
   TestNNSFigure7_a,TestNNSFigure7.cxx
   TestNNSFigure7_b,TestNNSFigure7.cxx
   TestNNSFigure7_c,TestNNSFigure7.cxx

@@ -35,6 +35,14 @@
  * every face, so a ray along a shared face or edge is still counted once.  Segments are
  * composited back to front over the background, C = I + (1 - alpha) C_behind, which handles rays
  * that leave and re-enter a non-convex grid.
+ *
+ * With `alongRays` the transfer functions are applied to the scalar along each ray instead
+ * (the picture a user means when the functions are not linear over a cell's scalars): the
+ * scalar is interpolated to the segment's entry and exit, the segment is cut into sub-steps of
+ * at most 1/2048 of the scalar range and of optical depth 0.02, and each sub-step gets the
+ * mean colour and extinction of its ends, read from a table of 2^16 + 1 samples of VTK's own
+ * evaluation of the functions (GetTable) over the data's scalar range.  Nothing of the
+ * mapper's control-point walk is used; on linear functions it agrees with the exact model.
  */
 #ifndef NNSReferenceImage_h
 #define NNSReferenceImage_h
@@ -315,6 +323,13 @@ struct TileRenderer
   const double* Points = nullptr;
   const double* Colours = nullptr;
   const double* Taus = nullptr;
+  // alongRays: point scalars, and the functions sampled over [Low, High].
+  const double* Scalars = nullptr;
+  const std::vector<double>* TableRGB = nullptr;
+  const std::vector<double>* TableTau = nullptr;
+  double Low = 0.0;
+  double High = 1.0;
+  double TauMax = 0.0;
   vtkMatrix4x4* NDCToWorld = nullptr;
   const double* Background = nullptr;
   int RaysX = 0;
@@ -412,6 +427,12 @@ struct TileRenderer
     {
       return false;
     }
+    if (this->Scalars)
+    {
+      this->IntegrateAlongRay(tet, atEntry, atExit, (exit - entry) * ray.Length, segment);
+      segment.Entry = entry;
+      return true;
+    }
     double c0[3] = { 0.0, 0.0, 0.0 }, c1[3] = { 0.0, 0.0, 0.0 };
     double tau0 = 0.0, tau1 = 0.0;
     for (int k = 0; k < 4; ++k)
@@ -434,6 +455,61 @@ struct TileRenderer
       segment.Intensity[c] = w.Front * c0[c] + w.Back * c1[c];
     }
     return true;
+  }
+
+  // Colour and extinction at scalar s, interpolated in the sampled table.
+  void Sample(double s, double rgb[3], double& tau) const
+  {
+    const int last = static_cast<int>(this->TableTau->size()) - 1;
+    const double x = this->High > this->Low ? (s - this->Low) / (this->High - this->Low) * last : 0.0;
+    const double clamped = std::min(static_cast<double>(last), std::max(0.0, x));
+    const int k = std::min(last - 1, static_cast<int>(clamped));
+    const double t = clamped - k;
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = (1 - t) * (*this->TableRGB)[3 * k + c] + t * (*this->TableRGB)[3 * (k + 1) + c];
+    }
+    tau = (1 - t) * (*this->TableTau)[k] + t * (*this->TableTau)[k + 1];
+  }
+
+  // The segment with the transfer functions applied along it, by fine sub-steps composited
+  // front to back.
+  void IntegrateAlongRay(const Tetrahedron& tet, const double atEntry[4], const double atExit[4],
+    double length, Segment& segment) const
+  {
+    double s0 = 0.0, s1 = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      s0 += atEntry[k] * this->Scalars[tet.Ids[k]];
+      s1 += atExit[k] * this->Scalars[tet.Ids[k]];
+    }
+    const double tauMax = this->TauMax;
+    const double range = this->High > this->Low ? this->High - this->Low : 1.0;
+    const double steps = std::max(std::abs(s1 - s0) / range * 2048.0, tauMax * length / 0.02);
+    const int n = static_cast<int>(std::min(65536.0, std::max(1.0, std::ceil(steps))));
+    const double h = length / n;
+    double rgb[3] = { 0.0, 0.0, 0.0 };
+    double transmittance = 1.0, depth = 0.0;
+    double c0[3], tau0;
+    this->Sample(s0, c0, tau0);
+    for (int i = 1; i <= n; ++i)
+    {
+      double c1[3], tau1;
+      this->Sample(s0 + (s1 - s0) * i / n, c1, tau1);
+      const double d = 0.5 * (tau0 + tau1) * h;
+      const double alpha = -std::expm1(-d);
+      for (int c = 0; c < 3; ++c)
+      {
+        rgb[c] += transmittance * alpha * 0.5 * (c0[c] + c1[c]);
+        c0[c] = c1[c];
+      }
+      transmittance *= 1.0 - alpha;
+      depth += d;
+      tau0 = tau1;
+    }
+    segment.OpticalDepth = depth;
+    segment.Opacity = -std::expm1(-depth);
+    std::copy(rgb, rgb + 3, segment.Intensity);
   }
 
   // C = I + (1 - alpha) C_behind from the rearmost segment forward, over the background.
@@ -470,11 +546,13 @@ struct TileRenderer
  * aspect width / height times `model`, the ray of NDC (x, y) runs from P^-1 (x, y, -1) to
  * P^-1 (x, y, 1), between the near and far clipping planes, for parallel and perspective
  * projections alike.  Returns an image of the background where the array is missing.
+ * `alongRays`: apply the transfer functions along the rays (see the file comment) rather than
+ * at the vertices.
  */
 inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalarArrayName,
   vtkColorTransferFunction* colour, vtkPiecewiseFunction* opacity, double unitDistance,
   vtkCamera* camera, vtkMatrix4x4* model, int width, int height, const double background[3],
-  int samplesPerAxis = 1)
+  int samplesPerAxis = 1, bool alongRays = false)
 {
   ReferenceImage image;
   image.Width = std::max(0, width);
@@ -509,6 +587,7 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
   std::vector<double> world(3 * numberOfPoints);
   std::vector<double> colours(3 * numberOfPoints);
   std::vector<double> taus(numberOfPoints);
+  std::vector<double> pointScalars(numberOfPoints);
   for (vtkIdType id = 0; id < numberOfPoints; ++id)
   {
     double p[4] = { 0.0, 0.0, 0.0, 1.0 };
@@ -524,6 +603,7 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
     }
     std::copy(p, p + 3, world.begin() + 3 * id);
     const double s = scalars->GetComponent(id, 0);
+    pointScalars[id] = s;
     colour->GetColor(s, colours.data() + 3 * id);
     taus[id] = std::max(0.0, opacity->GetValue(s)) / unitDistance;
   }
@@ -637,6 +717,25 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
   tiles.Points = world.data();
   tiles.Colours = colours.data();
   tiles.Taus = taus.data();
+  std::vector<double> tableRGB, tableTau;
+  if (alongRays && numberOfPoints > 0)
+  {
+    constexpr int tableSize = 65537;
+    tiles.Low = *std::min_element(pointScalars.begin(), pointScalars.end());
+    tiles.High = *std::max_element(pointScalars.begin(), pointScalars.end());
+    tableRGB.resize(3 * tableSize);
+    tableTau.resize(tableSize);
+    colour->GetTable(tiles.Low, tiles.High, tableSize, tableRGB.data());
+    opacity->GetTable(tiles.Low, tiles.High, tableSize, tableTau.data());
+    for (double& tau : tableTau)
+    {
+      tau = std::max(0.0, tau) / unitDistance;
+      tiles.TauMax = std::max(tiles.TauMax, tau);
+    }
+    tiles.Scalars = pointScalars.data();
+    tiles.TableRGB = &tableRGB;
+    tiles.TableTau = &tableTau;
+  }
   tiles.NDCToWorld = ndcToWorld;
   tiles.Background = background;
   tiles.RaysX = raysX;
@@ -685,11 +784,11 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
  */
 inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalarArrayName,
   vtkVolumeProperty* property, vtkCamera* camera, vtkMatrix4x4* model, int width, int height,
-  const double background[3], int samplesPerAxis = 1)
+  const double background[3], int samplesPerAxis = 1, bool alongRays = false)
 {
   return Render(tetrahedra, scalarArrayName, property->GetRGBTransferFunction(0),
     property->GetScalarOpacity(0), property->GetScalarOpacityUnitDistance(0), camera, model, width,
-    height, background, samplesPerAxis);
+    height, background, samplesPerAxis, alongRays);
 }
 
 /**

@@ -1,0 +1,409 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// PRE_INTEGRATED_COLOR (issue 11, part 1) against the true picture: the transfer functions
+// applied to the scalar along each ray (NNSReferenceImage.h with alongRays, fine sampling of
+// VTK's own evaluation of the functions, nothing of the mapper).  Prints the error table of
+// every colour method and VTK's stock mapper (RMS, 8-bit units, over the footprint) on a
+// tetrahedralised 13^3 wavelet, 160 x 160, two views, on opacity functions with features
+// between the vertex values.  Asserts: the along-ray reference equals the exact model on
+// linear functions; PRE_INTEGRATED_COLOR within 1.5/255 on every function and view, also
+// with the camera inside the grid, a model transform, 40 control points, hexahedral cells,
+// and a vector's magnitude; with cell scalars it draws as PER_FRAGMENT_COLOR, with a warning.
+#include "vtkNNSCellTetrahedra.h"
+#include "vtkNNSProjectedTetrahedraMapper.h"
+
+#include "NNSReferenceImage.h"
+#include "NNSRenderScenes.h"
+#include "NNSTestCheck.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkOpenGLProjectedTetrahedraMapper.h"
+#include "vtkPointData.h"
+#include "vtkRTAnalyticSource.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkSmartPointer.h"
+#include "vtkTransform.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolumeCollection.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+using nnstest::Check;
+
+namespace
+{
+constexpr int Size = 160;
+const double Background[3] = { 0, 0, 0 };
+
+vtkSmartPointer<vtkUnstructuredGrid> Wavelet(bool tetrahedra)
+{
+  vtkNew<vtkRTAnalyticSource> wavelet;
+  wavelet->SetWholeExtent(-6, 6, -6, 6, -6, 6);
+  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
+  tetrahedralise->SetInputConnection(wavelet->GetOutputPort());
+  tetrahedralise->Update();
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->ShallowCopy(tetrahedralise->GetOutput());
+  if (tetrahedra)
+  {
+    return grid;
+  }
+  // The same points as hexahedra (voxel order to hexahedron order).
+  vtkImageData* image = wavelet->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  auto id = [&](int i, int j, int k) { return i + dims[0] * (j + dims[1] * k); };
+  vtkNew<vtkCellArray> cells;
+  for (int k = 0; k + 1 < dims[2]; ++k)
+  {
+    for (int j = 0; j + 1 < dims[1]; ++j)
+    {
+      for (int i = 0; i + 1 < dims[0]; ++i)
+      {
+        const vtkIdType hex[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k),
+          id(i, j + 1, k), id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
+          id(i, j + 1, k + 1) };
+        cells->InsertNextCell(8, hex);
+      }
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(image->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, image->GetPoint(i));
+  }
+  auto hexahedra = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  hexahedra->SetPoints(points);
+  hexahedra->SetCells(VTK_HEXAHEDRON, cells);
+  hexahedra->GetPointData()->SetScalars(image->GetPointData()->GetScalars());
+  return hexahedra;
+}
+
+// The grid's cells as the mapper splits them, for the reference.
+vtkSmartPointer<vtkUnstructuredGrid> SplitCells(vtkUnstructuredGrid* grid)
+{
+  nnsvolume::CellTetrahedra split;
+  split.Build(grid);
+  vtkNew<vtkCellArray> tetrahedra;
+  for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
+  {
+    tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
+  }
+  auto tetrahedral = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  tetrahedral->SetPoints(grid->GetPoints());
+  tetrahedral->SetCells(VTK_TETRA, tetrahedra);
+  tetrahedral->GetPointData()->SetScalars(grid->GetPointData()->GetScalars());
+  return tetrahedral;
+}
+
+// An opacity function over the scalar range [low, high], from points at fractions of it.
+vtkSmartPointer<vtkPiecewiseFunction> Opacity(
+  double low, double high, const std::vector<std::pair<double, double>>& points)
+{
+  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  opacity->AllowDuplicateScalarsOn();
+  for (const auto& p : points)
+  {
+    opacity->AddPoint(low + p.first * (high - low), p.second);
+  }
+  return opacity;
+}
+
+vtkSmartPointer<vtkColorTransferFunction> ThreePointColours(double low, double high)
+{
+  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+  colour->AddRGBPoint(low, 0.1, 0.2, 0.85);
+  colour->AddRGBPoint(0.5 * (low + high), 0.95, 0.95, 0.4);
+  colour->AddRGBPoint(high, 0.85, 0.1, 0.1);
+  return colour;
+}
+
+vtkSmartPointer<vtkImageData> Draw(vtkUnstructuredGridVolumeMapper* mapper,
+  vtkUnstructuredGrid* grid, vtkVolumeProperty* property, vtkCamera* camera,
+  vtkMatrix4x4* model = nullptr)
+{
+  auto renderer = nnsrenderscenes::VolumeRenderer(mapper, grid, property, camera);
+  if (model)
+  {
+    vtkVolume::SafeDownCast(renderer->GetVolumes()->GetItemAsObject(0))->SetUserMatrix(model);
+  }
+  vtkRenderWindow* window = nnsrenderscenes::SharedWindow(Size);
+  window->GetRenderers()->RemoveAllItems();
+  window->AddRenderer(renderer);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  window->RemoveRenderer(renderer);
+  return image;
+}
+
+double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
+  vtkVolumeProperty* property, vtkCamera* camera, const nnsreference::ReferenceImage& reference,
+  vtkMatrix4x4* model = nullptr)
+{
+  return nnsreference::RMSError(Draw(mapper, grid, property, camera, model), reference);
+}
+
+double PreIntegratedError(vtkUnstructuredGrid* grid, vtkVolumeProperty* property,
+  vtkCamera* camera, const nnsreference::ReferenceImage& reference, vtkMatrix4x4* model = nullptr)
+{
+  vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+  mapper->SetColorMethodToPreIntegrated();
+  return Error(mapper, grid, property, camera, reference, model);
+}
+
+// RMS difference of two references in 8-bit units over the first one's footprint.
+double ReferenceDifference(
+  const nnsreference::ReferenceImage& a, const nnsreference::ReferenceImage& b)
+{
+  double sum = 0;
+  int count = 0;
+  for (size_t p = 0; p < a.Coverage.size(); ++p)
+  {
+    if (a.Coverage[p] > 0.01)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double d = 255.0 * (a.RGB[3 * p + c] - b.RGB[3 * p + c]);
+        sum += d * d;
+      }
+      ++count;
+    }
+  }
+  return count ? std::sqrt(sum / (3.0 * count)) : std::nan("");
+}
+
+vtkSmartPointer<vtkCamera> InsideCamera(vtkUnstructuredGrid* grid)
+{
+  double b[6];
+  grid->GetBounds(b);
+  const double size = b[1] - b[0];
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  camera->SetPosition(b[0] + 0.35 * size, b[2] + 0.2 * size, b[4] + 0.55 * size);
+  camera->SetFocalPoint(b[0] + 0.9 * size, b[2] + 0.8 * size, b[4] + 0.6 * size);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(70);
+  camera->SetClippingRange(0.01 * size, 3 * size);
+  return camera;
+}
+}
+
+int TestNNSPreIntegrated(int, char*[])
+{
+  auto grid = Wavelet(true);
+  double range[2];
+  grid->GetPointData()->GetScalars()->GetRange(range);
+  const double low = range[0], high = range[1];
+  auto colour = ThreePointColours(low, high);
+  const double unit = 1.5;
+
+  struct Case
+  {
+    const char* Name;
+    vtkSmartPointer<vtkPiecewiseFunction> Opacity;
+  };
+  const std::vector<Case> cases = {
+    { "tent 6% wide at 55%, peak 1", Opacity(low, high, { { 0.52, 0 }, { 0.55, 1 }, { 0.58, 0 } }) },
+    { "two bands (0.6 at 35%, 0.9 at 70%)",
+      Opacity(low, high,
+        { { 0.31, 0 }, { 0.33, 0.6 }, { 0.37, 0.6 }, { 0.39, 0 }, { 0.66, 0 }, { 0.68, 0.9 },
+          { 0.72, 0.9 }, { 0.74, 0 } }) },
+    { "linear ramp 0 to 0.6", Opacity(low, high, { { 0, 0 }, { 1, 0.6 } }) },
+    { "step 0.05 to 0.5 at 50%", Opacity(low, high, { { 0, 0.05 }, { 0.5, 0.05 }, { 0.5, 0.5 }, { 1, 0.5 } }) },
+  };
+  const int methods[4] = { vtkNNSProjectedTetrahedraMapper::AVERAGE_COLOR,
+    vtkNNSProjectedTetrahedraMapper::WILLIAMS_MAX_COLOR,
+    vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR,
+    vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR };
+
+  // The along-ray reference is the exact model where the functions are linear.
+  {
+    auto linearColour = vtkSmartPointer<vtkColorTransferFunction>::New();
+    linearColour->AddRGBPoint(low, 0.1, 0.2, 0.85);
+    linearColour->AddRGBPoint(high, 0.95, 0.6, 0.1);
+    auto property = nnsrenderscenes::MakeProperty(linearColour, cases[2].Opacity, unit);
+    auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
+    const auto exact =
+      nnsreference::Render(grid, nullptr, property, camera, nullptr, Size, Size, Background);
+    const auto along = nnsreference::Render(
+      grid, nullptr, property, camera, nullptr, Size, Size, Background, 1, true);
+    const double difference = ReferenceDifference(exact, along);
+    std::printf("along-ray reference vs the exact model on linear functions: RMS %.4f\n", difference);
+    Check(difference < 0.05, "the along-ray reference equals the exact model on linear functions");
+  }
+
+  std::printf("| opacity function | view | VTK stock | average | Williams-Max (default) | "
+              "per-fragment | pre-integrated |\n|---|---|---|---|---|---|---|\n");
+  for (const Case& c : cases)
+  {
+    auto property = nnsrenderscenes::MakeProperty(colour, c.Opacity, unit);
+    for (int view = 0; view < 2; ++view)
+    {
+      auto camera = nnsrenderscenes::SceneCamera(grid, view ? -55 : 30, view ? 35 : 20, view == 1);
+      const auto reference = nnsreference::Render(
+        grid, nullptr, property, camera, nullptr, Size, Size, Background, 1, true);
+      vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
+      std::printf("| %s | %s | %.2f |", c.Name, view ? "parallel" : "perspective",
+        Error(stock, grid, property, camera, reference));
+      double errors[4];
+      for (int m = 0; m < 4; ++m)
+      {
+        vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+        mapper->SetColorMethod(methods[m]);
+        errors[m] = Error(mapper, grid, property, camera, reference);
+        std::printf(" %.2f |", errors[m]);
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+      Check(errors[3] <= 1.5,
+        std::string(c.Name) + (view ? " parallel" : " perspective") + ": pre-integrated within 1.5/255");
+    }
+  }
+
+  // Everything else the mapper does, on the tent.
+  auto tent = nnsrenderscenes::MakeProperty(colour, cases[0].Opacity, unit);
+  {
+    auto camera = InsideCamera(grid);
+    const auto reference = nnsreference::Render(
+      grid, nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
+    const double error = PreIntegratedError(grid, tent, camera, reference);
+    std::printf("camera inside the grid (near plane cuts cells): %.2f\n", error);
+    Check(error <= 1.5, "camera inside: pre-integrated within 1.5/255");
+  }
+  {
+    vtkNew<vtkTransform> transform;
+    transform->RotateZ(25);
+    transform->RotateX(-40);
+    transform->Scale(0.5, 0.5, 0.5);
+    transform->Translate(3, -2, 1);
+    vtkMatrix4x4* model = transform->GetMatrix();
+    auto camera = nnsrenderscenes::SceneCamera(grid, 10, 30, false);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetPosition(0, -20, 6);
+    camera->SetClippingRange(5, 40);
+    const auto reference = nnsreference::Render(
+      grid, nullptr, tent, camera, model, Size, Size, Background, 1, true);
+    const double error = PreIntegratedError(grid, tent, camera, reference, model);
+    std::printf("model transform: %.2f\n", error);
+    Check(error <= 1.5, "model transform: pre-integrated within 1.5/255");
+  }
+  {
+    // 40 control points, random opacities: a ParaView-preset-sized function.
+    std::mt19937 random(7);
+    std::vector<std::pair<double, double>> points;
+    for (int k = 0; k < 40; ++k)
+    {
+      points.push_back({ k / 39.0, nnsrenderscenes::detail::Uniform(random) });
+    }
+    auto property = nnsrenderscenes::MakeProperty(colour, Opacity(low, high, points), unit);
+    auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
+    const auto reference = nnsreference::Render(
+      grid, nullptr, property, camera, nullptr, Size, Size, Background, 1, true);
+    vtkNew<vtkNNSProjectedTetrahedraMapper> average;
+    const double error = PreIntegratedError(grid, property, camera, reference);
+    std::printf("40 control points: pre-integrated %.2f, default %.2f\n", error,
+      Error(average, grid, property, camera, reference));
+    Check(error <= 1.5, "40 control points: pre-integrated within 1.5/255");
+  }
+  {
+    auto hexahedra = Wavelet(false);
+    auto camera = nnsrenderscenes::SceneCamera(hexahedra, 30, 20, false);
+    const auto reference = nnsreference::Render(
+      SplitCells(hexahedra), nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
+    const double error = PreIntegratedError(hexahedra, tent, camera, reference);
+    std::printf("hexahedral cells: %.2f\n", error);
+    Check(error <= 1.5, "hexahedral cells: pre-integrated within 1.5/255");
+  }
+  {
+    // A 3-vector whose magnitude is the wavelet's scalar.
+    vtkDataArray* scalars = grid->GetPointData()->GetScalars();
+    vtkNew<vtkDoubleArray> vectors;
+    vectors->SetName("vector");
+    vectors->SetNumberOfComponents(3);
+    vectors->SetNumberOfTuples(scalars->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+    {
+      const double s = scalars->GetTuple1(i);
+      vectors->SetTuple3(i, 0.6 * s, 0.0, 0.8 * s);
+    }
+    vtkNew<vtkUnstructuredGrid> withVectors;
+    withVectors->ShallowCopy(grid);
+    withVectors->GetPointData()->AddArray(vectors);
+    auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
+    const auto reference = nnsreference::Render(
+      grid, nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    mapper->SetColorMethodToPreIntegrated();
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectScalarArray("vector");
+    mapper->SetVectorModeToMagnitude();
+    const double error = Error(mapper, withVectors, tent, camera, reference);
+    std::printf("vector magnitude: %.2f\n", error);
+    Check(error <= 1.5, "vector magnitude: pre-integrated within 1.5/255");
+  }
+  {
+    // Cell scalars: nothing to pre-integrate; drawn as PER_FRAGMENT_COLOR, with a warning.
+    vtkNew<vtkDoubleArray> cellScalars;
+    cellScalars->SetName("cellScalar");
+    cellScalars->SetNumberOfTuples(grid->GetNumberOfCells());
+    for (vtkIdType i = 0; i < grid->GetNumberOfCells(); ++i)
+    {
+      cellScalars->SetValue(i, low + (high - low) * ((i * 37) % 101) / 100.0);
+    }
+    vtkNew<vtkUnstructuredGrid> cells;
+    cells->ShallowCopy(grid);
+    cells->GetCellData()->AddArray(cellScalars);
+    auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
+    int warnings = 0;
+    vtkNew<vtkCallbackCommand> counter;
+    counter->SetClientData(&warnings);
+    counter->SetCallback(
+      [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+    vtkSmartPointer<vtkImageData> images[2];
+    for (int m = 0; m < 2; ++m)
+    {
+      vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+      mapper->SetColorMethod(m ? vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR
+                               : vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR);
+      mapper->SetScalarModeToUseCellFieldData();
+      mapper->SelectScalarArray("cellScalar");
+      mapper->AddObserver(vtkCommand::WarningEvent, counter);
+      images[m] = Draw(mapper, cells, tent, camera);
+    }
+    const auto* a = vtkUnsignedCharArray::SafeDownCast(images[0]->GetPointData()->GetScalars());
+    const auto* b = vtkUnsignedCharArray::SafeDownCast(images[1]->GetPointData()->GetScalars());
+    int differing = 0;
+    for (vtkIdType v = 0; v < a->GetNumberOfValues(); ++v)
+    {
+      differing += a->GetValue(v) != b->GetValue(v) ? 1 : 0;
+    }
+    std::printf("cell scalars: %d warning(s), %d values differ from PER_FRAGMENT_COLOR\n",
+      warnings, differing);
+    Check(warnings == 1, "cell scalars: one warning");
+    Check(differing == 0, "cell scalars: drawn as PER_FRAGMENT_COLOR");
+  }
+  return nnstest::Result();
+}
