@@ -186,6 +186,7 @@ in vec4 vertexBack;     // the same at the back point
 in vec3 vertexFrontEye; // eye coordinates of the front point, over its w
 in vec3 vertexBackEye;
 in vec2 vertexInverseW; // 1 / w at the front and the back
+//VTK::Scalars::Dec
 out vec4 fFront;
 out vec4 fBack;
 out vec3 fFrontEye;
@@ -198,19 +199,14 @@ void main()
   fFrontEye = vertexFrontEye;
   fBackEye = vertexBackEye;
   fInverseW = vertexInverseW;
+  //VTK::Scalars::Impl
   gl_Position = vertexClip;
 }
 )glsl";
 
-const char* FragmentFragmentShader = R"glsl(//VTK::System::Dec
-//VTK::Output::Dec
-in vec4 fFront;
-in vec4 fBack;
-in vec3 fFrontEye;
-in vec3 fBackEye;
-in vec2 fInverseW;
-//VTK::AverageTransparency::Impl
-void main()
+// The segment's colour and opacity from the front and back colour and extinction (linear
+// along it), interpolated perspective-correctly.
+const char* LinearSegmentSource = R"glsl(vec4 linearSegment()
 {
   vec4 front = fFront / fInverseW.x;
   vec4 back = fBack / fInverseW.y;
@@ -221,7 +217,7 @@ void main()
   float alpha = 1.0 - exp(-depth);
   if (alpha <= 0.0)
   {
-    discard;
+    return vec4(0.0);
   }
   float w0;
   float w1;
@@ -237,12 +233,32 @@ void main()
     w1 = max(0.0, zeta - exp(-depth));
   }
   vec3 colour = (w0 + w1) > 0.0 ? (w0 * front.rgb + w1 * back.rgb) / (w0 + w1) : front.rgb;
-  gl_FragData[0] = vec4(colour, alpha);
+  return vec4(colour, alpha);
 }
 )glsl";
 
-// PRE_INTEGRATED_COLOR: the same vertex shader, with the scalar (in the node table's units)
-// in place of the front and back colours' red.  The segment from the entry scalar to the exit
+const char* FragmentFragmentShader = R"glsl(//VTK::System::Dec
+//VTK::Output::Dec
+in vec4 fFront;
+in vec4 fBack;
+in vec3 fFrontEye;
+in vec3 fBackEye;
+in vec2 fInverseW;
+//VTK::AverageTransparency::Impl
+//VTK::LinearSegment::Impl
+void main()
+{
+  vec4 segment = linearSegment();
+  if (segment.a <= 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = segment;
+}
+)glsl";
+
+// PRE_INTEGRATED_COLOR: the same vertex shader, with the front and back scalars (in the node
+// table's units) and a flag for tetrahedra whose scalars cross a node.  The segment from the entry scalar to the exit
 // scalar is cut at every node of the table that it crosses; in each piece colour and
 // extinction are linear in the ray parameter (both transfer functions are linear in the
 // scalar there, and the scalar is linear along the ray), so each piece's emission and
@@ -256,9 +272,11 @@ in vec4 fBack;
 in vec3 fFrontEye;
 in vec3 fBackEye;
 in vec2 fInverseW;
+in vec3 fScalars; // front and back scalar over their w; > 0.5: the tetrahedron crosses nodes
 uniform sampler2D nodeTable;
 uniform int nodeCount;
 //VTK::AverageTransparency::Impl
+//VTK::LinearSegment::Impl
 float nodeScalar(int k)
 {
   return texelFetch(nodeTable, ivec2(clamp(k, 0, nodeCount - 1), 0), 0).r;
@@ -298,10 +316,10 @@ int nodesBelow(float s, bool inclusive)
   }
   return low;
 }
-void main()
+vec4 walkSegment()
 {
-  float sFront = fFront.x / fInverseW.x;
-  float sBack = fBack.x / fInverseW.y;
+  float sFront = fScalars.x / fInverseW.x;
+  float sBack = fScalars.y / fInverseW.y;
   float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
   bool up = sBack >= sFront;
   // The piece holding the entry, on the side the scalar moves to (at a jump: past it).
@@ -348,11 +366,18 @@ void main()
     v0 = pieceValue(k, edge);
   }
   float alpha = 1.0 - transmittance;
-  if (alpha <= 0.0)
+  return alpha > 0.0 ? vec4(colour / alpha, alpha) : vec4(0.0);
+}
+void main()
+{
+  // Where the tetrahedron's scalars lie within one piece of the table, its colour and
+  // extinction are linear in it: the vertices' values are exact, as with PER_FRAGMENT.
+  vec4 segment = fScalars.z > 0.5 ? walkSegment() : linearSegment();
+  if (segment.a <= 0.0)
   {
     discard;
   }
-  gl_FragData[0] = vec4(colour / alpha, alpha);
+  gl_FragData[0] = segment;
 }
 )glsl";
 
@@ -492,6 +517,8 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   // extinction), the point scalars in the table's units (s - NodeOffset) / NodeScale, and the
   // table as a texture of NodeCount x 2 texels.
   std::vector<double> Nodes;
+  std::vector<double> NodeScalars; // in the table's units
+  std::vector<char> NodeJumps;     // the node and the next share their scalar
   std::vector<double> Scalars;
   double NodeOffset = 0, NodeScale = 1;
   vtkNew<vtkTextureObject> NodeTable;
@@ -499,13 +526,33 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   double NodesLength = 0;
   void PrepareNodes(vtkDataArray* scalars, vtkVolumeProperty* property, double unit);
 
+  // Whether the transfer functions bend (or jump) over the scalars [low, high]: a node
+  // strictly inside, or a jump at either end.  Otherwise colour and extinction are linear
+  // there and the vertices' values (mapped by VTK) are exact.
+  bool CrossesNodes(double low, double high) const
+  {
+    auto k = std::lower_bound(this->NodeScalars.begin(), this->NodeScalars.end(), low);
+    for (; k != this->NodeScalars.end() && *k <= high; ++k)
+    {
+      if ((*k > low && *k < high) || this->NodeJumps[k - this->NodeScalars.begin()])
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
   int ColorMethod = WILLIAMS_MAX_COLOR; // the one drawn: PRE_INTEGRATED may fall back
   int ProgramKey = -1;
   bool WarnedNoCells = false;
   vtkTimeStamp NoScalarsReported;
   vtkUnstructuredGridBase* AnalyzedInput = nullptr; // compared only, never dereferenced
 
-  int Stride() const { return this->ProgramKey % 4 >= PER_FRAGMENT_COLOR ? 20 : 10; }
+  int Stride() const
+  {
+    const int method = this->ProgramKey % 4;
+    return method == PRE_INTEGRATED_COLOR ? 23 : (method == PER_FRAGMENT_COLOR ? 20 : 10);
+  }
 };
 
 //------------------------------------------------------------------------------
@@ -549,6 +596,16 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
     const double value = scalars->GetComponent(i, 0);
     this->Scalars[i] = std::isfinite(value) ? (value - this->NodeOffset) / this->NodeScale
                                             : std::numeric_limits<double>::quiet_NaN();
+  }
+  this->NodeScalars.resize(count);
+  this->NodeJumps.assign(count, 0);
+  for (size_t k = 0; k < count; ++k)
+  {
+    this->NodeScalars[k] = (this->Nodes[5 * k] - this->NodeOffset) / this->NodeScale;
+    if (k > 0 && this->Nodes[5 * k] == this->Nodes[5 * (k - 1)])
+    {
+      this->NodeJumps[k] = this->NodeJumps[k - 1] = 1;
+    }
   }
   ++this->NodesVersion;
 }
@@ -888,6 +945,12 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     std::string fs = preIntegrated ? PreIntegratedFragmentShader
                                    : (perFragment ? FragmentFragmentShader : PaperFragmentShader);
     vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", AverageTransparencySource);
+    vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", LinearSegmentSource);
+    if (preIntegrated)
+    {
+      vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
+      vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
+    }
     const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) + "\n";
     fs.insert(fs.find('\n'), defines);
     vtkShaderProgram* program =
@@ -1087,6 +1150,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // One tetrahedron's triangles (Shirley-Tuckman), appended to the vertex and index lists.
   std::vector<float>& vertices = internals.Vertices;
   std::vector<unsigned int>& indices = internals.Indices;
+  bool walk = false; // PRE_INTEGRATED: the tetrahedron being drawn crosses nodes of the table
   auto emitVertex = [&](const Corner& front, const Corner& back, const double colour[3],
                       const double opacity[3]) {
     const size_t base = vertices.size();
@@ -1125,9 +1189,9 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     v[11] = static_cast<float>(back.Tau * lengthScale * wb);
     if (preIntegrated)
     {
-      // The scalar in place of the red: the shader applies the transfer functions.
-      v[4] = static_cast<float>(front.Scalar * wf);
-      v[8] = static_cast<float>(back.Scalar * wb);
+      v[20] = static_cast<float>(front.Scalar * wf);
+      v[21] = static_cast<float>(back.Scalar * wb);
+      v[22] = walk ? 1.0f : 0.0f;
     }
     v[18] = static_cast<float>(wf);
     v[19] = static_cast<float>(wb);
@@ -1307,11 +1371,16 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // The near plane: clip z + w >= 0 is in front of it.  A tetrahedron crossing it is cut
   // there and its part beyond the plane drawn as up to three tetrahedra.
   auto drawTetrahedron = [&](const Corner* c[4]) {
-    if (preIntegrated &&
-      !(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
-        std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
+    if (preIntegrated)
     {
-      return; // no scalar to integrate through
+      if (!(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
+            std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
+      {
+        return; // no scalar to integrate through
+      }
+      const double low = std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
+      const double high = std::max(std::max(c[0]->Scalar, c[1]->Scalar), std::max(c[2]->Scalar, c[3]->Scalar));
+      walk = internals.CrossesNodes(low, high);
     }
     const bool constantTau =
       c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
@@ -1438,12 +1507,16 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         const char* Name;
         int Offset, Components;
       };
-      const std::vector<Attribute> attributes = perFragment
+      std::vector<Attribute> attributes = perFragment
         ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
             { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
             { "vertexInverseW", 18, 2 } }
         : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColour", 4, 3 },
             { "vertexOpacity", 7, 3 } };
+      if (preIntegrated)
+      {
+        attributes.push_back({ "vertexScalars", 20, 3 });
+      }
       for (const Attribute& a : attributes)
       {
         if (!this->Tris.VAO->AddAttributeArray(program, this->VBO, a.Name,

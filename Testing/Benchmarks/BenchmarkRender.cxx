@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Frame time (sort + render, the camera moving every frame) of vtkNNSProjectedTetrahedraMapper
-// with its defaults (exact sort, texture opacity, Williams-Max colour) against VTK's stock
+// with its defaults (exact sort, texture opacity, Williams-Max colour), with
+// PER_FRAGMENT_COLOR and with PRE_INTEGRATED_COLOR against VTK's stock
 // vtkOpenGLProjectedTetrahedraMapper (vtkCellCenterDepthSort), on the same tetrahedralised
-// wavelets and window, side by side in one run.  Prints a table of median frame seconds.
-// Needs an X display (xvfb-run -a).
+// wavelets, transfer functions (an opacity ramp with a narrow peak: five control points) and
+// window, side by side in one run.  Prints a table of median frame seconds and the ratios to
+// the stock mapper.  Needs an X display (xvfb-run -a).
 //
 //   NNSVolumeBenchmarkRender [max-tetrahedra] [frames] [window-size]
 #include "vtkNNSProjectedTetrahedraMapper.h"
@@ -56,6 +58,9 @@ double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid*
   colour->AddRGBPoint(277, 1.0, 1.0, 0.6);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(37, 0.0);
+  opacity->AddPoint(150, 0.15);
+  opacity->AddPoint(160, 0.8);
+  opacity->AddPoint(170, 0.17);
   opacity->AddPoint(277, 0.4);
   vtkNew<vtkVolumeProperty> property;
   property->SetColor(colour);
@@ -94,9 +99,10 @@ int main(int argc, char* argv[])
   const double maxCells = argc > 1 ? std::atof(argv[1]) : 1.0e6;
   const int frames = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const int size = argc > 3 ? std::max(64, std::atoi(argv[3])) : 512;
-  std::printf("| tetrahedra | mapper | median frame s | ratio to stock |\n");
-  std::printf("|---:|---|---:|---:|\n");
-  for (int m : { 13, 22, 29, 37, 46, 58 })
+  std::printf("| tetrahedra | stock s | default s | ratio | per-fragment s | ratio | "
+              "pre-integrated s | ratio |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int m : { 13, 22, 29, 40, 46, 58 })
   {
     if (5.0 * m * m * m > maxCells * 1.01)
     {
@@ -106,11 +112,17 @@ int main(int argc, char* argv[])
     const long long cells = grid->GetNumberOfCells();
     vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
     const double reference = MedianFrame(stock, grid, frames, size);
-    vtkNew<vtkNNSProjectedTetrahedraMapper> nns;
-    const double ours = MedianFrame(nns, grid, frames, size);
-    std::printf("| %lld | vtkOpenGLProjectedTetrahedraMapper | %.4f | 1.00 |\n", cells, reference);
-    std::printf("| %lld | vtkNNSProjectedTetrahedraMapper | %.4f | %.2f |\n", cells, ours,
-      ours / reference);
+    std::printf("| %lld | %.4f |", cells, reference);
+    for (int method : { vtkNNSProjectedTetrahedraMapper::WILLIAMS_MAX_COLOR,
+           vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR,
+           vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR })
+    {
+      vtkNew<vtkNNSProjectedTetrahedraMapper> nns;
+      nns->SetColorMethod(method);
+      const double ours = MedianFrame(nns, grid, frames, size);
+      std::printf(" %.4f | %.2f |", ours, ours / reference);
+    }
+    std::printf("\n");
     std::fflush(stdout);
   }
   return 0;
