@@ -272,7 +272,9 @@ in vec4 fBack;
 in vec3 fFrontEye;
 in vec3 fBackEye;
 in vec2 fInverseW;
-in vec3 fScalars; // front and back scalar over their w; > 0.5: the tetrahedron crosses nodes
+// Front and back scalar over their w; 0 where the tetrahedron's scalars lie in one piece, else
+// 2 + the piece holding its lowest scalar.
+in vec3 fScalars;
 uniform sampler2D nodeTable;
 uniform int nodeCount;
 //VTK::AverageTransparency::Impl
@@ -289,54 +291,53 @@ vec4 nodeValue(int k)
 // values to all scalars beyond the table.
 float pieceLow(int k) { return k < 0 ? -3.0e38 : nodeScalar(k); }
 float pieceHigh(int k) { return k + 1 >= nodeCount ? 3.0e38 : nodeScalar(k + 1); }
-vec4 pieceValue(int k, float s)
-{
-  float s0 = nodeScalar(k);
-  float s1 = nodeScalar(k + 1);
-  float t = (k >= 0 && k + 1 < nodeCount && s1 > s0) ? clamp((s - s0) / (s1 - s0), 0.0, 1.0) : 0.0;
-  return mix(nodeValue(k), nodeValue(k + 1), t);
-}
-// The number of nodes below s (at or below when `inclusive`): a binary search.
-int nodesBelow(float s, bool inclusive)
-{
-  int low = 0;
-  int high = nodeCount;
-  while (low < high)
-  {
-    int middle = (low + high) / 2;
-    float x = nodeScalar(middle);
-    if (inclusive ? x <= s : x < s)
-    {
-      low = middle + 1;
-    }
-    else
-    {
-      high = middle;
-    }
-  }
-  return low;
-}
-vec4 walkSegment()
+// k: the piece holding the tetrahedron's lowest scalar (found on the CPU).
+vec4 walkSegment(int k)
 {
   float sFront = fScalars.x / fInverseW.x;
   float sBack = fScalars.y / fInverseW.y;
   float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
   bool up = sBack >= sFront;
   // The piece holding the entry, on the side the scalar moves to (at a jump: past it).
-  int k = nodesBelow(sFront, up) - 1;
+  if (up)
+  {
+    while (k + 1 < nodeCount && nodeScalar(k + 1) <= sFront)
+    {
+      ++k;
+    }
+  }
+  else
+  {
+    while (k >= 0 && nodeScalar(k) >= sFront)
+    {
+      --k;
+    }
+    while (k + 1 < nodeCount && nodeScalar(k + 1) < sFront)
+    {
+      ++k;
+    }
+  }
   float span = sBack - sFront;
   vec3 colour = vec3(0.0);
   float transmittance = 1.0;
   float x0 = 0.0;
-  vec4 v0 = pieceValue(k, sFront);
+  float s0 = sFront;
   for (int step = 0; step <= nodeCount; ++step)
   {
-    float edge = up ? pieceHigh(k) : pieceLow(k);
+    float low = pieceLow(k);
+    float high = pieceHigh(k);
+    float edge = up ? high : low;
     bool last = up ? edge >= sBack : edge <= sBack;
     float x1 = last ? 1.0 : clamp((edge - sFront) / span, x0, 1.0);
-    vec4 v1 = pieceValue(k, last ? sBack : edge);
+    float s1 = last ? sBack : edge;
     if (x1 > x0)
     {
+      vec4 lowValue = nodeValue(k);
+      vec4 highValue = nodeValue(k + 1);
+      float width = high - low;
+      bool inner = k >= 0 && k + 1 < nodeCount && width > 0.0;
+      vec4 v0 = inner ? mix(lowValue, highValue, clamp((s0 - low) / width, 0.0, 1.0)) : lowValue;
+      vec4 v1 = inner ? mix(lowValue, highValue, clamp((s1 - low) / width, 0.0, 1.0)) : lowValue;
       float length = (x1 - x0) * l;
       float a = max(v0.a, 0.0) * length;
       float d = max(v1.a, 0.0) * length;
@@ -362,8 +363,8 @@ vec4 walkSegment()
       break;
     }
     x0 = x1;
+    s0 = edge;
     k += up ? 1 : -1;
-    v0 = pieceValue(k, edge);
   }
   float alpha = 1.0 - transmittance;
   return alpha > 0.0 ? vec4(colour / alpha, alpha) : vec4(0.0);
@@ -372,7 +373,7 @@ void main()
 {
   // Where the tetrahedron's scalars lie within one piece of the table, its colour and
   // extinction are linear in it: the vertices' values are exact, as with PER_FRAGMENT.
-  vec4 segment = fScalars.z > 0.5 ? walkSegment() : linearSegment();
+  vec4 segment = fScalars.z > 0.5 ? walkSegment(int(floor(fScalars.z + 0.5)) - 2) : linearSegment();
   if (segment.a <= 0.0)
   {
     discard;
@@ -1150,7 +1151,9 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // One tetrahedron's triangles (Shirley-Tuckman), appended to the vertex and index lists.
   std::vector<float>& vertices = internals.Vertices;
   std::vector<unsigned int>& indices = internals.Indices;
-  bool walk = false; // PRE_INTEGRATED: the tetrahedron being drawn crosses nodes of the table
+  // PRE_INTEGRATED: 0 where the tetrahedron being drawn lies in one piece of the table, else 2 +
+  // the piece holding its lowest scalar.
+  int walk = 0;
   auto emitVertex = [&](const Corner& front, const Corner& back, const double colour[3],
                       const double opacity[3]) {
     const size_t base = vertices.size();
@@ -1191,7 +1194,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     {
       v[20] = static_cast<float>(front.Scalar * wf);
       v[21] = static_cast<float>(back.Scalar * wb);
-      v[22] = walk ? 1.0f : 0.0f;
+      v[22] = static_cast<float>(walk);
     }
     v[18] = static_cast<float>(wf);
     v[19] = static_cast<float>(wb);
@@ -1380,7 +1383,10 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       }
       const double low = std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
       const double high = std::max(std::max(c[0]->Scalar, c[1]->Scalar), std::max(c[2]->Scalar, c[3]->Scalar));
-      walk = internals.CrossesNodes(low, high);
+      walk = internals.CrossesNodes(low, high)
+        ? 2 + static_cast<int>(std::upper_bound(internals.NodeScalars.begin(),
+                internals.NodeScalars.end(), low) - internals.NodeScalars.begin()) - 1
+        : 0;
     }
     const bool constantTau =
       c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;

@@ -23,7 +23,7 @@ COLORMAPS = {
 }
 SORTS = {"exact": "SetMethodToExact", "nns-list": "SetMethodToNNSList", "rough": "SetMethodToRough"}
 OPACITY_METHODS = {"linear": 0, "texture": 1, "exact": 2}
-COLOR_METHODS = {"average": 0, "williams-max": 1, "per-fragment": 2}
+COLOR_METHODS = {"average": 0, "williams-max": 1, "per-fragment": 2, "pre-integrated": 3}
 
 
 class UserError(Exception):
@@ -415,9 +415,11 @@ def _render(args):
 
 
 def _compare(args, grid, prop, kind, name, camera, mapper):
-    """Three panels -- VTK's stock mapper, this project, the exact CPU reference -- all of the
-    same tetrahedra (VTK's tetrahedralisation of the grid), so that they show one volume;
-    each panel's RMS error against the reference is printed."""
+    """Four panels -- VTK's stock mapper, this project, the exact CPU reference of the vertex
+    model (transfer functions applied at the vertices), the true picture (transfer functions
+    applied along the rays) -- all of the same tetrahedra (VTK's tetrahedralisation of the
+    grid), so that they show one volume; each panel's RMS error against both references is
+    printed."""
     import numpy as np
     from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
     from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLProjectedTetrahedraMapper
@@ -440,11 +442,18 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     reference, coverage = reference_image(tets, prop, camera, size=tuple(args.size),
                                           background=args.background, array=name,
                                           cell_data=(kind == "cell"), with_coverage=True)
+    # Cell scalars are constant in each cell: the vertex model is then the true picture.
+    true, true_coverage = reference_image(tets, prop, camera, size=tuple(args.size),
+                                          background=args.background, array=name,
+                                          cell_data=(kind == "cell"), with_coverage=True,
+                                          along_rays=True)
     for label, panel in (("VTK stock (vtkOpenGLProjectedTetrahedraMapper)", stock),
                          (f"nnsvolume ({mapper.GetOpacityMethodAsString()} + "
                           f"{mapper.GetColorMethodAsString()})", ours)):
-        print(f"{label}: RMS {rms_error(panel, reference, coverage):.2f} / 255 against the exact reference")
-    return np.ascontiguousarray(np.concatenate([stock, ours, reference], axis=1))
+        print(f"{label}: RMS {rms_error(panel, reference, coverage):.2f} / 255 against the exact "
+              f"reference, {rms_error(panel, true, true_coverage):.2f} / 255 against the true "
+              "transfer functions")
+    return np.ascontiguousarray(np.concatenate([stock, ours, reference, true], axis=1))
 
 
 def _positive(value):
@@ -485,7 +494,8 @@ def main(argv=None):
     render.add_argument("--color-method", choices=sorted(COLOR_METHODS), default="williams-max")
     render.add_argument("--stats", action="store_true", help="print sort and render statistics")
     render.add_argument("--compare", action="store_true",
-                        help="three panels: VTK's stock mapper, nnsvolume, the exact CPU reference")
+                        help="four panels: VTK's stock mapper, nnsvolume, the exact CPU reference "
+                             "(transfer functions at the vertices), the true transfer functions")
     render.add_argument("-q", "--quiet", action="store_true", help="no warnings or progress bar")
     args = parser.parse_args(argv)
     if args.size[0] < 1 or args.size[1] < 1 or args.size[0] > 16384 or args.size[1] > 16384:

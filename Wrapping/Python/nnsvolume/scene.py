@@ -161,8 +161,53 @@ def _average_transparency(a, d, pieces=16):
     return total
 
 
+def _along_rays(volume_property, values, s0, s1, span, chunk=200000):
+    """Intensity and optical depth of ray segments with the transfer functions applied to the
+    scalar along them (linear from s0 to s1 over length span): sub-steps of at most 1/1024 of
+    the scalar range, each with the mean colour and extinction of its ends, from a table of
+    2^16 + 1 samples of VTK's own evaluation of the functions, composited front to back."""
+    low, high = float(np.min(values)), float(np.max(values))
+    size = 65537
+    colour_table = np.zeros(3 * size)
+    opacity_table = np.zeros(size)
+    volume_property.GetRGBTransferFunction().GetTable(low, high, size, colour_table)
+    volume_property.GetScalarOpacity().GetTable(low, high, size, opacity_table)
+    colour_table = colour_table.reshape(size, 3)
+    unit = volume_property.GetScalarOpacityUnitDistance() or 1.0
+    tau_table = np.maximum(opacity_table, 0.0) / unit
+    grid_x = np.linspace(low, high, size)
+    scale = (high - low) or 1.0
+    steps = np.ceil(np.maximum(np.abs(s1 - s0) / scale * 1024,
+                               tau_table.max() * span / 0.05)).astype(np.int64)
+    steps = np.clip(steps, 1, 4096)
+    intensity = np.zeros((len(s0), 3))
+    depth = np.zeros(len(s0))
+    for begin in range(0, len(s0), chunk):
+        end = min(begin + chunk, len(s0))
+        n = steps[begin:end]
+        owner = np.repeat(np.arange(end - begin), n)
+        first = np.r_[0, np.cumsum(n)[:-1]]
+        index = np.arange(len(owner)) - first[owner]
+        a = s0[begin:end][owner]
+        b = s1[begin:end][owner]
+        fraction0 = index / n[owner]
+        fraction1 = (index + 1) / n[owner]
+        sa, sb = a + (b - a) * fraction0, a + (b - a) * fraction1
+        h = span[begin:end][owner] / n[owner]
+        tau = 0.5 * (np.interp(sa, grid_x, tau_table) + np.interp(sb, grid_x, tau_table))
+        rgb = 0.5 * np.stack([np.interp(sa, grid_x, colour_table[:, c]) +
+                              np.interp(sb, grid_x, colour_table[:, c]) for c in range(3)], 1)
+        d = tau * h
+        cumulative = np.cumsum(d)
+        before = cumulative - d - (cumulative[first] - d[first])[owner]
+        contribution = (np.exp(-before) * -np.expm1(-d))[:, None] * rgb
+        intensity[begin:end] = np.add.reduceat(contribution, first, axis=0)
+        depth[begin:end] = np.add.reduceat(d, first)
+    return intensity, depth
+
+
 def reference_image(grid, volume_property, camera, size=(400, 400), background=(0, 0, 0),
-                    array=None, cell_data=False, with_coverage=False):
+                    array=None, cell_data=False, with_coverage=False, along_rays=False):
     """The exact picture of ``grid``'s tetrahedra, computed on the CPU with numpy.
 
     For each pixel-centre ray: the emission-absorption integral through every tetrahedron
@@ -172,6 +217,9 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
     VTK_TETRA cells are used (tetrahedralise other cells first).  Returns a
     ``(height, width, 3)`` uint8 array (and the per-pixel coverage 1 - transmittance when
     ``with_coverage``).  Meant for comparisons: it is slow for large grids.
+
+    ``along_rays``: the transfer functions applied to the scalar along each ray instead (the
+    true picture when they are not linear over a cell's scalars; point scalars only).
     """
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -264,7 +312,9 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
         cols = colours[keep[t_index]][None, :].repeat(4, 0) if cell_data else colours[tet]
         taus = np.full(4, tau[keep[t_index]]) if cell_data else tau[tet]
         w0, w1 = weights(entry), weights(leave)
-        segments.append((pixel, entry, leave - entry, w0 @ cols, w0 @ taus, w1 @ cols, w1 @ taus))
+        scalar = np.full(4, values[keep[t_index]]) if cell_data else values[tet]
+        segments.append((pixel, entry, leave - entry, w0 @ cols, w0 @ taus, w1 @ cols, w1 @ taus,
+                         w0 @ scalar, w1 @ scalar))
         del ids
 
     image = np.tile(np.asarray(background, float), (width * height, 1))
@@ -277,13 +327,17 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
         t0 = np.concatenate([s[4] for s in segments])
         c1 = np.concatenate([s[5] for s in segments])
         t1 = np.concatenate([s[6] for s in segments])
-        a, d = t0 * span, t1 * span
-        depth = 0.5 * (a + d)
-        alpha = -np.expm1(-depth)
-        zeta = _average_transparency(a, d)
-        front_weight = np.maximum(0.0, 1.0 - zeta)
-        back_weight = np.maximum(0.0, zeta - np.exp(-depth))
-        intensity = front_weight[:, None] * c0 + back_weight[:, None] * c1
+        if along_rays and not cell_data:
+            s0 = np.concatenate([s[7] for s in segments])
+            s1 = np.concatenate([s[8] for s in segments])
+            intensity, depth = _along_rays(volume_property, values, s0, s1, span)
+        else:
+            a, d = t0 * span, t1 * span
+            depth = 0.5 * (a + d)
+            zeta = _average_transparency(a, d)
+            front_weight = np.maximum(0.0, 1.0 - zeta)
+            back_weight = np.maximum(0.0, zeta - np.exp(-depth))
+            intensity = front_weight[:, None] * c0 + back_weight[:, None] * c1
         # Front to back per pixel: transmittance in front of each segment.
         order = np.lexsort((entry, pixel))
         pixel, intensity, depth = pixel[order], intensity[order], depth[order]
