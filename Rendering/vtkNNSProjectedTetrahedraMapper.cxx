@@ -263,8 +263,9 @@ void main()
 // extinction are linear in the ray parameter (both transfer functions are linear in the
 // scalar there, and the scalar is linear along the ray), so each piece's emission and
 // absorption is the exact Williams-Max integral of vtkNNSRayIntegral.h; pieces are
-// composited front to back.  The table holds, per node k, its scalar in row 0 and its RGB and
-// extinction in row 1; two nodes at one scalar make a jump.
+// composited front to back.  The table is in uniform arrays (on llvmpipe far cheaper to read
+// than a texture): per node its scalar (four to a vec4) and its RGB and extinction; two nodes at
+// one scalar make a jump.  NNS_NODES, the arrays' size, is a power of two.
 const char* PreIntegratedFragmentShader = R"glsl(//VTK::System::Dec
 //VTK::Output::Dec
 in vec4 fFront;
@@ -272,20 +273,50 @@ in vec4 fBack;
 in vec3 fFrontEye;
 in vec3 fBackEye;
 in vec2 fInverseW;
-// Front and back scalar over their w; 0 where the tetrahedron's scalars lie in one piece, else
-// 2 + the piece holding its lowest scalar.
+// Front and back scalar over their w; 2 + the piece holding the tetrahedron's lowest scalar.
 in vec3 fScalars;
-uniform sampler2D nodeTable;
+uniform vec4 nodeValues[NNS_NODES];
+uniform vec4 nodeScalars[NNS_NODES / 4];
 uniform int nodeCount;
-//VTK::AverageTransparency::Impl
-//VTK::LinearSegment::Impl
+// int_x0^x1 exp(-(a x + b x^2)) dx, 4-point Gauss-Legendre.
+float transparency(float a, float b, float x0, float x1)
+{
+  float width = 0.5 * (x1 - x0);
+  float middle = 0.5 * (x1 + x0);
+  vec2 x = middle - width * vec2(0.3399810436, 0.8611363116);
+  vec2 y = middle + width * vec2(0.3399810436, 0.8611363116);
+  vec2 f = exp(-(a * x + b * x * x)) + exp(-(a * y + b * y * y));
+  return width * dot(vec2(0.6521451549, 0.3478548451), f);
+}
+// The parameter where f(x) = a x + b x^2 reaches the depth p (f increasing on [0, 1]).
+float depthToParameter(float a, float b, float p)
+{
+  return 2.0 * p / max(a + sqrt(max(0.0, a * a + 4.0 * b * p)), 1e-30);
+}
+// The Williams-Max weights of the entry and exit values of a piece whose optical depth from
+// the entry is f(x) = a x + b x^2, b = (d - a) / 2: 1 - zeta and zeta - T with zeta the mean
+// transmittance, as in vtkNNSRayIntegral.h.  Straight-line code (llvmpipe runs every branch and
+// loop of a shader for all fragments): zeta over two halves of equal optical depth up to a
+// depth of 8 (each half 4 or less: relative error below 4e-5), the rest, below e^-8, left out.
+vec2 pieceWeights(float a, float d)
+{
+  float depth = 0.5 * (a + d);
+  float b = 0.5 * (d - a);
+  float reach = min(depth, 8.0);
+  float xEnd = reach < depth ? depthToParameter(a, b, reach) : 1.0;
+  float xMiddle = min(depthToParameter(a, b, 0.5 * reach), xEnd);
+  float zeta = transparency(a, b, 0.0, xMiddle) + transparency(a, b, xMiddle, xEnd);
+  vec2 thick = vec2(max(0.0, 1.0 - zeta), max(0.0, zeta - exp(-depth)));
+  return depth < 1e-3 ? vec2(2.0 * a + d, a + 2.0 * d) / 6.0 : thick;
+}
 float nodeScalar(int k)
 {
-  return texelFetch(nodeTable, ivec2(clamp(k, 0, nodeCount - 1), 0), 0).r;
+  int i = clamp(k, 0, nodeCount - 1);
+  return nodeScalars[i / 4][i % 4];
 }
 vec4 nodeValue(int k)
 {
-  return texelFetch(nodeTable, ivec2(clamp(k, 0, nodeCount - 1), 1), 0);
+  return nodeValues[clamp(k, 0, nodeCount - 1)];
 }
 // Piece k runs from node k to node k + 1; piece -1 and piece nodeCount - 1 extend the end
 // values to all scalars beyond the table.
@@ -322,18 +353,19 @@ vec4 walkSegment(int k)
   float transmittance = 1.0;
   float x0 = 0.0;
   float s0 = sFront;
+  // Each piece shares a node with the one before: one scalar and one value fetched per piece.
+  float low = pieceLow(k);
+  float high = pieceHigh(k);
+  vec4 lowValue = nodeValue(k);
+  vec4 highValue = nodeValue(k + 1);
   for (int step = 0; step <= nodeCount; ++step)
   {
-    float low = pieceLow(k);
-    float high = pieceHigh(k);
     float edge = up ? high : low;
     bool last = up ? edge >= sBack : edge <= sBack;
     float x1 = last ? 1.0 : clamp((edge - sFront) / span, x0, 1.0);
     float s1 = last ? sBack : edge;
     if (x1 > x0)
     {
-      vec4 lowValue = nodeValue(k);
-      vec4 highValue = nodeValue(k + 1);
       float width = high - low;
       bool inner = k >= 0 && k + 1 < nodeCount && width > 0.0;
       vec4 v0 = inner ? mix(lowValue, highValue, clamp((s0 - low) / width, 0.0, 1.0)) : lowValue;
@@ -341,22 +373,9 @@ vec4 walkSegment(int k)
       float length = (x1 - x0) * l;
       float a = max(v0.a, 0.0) * length;
       float d = max(v1.a, 0.0) * length;
-      float depth = 0.5 * (a + d);
-      float w0;
-      float w1;
-      if (depth < 1e-3)
-      {
-        w0 = (2.0 * a + d) / 6.0;
-        w1 = (a + 2.0 * d) / 6.0;
-      }
-      else
-      {
-        float zeta = averageTransparency(a, d);
-        w0 = max(0.0, 1.0 - zeta);
-        w1 = max(0.0, zeta - exp(-depth));
-      }
-      colour += transmittance * (w0 * v0.rgb + w1 * v1.rgb);
-      transmittance *= exp(-depth);
+      vec2 w = pieceWeights(a, d);
+      colour += transmittance * (w.x * v0.rgb + w.y * v1.rgb);
+      transmittance *= exp(-0.5 * (a + d));
     }
     if (last)
     {
@@ -364,16 +383,29 @@ vec4 walkSegment(int k)
     }
     x0 = x1;
     s0 = edge;
-    k += up ? 1 : -1;
+    if (up)
+    {
+      ++k;
+      low = high;
+      high = pieceHigh(k);
+      lowValue = highValue;
+      highValue = nodeValue(k + 1);
+    }
+    else
+    {
+      --k;
+      high = low;
+      low = pieceLow(k);
+      highValue = lowValue;
+      lowValue = nodeValue(k);
+    }
   }
   float alpha = 1.0 - transmittance;
   return alpha > 0.0 ? vec4(colour / alpha, alpha) : vec4(0.0);
 }
 void main()
 {
-  // Where the tetrahedron's scalars lie within one piece of the table, its colour and
-  // extinction are linear in it: the vertices' values are exact, as with PER_FRAGMENT.
-  vec4 segment = fScalars.z > 0.5 ? walkSegment(int(floor(fScalars.z + 0.5)) - 2) : linearSegment();
+  vec4 segment = walkSegment(int(floor(fScalars.z + 0.5)) - 2);
   if (segment.a <= 0.0)
   {
     discard;
@@ -522,9 +554,11 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   std::vector<char> NodeJumps;     // the node and the next share their scalar
   std::vector<double> Scalars;
   double NodeOffset = 0, NodeScale = 1;
-  vtkNew<vtkTextureObject> NodeTable;
+  std::vector<float> NodeValues;  // RGB, extinction per unit of the longest edge
+  std::vector<float> NodeScalars4; // the scalars, four to a vec4
   int NodesVersion = 0, NodesUploaded = -1;
   double NodesLength = 0;
+  bool WarnedTooManyNodes = false;
   void PrepareNodes(vtkDataArray* scalars, vtkVolumeProperty* property, double unit);
 
   // Whether the transfer functions bend (or jump) over the scalars [low, high]: a node
@@ -609,6 +643,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
     }
   }
   ++this->NodesVersion;
+  this->WarnedTooManyNodes = false;
 }
 
 //------------------------------------------------------------------------------
@@ -677,7 +712,6 @@ void vtkNNSProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window
   {
     this->Internals->Table1D->ReleaseGraphicsResources(window);
     this->Internals->Table2D->ReleaseGraphicsResources(window);
-    this->Internals->NodeTable->ReleaseGraphicsResources(window);
     this->Internals->NodesUploaded = -1;
     this->Internals->TableSize = 0;
     this->Internals->ProgramKey = -1;
@@ -936,10 +970,38 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   }
 
   // The shader program of the methods.
-  const int colourMethod = internals.ColorMethod;
+  int colourMethod = internals.ColorMethod;
+  // PRE_INTEGRATED: the node table's uniform arrays, a power of two of nodes (a program for
+  // each), within the fragment shader's uniforms (at least 1024 components by OpenGL 3.2).
+  int nodeCapacity = 16;
+  if (colourMethod == PRE_INTEGRATED_COLOR)
+  {
+    while (nodeCapacity < static_cast<int>(internals.Nodes.size() / 5))
+    {
+      nodeCapacity *= 2;
+    }
+    GLint vectors = 0;
+    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &vectors);
+    if (nodeCapacity + nodeCapacity / 4 + 32 > vectors)
+    {
+      if (!internals.WarnedTooManyNodes)
+      {
+        vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: " << internals.Nodes.size() / 5
+                        << " transfer function nodes are more than this OpenGL's fragment "
+                           "shader holds; drawing with PER_FRAGMENT_COLOR.");
+        internals.WarnedTooManyNodes = true;
+      }
+      colourMethod = PER_FRAGMENT_COLOR;
+    }
+  }
   const bool perFragment = colourMethod >= PER_FRAGMENT_COLOR;
   const bool preIntegrated = colourMethod == PRE_INTEGRATED_COLOR;
-  const int key = 4 * this->OpacityMethod + colourMethod;
+  int capacityIndex = 0;
+  while ((16 << capacityIndex) < nodeCapacity)
+  {
+    ++capacityIndex;
+  }
+  const int key = 4 * (3 * capacityIndex + this->OpacityMethod) + colourMethod;
   if (!this->Tris.Program || internals.ProgramKey != key)
   {
     std::string vs = perFragment ? FragmentVertexShader : PaperVertexShader;
@@ -952,7 +1014,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
       vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
     }
-    const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) + "\n";
+    const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) +
+      "\n#define NNS_NODES " + std::to_string(nodeCapacity) + "\n";
     fs.insert(fs.find('\n'), defines);
     vtkShaderProgram* program =
       window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
@@ -1043,31 +1106,25 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     const int count = static_cast<int>(internals.Nodes.size() / 5);
     if (internals.NodesUploaded != internals.NodesVersion || internals.NodesLength != lengthScale)
     {
-      // Row 0: the node's scalar in the table's units; row 1: RGB and the extinction per
-      // unit of lengthScale (the shader's lengths are in those units).
-      std::vector<float> texels(8 * static_cast<size_t>(std::max(count, 1)), 0.0f);
+      // Extinctions per unit of lengthScale: the shader's lengths are in those units.
+      internals.NodeValues.assign(4 * static_cast<size_t>(nodeCapacity), 0.0f);
+      internals.NodeScalars4.assign(static_cast<size_t>(nodeCapacity), 0.0f);
       for (int k = 0; k < count; ++k)
       {
         const double* node = internals.Nodes.data() + 5 * k;
-        texels[4 * k] = static_cast<float>((node[0] - internals.NodeOffset) / internals.NodeScale);
-        float* value = texels.data() + 4 * (count + k);
+        internals.NodeScalars4[k] =
+          static_cast<float>((node[0] - internals.NodeOffset) / internals.NodeScale);
         for (int c = 0; c < 3; ++c)
         {
-          value[c] = static_cast<float>(node[1 + c]);
+          internals.NodeValues[4 * k + c] = static_cast<float>(node[1 + c]);
         }
-        value[3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
+        internals.NodeValues[4 * k + 3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
       }
-      internals.NodeTable->SetContext(window);
-      internals.NodeTable->SetWrapS(vtkTextureObject::ClampToEdge);
-      internals.NodeTable->SetWrapT(vtkTextureObject::ClampToEdge);
-      internals.NodeTable->SetMinificationFilter(vtkTextureObject::Nearest);
-      internals.NodeTable->SetMagnificationFilter(vtkTextureObject::Nearest);
-      internals.NodeTable->Create2DFromRaw(std::max(count, 1), 2, 4, VTK_FLOAT, texels.data());
       internals.NodesUploaded = internals.NodesVersion;
       internals.NodesLength = lengthScale;
     }
-    internals.NodeTable->Activate();
-    program->SetUniformi("nodeTable", internals.NodeTable->GetTextureUnit());
+    program->SetUniform4fv("nodeValues", nodeCapacity, internals.NodeValues.data());
+    program->SetUniform4fv("nodeScalars", nodeCapacity / 4, internals.NodeScalars4.data());
     program->SetUniformi("nodeCount", count);
   }
   if (sampled)
@@ -1383,10 +1440,9 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       }
       const double low = std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
       const double high = std::max(std::max(c[0]->Scalar, c[1]->Scalar), std::max(c[2]->Scalar, c[3]->Scalar));
-      walk = internals.CrossesNodes(low, high)
-        ? 2 + static_cast<int>(std::upper_bound(internals.NodeScalars.begin(),
-                internals.NodeScalars.end(), low) - internals.NodeScalars.begin()) - 1
-        : 0;
+      (void)high;
+      walk = 2 + static_cast<int>(std::upper_bound(internals.NodeScalars.begin(),
+                   internals.NodeScalars.end(), low) - internals.NodeScalars.begin()) - 1;
     }
     const bool constantTau =
       c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
@@ -1601,10 +1657,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     internals.Table1D->Deactivate();
     internals.Table2D->Deactivate();
   }
-  if (preIntegrated)
-  {
-    internals.NodeTable->Deactivate();
-  }
+
   if (framebuffer)
   {
     framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());

@@ -29,6 +29,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -47,6 +48,19 @@ vtkRenderWindow* Window(int size)
     window->SetSize(size, size);
   }
   return window;
+}
+
+// Wall-clock seconds; with NNS_BENCHMARK_CPU set, the process's CPU seconds (all threads,
+// llvmpipe's included), which other programs on a shared machine disturb less.
+double Now()
+{
+  if (std::getenv("NNS_BENCHMARK_CPU"))
+  {
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  }
+  return vtkTimerLog::GetUniversalTime();
 }
 
 double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, int frames,
@@ -84,9 +98,9 @@ double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid*
     renderer->GetActiveCamera()->Elevation(7);
     renderer->GetActiveCamera()->OrthogonalizeViewUp();
     renderer->ResetCameraClippingRange();
-    const double start = vtkTimerLog::GetUniversalTime();
+    const double start = Now();
     window->Render();
-    seconds.push_back(vtkTimerLog::GetUniversalTime() - start);
+    seconds.push_back(Now() - start);
   }
   window->RemoveRenderer(renderer);
   std::sort(seconds.begin(), seconds.end());
