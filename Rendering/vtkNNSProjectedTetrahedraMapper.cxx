@@ -278,15 +278,13 @@ in vec3 fScalars;
 uniform vec4 nodeValues[NNS_NODES];
 uniform vec4 nodeScalars[NNS_NODES / 4];
 uniform int nodeCount;
-// int_x0^x1 exp(-(a x + b x^2)) dx, 4-point Gauss-Legendre.
+// int_x0^x1 exp(-(a x + b x^2)) dx, 3-point Gauss-Legendre.
 float transparency(float a, float b, float x0, float x1)
 {
   float width = 0.5 * (x1 - x0);
-  float middle = 0.5 * (x1 + x0);
-  vec2 x = middle - width * vec2(0.3399810436, 0.8611363116);
-  vec2 y = middle + width * vec2(0.3399810436, 0.8611363116);
-  vec2 f = exp(-(a * x + b * x * x)) + exp(-(a * y + b * y * y));
-  return width * dot(vec2(0.6521451549, 0.3478548451), f);
+  vec3 x = 0.5 * (x1 + x0) + width * vec3(-0.7745966692, 0.0, 0.7745966692);
+  vec3 f = exp(-(a * x + b * x * x));
+  return width * dot(vec3(0.5555555556, 0.8888888889, 0.5555555556), f);
 }
 // The parameter where f(x) = a x + b x^2 reaches the depth p (f increasing on [0, 1]).
 float depthToParameter(float a, float b, float p)
@@ -297,7 +295,8 @@ float depthToParameter(float a, float b, float p)
 // the entry is f(x) = a x + b x^2, b = (d - a) / 2: 1 - zeta and zeta - T with zeta the mean
 // transmittance, as in vtkNNSRayIntegral.h.  Straight-line code (llvmpipe runs every branch and
 // loop of a shader for all fragments): zeta over two halves of equal optical depth up to a
-// depth of 8 (each half 4 or less: relative error below 4e-5), the rest, below e^-8, left out.
+// depth of 8 (each half 4 or less: relative error below 2e-3, at most 0.15/255 of colour,
+// far less on thinner pieces), the rest, below e^-8, left out.
 vec2 pieceWeights(float a, float d)
 {
   float depth = 0.5 * (a + d);
@@ -330,23 +329,15 @@ vec4 walkSegment(int k)
   float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
   bool up = sBack >= sFront;
   // The piece holding the entry, on the side the scalar moves to (at a jump: past it).
-  if (up)
+  // Up: the last node at or below sFront; down: the last one below it (k starts at or below
+  // both, but for down where sFront is k's own scalar).
+  if (!up && k >= 0 && nodeScalar(k) >= sFront)
   {
-    while (k + 1 < nodeCount && nodeScalar(k + 1) <= sFront)
-    {
-      ++k;
-    }
+    k = -1;
   }
-  else
+  while (k + 1 < nodeCount && (up ? nodeScalar(k + 1) <= sFront : nodeScalar(k + 1) < sFront))
   {
-    while (k >= 0 && nodeScalar(k) >= sFront)
-    {
-      --k;
-    }
-    while (k + 1 < nodeCount && nodeScalar(k + 1) < sFront)
-    {
-      ++k;
-    }
+    ++k;
   }
   float span = sBack - sFront;
   vec3 colour = vec3(0.0);
@@ -1240,7 +1231,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     const double wf = lengthScale / front.Clip[3], wb = lengthScale / back.Clip[3];
     for (int k = 0; k < 3; ++k)
     {
-      v[4 + k] = static_cast<float>(front.Colour[k] * wf);
+      v[4 + k] = static_cast<float>(front.Colour[k] * wf); // unused by PRE_INTEGRATED
       v[8 + k] = static_cast<float>(back.Colour[k] * wb);
       v[12 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
       v[15 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
@@ -1569,16 +1560,15 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         const char* Name;
         int Offset, Components;
       };
-      std::vector<Attribute> attributes = perFragment
+      const std::vector<Attribute> attributes = preIntegrated
+        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 12, 3 },
+            { "vertexBackEye", 15, 3 }, { "vertexInverseW", 18, 2 }, { "vertexScalars", 20, 3 } }
+        : perFragment
         ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
             { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
             { "vertexInverseW", 18, 2 } }
         : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColour", 4, 3 },
             { "vertexOpacity", 7, 3 } };
-      if (preIntegrated)
-      {
-        attributes.push_back({ "vertexScalars", 20, 3 });
-      }
       for (const Attribute& a : attributes)
       {
         if (!this->Tris.VAO->AddAttributeArray(program, this->VBO, a.Name,

@@ -224,15 +224,22 @@ int TestNNSPreIntegrated(int, char*[])
   {
     const char* Name;
     vtkSmartPointer<vtkPiecewiseFunction> Opacity;
+    double Unit;
   };
   const std::vector<Case> cases = {
-    { "tent 6% wide at 55%, peak 1", Opacity(low, high, { { 0.52, 0 }, { 0.55, 1 }, { 0.58, 0 } }) },
+    { "tent 6% wide at 55%, peak 1", Opacity(low, high, { { 0.52, 0 }, { 0.55, 1 }, { 0.58, 0 } }),
+      unit },
     { "two bands (0.6 at 35%, 0.9 at 70%)",
       Opacity(low, high,
         { { 0.31, 0 }, { 0.33, 0.6 }, { 0.37, 0.6 }, { 0.39, 0 }, { 0.66, 0 }, { 0.68, 0.9 },
-          { 0.72, 0.9 }, { 0.74, 0 } }) },
-    { "linear ramp 0 to 0.6", Opacity(low, high, { { 0, 0 }, { 1, 0.6 } }) },
-    { "step 0.05 to 0.5 at 50%", Opacity(low, high, { { 0, 0.05 }, { 0.5, 0.05 }, { 0.5, 0.5 }, { 1, 0.5 } }) },
+          { 0.72, 0.9 }, { 0.74, 0 } }),
+      unit },
+    { "linear ramp 0 to 0.6", Opacity(low, high, { { 0, 0 }, { 1, 0.6 } }), unit },
+    { "step 0.05 to 0.5 at 50%",
+      Opacity(low, high, { { 0, 0.05 }, { 0.5, 0.05 }, { 0.5, 0.5 }, { 1, 0.5 } }), unit },
+    // Optically thick: up to 10 optical depths in one tetrahedron.
+    { "thick band 40-60% (unit distance 0.1)",
+      Opacity(low, high, { { 0.4, 0 }, { 0.45, 1 }, { 0.55, 1 }, { 0.6, 0 } }), 0.1 },
   };
   const int methods[4] = { vtkNNSProjectedTetrahedraMapper::AVERAGE_COLOR,
     vtkNNSProjectedTetrahedraMapper::WILLIAMS_MAX_COLOR,
@@ -259,7 +266,7 @@ int TestNNSPreIntegrated(int, char*[])
               "per-fragment | pre-integrated |\n|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases)
   {
-    auto property = nnsrenderscenes::MakeProperty(colour, c.Opacity, unit);
+    auto property = nnsrenderscenes::MakeProperty(colour, c.Opacity, c.Unit);
     for (int view = 0; view < 2; ++view)
     {
       auto camera = nnsrenderscenes::SceneCamera(grid, view ? -55 : 30, view ? 35 : 20, view == 1);

@@ -49,6 +49,7 @@
           <Entry value="0" text="Average (Shirley-Tuckman)" />
           <Entry value="1" text="Williams-Max" />
           <Entry value="2" text="Per fragment (exact)" />
+          <Entry value="3" text="Pre-integrated (exact transfer function)" />
         </EnumerationDomain>
       </IntVectorProperty>
     </RepresentationProxy>
