@@ -276,7 +276,7 @@ class CommandLine(unittest.TestCase):
         code, out, err = run("render", "--compare", "--size", "120", "100", "--unit-distance", "0.05",
                              "-o", output, "-q")
         self.assertEqual(code, 0, err)
-        self.assertEqual(read_png(output).shape[:2], (100, 360))
+        self.assertEqual(read_png(output).shape[:2], (100, 480))  # four panels
         errors = [float(line.split("RMS")[1].split("/")[0]) for line in out.splitlines() if "RMS" in line]
         self.assertEqual(len(errors), 2)
         self.assertLess(errors[1], errors[0])  # nnsvolume closer to the reference than VTK's stock
@@ -315,6 +315,52 @@ class Helpers(unittest.TestCase):
             scene.make_volume = original
         self.assertLess(nnsvolume.rms_error(pixels, reference, coverage), 1.5)
         self.assertGreater(nnsvolume.rms_error(np.zeros_like(pixels), reference, coverage), 20)
+
+    def test_true_transfer_function_reference(self):
+        """reference_image(along_rays=True): the exact model where the functions are linear,
+        and with a narrow opacity peak the picture PRE_INTEGRATED_COLOR draws."""
+        wavelet = vtk.vtkRTAnalyticSource()
+        wavelet.SetWholeExtent(0, 5, 0, 5, 0, 5)
+        wavelet.SetCenter(2.5, 2.5, 2.5)
+        tetrahedra = vtk.vtkDataSetTriangleFilter()
+        tetrahedra.SetInputConnection(wavelet.GetOutputPort())
+        tetrahedra.Update()
+        grid = tetrahedra.GetOutput()
+        camera = vtk.vtkCamera()
+        camera.SetFocalPoint(2.5, 2.5, 2.5)
+        camera.SetPosition(2.5, -16, 7)
+        camera.SetViewUp(0, 0, 1)
+        camera.SetClippingRange(4, 40)
+        volume = nnsvolume.scene.make_volume(grid, unit_distance=1.0)
+        prop = volume.GetProperty()
+        low, high = grid.GetPointData().GetScalars().GetRange()
+        linear = vtk.vtkColorTransferFunction()  # the default colour map bends: a linear one
+        linear.AddRGBPoint(low, 0.1, 0.2, 0.8)
+        linear.AddRGBPoint(high, 0.9, 0.6, 0.1)
+        prop.SetColor(linear)
+        exact = nnsvolume.reference_image(grid, prop, camera, size=(100, 100))
+        along = nnsvolume.reference_image(grid, prop, camera, size=(100, 100), along_rays=True)
+        self.assertLessEqual(np.abs(exact.astype(int) - along.astype(int)).max(), 1)
+        peak = vtk.vtkPiecewiseFunction()
+        for t, value in ((0.5, 0.0), (0.55, 1.0), (0.6, 0.0)):
+            peak.AddPoint(low + t * (high - low), value)
+        prop.SetScalarOpacity(peak)
+        true, coverage = nnsvolume.reference_image(grid, prop, camera, size=(100, 100),
+                                                   with_coverage=True, along_rays=True)
+        vertex = nnsvolume.reference_image(grid, prop, camera, size=(100, 100))
+        self.assertGreater(nnsvolume.rms_error(vertex, true, coverage), 5)
+        renderer = vtk.vtkRenderer()
+        renderer.AddVolume(volume)
+        renderer.SetActiveCamera(camera)
+        window = vtk.vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        window.SetMultiSamples(0)
+        window.SetSize(100, 100)
+        window.AddRenderer(renderer)
+        volume.GetMapper().SetColorMethodToPreIntegrated()
+        window.Render()
+        pixels = nnsvolume.scene.grab_window(window)
+        self.assertLess(nnsvolume.rms_error(pixels, true, coverage), 1.5)
 
 
 if __name__ == "__main__":
