@@ -42,9 +42,11 @@
           <Entry value="2" text="Exact" />
         </EnumerationDomain>
       </IntVectorProperty>
-      <IntVectorProperty name="ColorMethod" command="SetColorMethod" default_values="1"
+      <IntVectorProperty name="ColorMethod" command="SetColorMethod" default_values="3"
         number_of_elements="1">
-        <Documentation>Colour at the thick vertex, or per fragment.</Documentation>
+        <Documentation>Colour at the thick vertex, per fragment, or pre-integrated: the
+          transfer functions applied along each ray (exact for piecewise-linear functions;
+          the default, see the README's error and speed tables).</Documentation>
         <EnumerationDomain name="enum">
           <Entry value="0" text="Average (Shirley-Tuckman)" />
           <Entry value="1" text="Williams-Max" />

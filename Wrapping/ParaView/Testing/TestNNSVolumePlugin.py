@@ -111,13 +111,19 @@ def grab(representation_type, setup=None):
     return display, pixels.astype(float)
 
 
+defaults = []
+
+
 def nns_setup(display):
+    defaults.append(display.GetProperty("ColorMethod").GetData())
     display.SortMethod = "Exact"
     display.OpacityMethod = "Texture lookup"
     display.ColorMethod = "Williams-Max"
 
 
 display, nns = grab("NNS Volume", nns_setup)
+if defaults != ["Pre-integrated (exact transfer function)"]:
+    fail("the NNS Volume representation's default colour method is %s" % defaults)
 # The representation (and so the mapper) that drew it.
 nns_vtk = display.GetClientSideObject().GetActiveRepresentation()
 if nns_vtk.GetClassName() != "vtkNNSUnstructuredGridVolumeRepresentation":
@@ -153,6 +159,9 @@ display.ColorMethod = "Per fragment (exact)"
 if methods() != (2, 1, 2):
     fail("SortMethod = Rough, ColorMethod = Per fragment did not reach the mapper: %s"
          % str(methods()))
+display.ColorMethod = "Pre-integrated (exact transfer function)"
+if methods()[2] != 3:
+    fail("ColorMethod = Pre-integrated did not reach the mapper: %s" % str(methods()))
 display.SortMethod = "Exact"
 display.ColorMethod = "Williams-Max"
 Delete(display)

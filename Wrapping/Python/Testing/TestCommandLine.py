@@ -279,7 +279,10 @@ class CommandLine(unittest.TestCase):
         self.assertEqual(read_png(output).shape[:2], (100, 480))  # four panels
         errors = [float(line.split("RMS")[1].split("/")[0]) for line in out.splitlines() if "RMS" in line]
         self.assertEqual(len(errors), 2)
-        self.assertLess(errors[1], errors[0])  # nnsvolume closer to the reference than VTK's stock
+        # Against the true transfer functions: nnsvolume (pre-integrated, the default) closer
+        # than VTK's stock mapper.
+        true = [float(line.split(", ")[-1].split("/")[0]) for line in out.splitlines() if "RMS" in line]
+        self.assertLess(true[1], true[0])
 
 
 class Helpers(unittest.TestCase):

@@ -491,7 +491,10 @@ def main(argv=None):
                         metavar=("R", "G", "B"))
     render.add_argument("--sort", choices=sorted(SORTS), default="exact")
     render.add_argument("--opacity-method", choices=sorted(OPACITY_METHODS), default="texture")
-    render.add_argument("--color-method", choices=sorted(COLOR_METHODS), default="williams-max")
+    # Pre-integrated by default: exact for any piecewise-linear transfer function (0.29/255
+    # RMS against the true picture where the vertex methods are off by 2-38/255), at about
+    # 1.5x the stock mapper's frame time (README: the error and speed tables).
+    render.add_argument("--color-method", choices=sorted(COLOR_METHODS), default="pre-integrated")
     render.add_argument("--stats", action="store_true", help="print sort and render statistics")
     render.add_argument("--compare", action="store_true",
                         help="four panels: VTK's stock mapper, nnsvolume, the exact CPU reference "
