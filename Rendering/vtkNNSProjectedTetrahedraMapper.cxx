@@ -577,7 +577,7 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   int Stride() const
   {
     const int method = this->ProgramKey % 4;
-    return method == PRE_INTEGRATED_COLOR ? 23 : (method == PER_FRAGMENT_COLOR ? 20 : 10);
+    return method == PRE_INTEGRATED_COLOR ? 15 : (method == PER_FRAGMENT_COLOR ? 20 : 10);
   }
 };
 
@@ -1229,21 +1229,30 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     // it, and the 1 / w times it, so that every attribute is of order one in float whatever
     // the scale of the grid (1e30 as well as 1e-30); the shader divides by 1 / w.
     const double wf = lengthScale / front.Clip[3], wb = lengthScale / back.Clip[3];
+    if (preIntegrated)
+    {
+      // No colours: the front and back points, 1 / w, the scalars and the start piece.
+      for (int k = 0; k < 3; ++k)
+      {
+        v[4 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
+        v[7 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
+      }
+      v[10] = static_cast<float>(wf);
+      v[11] = static_cast<float>(wb);
+      v[12] = static_cast<float>(front.Scalar * wf);
+      v[13] = static_cast<float>(back.Scalar * wb);
+      v[14] = static_cast<float>(walk);
+      return;
+    }
     for (int k = 0; k < 3; ++k)
     {
-      v[4 + k] = static_cast<float>(front.Colour[k] * wf); // unused by PRE_INTEGRATED
+      v[4 + k] = static_cast<float>(front.Colour[k] * wf);
       v[8 + k] = static_cast<float>(back.Colour[k] * wb);
       v[12 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
       v[15 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
     }
     v[7] = static_cast<float>(front.Tau * lengthScale * wf);
     v[11] = static_cast<float>(back.Tau * lengthScale * wb);
-    if (preIntegrated)
-    {
-      v[20] = static_cast<float>(front.Scalar * wf);
-      v[21] = static_cast<float>(back.Scalar * wb);
-      v[22] = static_cast<float>(walk);
-    }
     v[18] = static_cast<float>(wf);
     v[19] = static_cast<float>(wb);
   };
@@ -1561,8 +1570,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         int Offset, Components;
       };
       const std::vector<Attribute> attributes = preIntegrated
-        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 12, 3 },
-            { "vertexBackEye", 15, 3 }, { "vertexInverseW", 18, 2 }, { "vertexScalars", 20, 3 } }
+        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 4, 3 },
+            { "vertexBackEye", 7, 3 }, { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 3 } }
         : perFragment
         ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
             { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
