@@ -278,14 +278,6 @@ in vec3 fScalars;
 uniform vec4 nodeValues[NNS_NODES];
 uniform vec4 nodeScalars[NNS_NODES / 4];
 uniform int nodeCount;
-// int_x0^x1 exp(-(a x + b x^2)) dx, 3-point Gauss-Legendre.
-float transparency(float a, float b, float x0, float x1)
-{
-  float width = 0.5 * (x1 - x0);
-  vec3 x = 0.5 * (x1 + x0) + width * vec3(-0.7745966692, 0.0, 0.7745966692);
-  vec3 f = exp(-(a * x + b * x * x));
-  return width * dot(vec3(0.5555555556, 0.8888888889, 0.5555555556), f);
-}
 // The parameter where f(x) = a x + b x^2 reaches the depth p (f increasing on [0, 1]).
 float depthToParameter(float a, float b, float p)
 {
@@ -294,18 +286,30 @@ float depthToParameter(float a, float b, float p)
 // The Williams-Max weights of the entry and exit values of a piece whose optical depth from
 // the entry is f(x) = a x + b x^2, b = (d - a) / 2: 1 - zeta and zeta - T with zeta the mean
 // transmittance, as in vtkNNSRayIntegral.h.  Straight-line code (llvmpipe runs every branch and
-// loop of a shader for all fragments): zeta over two halves of equal optical depth up to a
-// depth of 8 (each half 4 or less: relative error below 2e-3, at most 0.15/255 of colour,
-// far less on thinner pieces), the rest, below e^-8, left out.
+// loop of a shader for all fragments, so fewer operations beat branches for special cases):
+// zeta by Simpson's rule on 8 intervals up to the depth 8 (the rest, below e^-8, left out),
+// the integrand at equally spaced points from two exponentials by the recurrence
+// e^-f(x + h) = e^-f(x) e^-(a h + b h^2) e^-(2 b h^2 x / h); relative error below 6e-3 on
+// the thickest pieces, 2e-6 on pieces of optical depth 1 or less.
 vec2 pieceWeights(float a, float d)
 {
   float depth = 0.5 * (a + d);
   float b = 0.5 * (d - a);
-  float reach = min(depth, 8.0);
-  float xEnd = reach < depth ? depthToParameter(a, b, reach) : 1.0;
-  float xMiddle = min(depthToParameter(a, b, 0.5 * reach), xEnd);
-  float zeta = transparency(a, b, 0.0, xMiddle) + transparency(a, b, xMiddle, xEnd);
-  vec2 thick = vec2(max(0.0, 1.0 - zeta), max(0.0, zeta - exp(-depth)));
+  float xEnd = depth > 8.0 ? depthToParameter(a, b, 8.0) : 1.0;
+  float h = 0.125 * xEnd;
+  float step = exp(-(a * h + b * h * h));
+  float bend = exp(-2.0 * b * h * h);
+  float value = 1.0;
+  float sum = 1.0;
+  for (int i = 1; i <= 8; ++i)
+  {
+    value *= step;
+    step *= bend;
+    sum += (i == 8 ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * value;
+  }
+  float zeta = sum * h / 3.0;
+  float transmittance = exp(-depth);
+  vec2 thick = vec2(max(0.0, 1.0 - zeta), max(0.0, zeta - transmittance));
   return depth < 1e-3 ? vec2(2.0 * a + d, a + 2.0 * d) / 6.0 : thick;
 }
 float nodeScalar(int k)
@@ -374,22 +378,17 @@ vec4 walkSegment(int k)
     }
     x0 = x1;
     s0 = edge;
-    if (up)
-    {
-      ++k;
-      low = high;
-      high = pieceHigh(k);
-      lowValue = highValue;
-      highValue = nodeValue(k + 1);
-    }
-    else
-    {
-      --k;
-      high = low;
-      low = pieceLow(k);
-      highValue = lowValue;
-      lowValue = nodeValue(k);
-    }
+    // The next node along: its scalar and value (two fetches).
+    k += up ? 1 : -1;
+    int next = up ? k + 1 : k;
+    float nextScalar = next < 0 ? -3.0e38 : (next >= nodeCount ? 3.0e38 : nodeScalar(next));
+    vec4 nextValue = nodeValue(next);
+    float oldLow = low;
+    vec4 oldLowValue = lowValue;
+    low = up ? high : nextScalar;
+    high = up ? nextScalar : oldLow;
+    lowValue = up ? highValue : nextValue;
+    highValue = up ? nextValue : oldLowValue;
   }
   float alpha = 1.0 - transmittance;
   return alpha > 0.0 ? vec4(colour / alpha, alpha) : vec4(0.0);

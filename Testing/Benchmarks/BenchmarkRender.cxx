@@ -7,7 +7,7 @@
 // window, side by side in one run.  Prints a table of median frame seconds and the ratios to
 // the stock mapper.  Needs an X display (xvfb-run -a).
 //
-//   NNSVolumeBenchmarkRender [max-tetrahedra] [frames] [window-size]
+//   NNSVolumeBenchmarkRender [max-tetrahedra] [frames] [window-size] [min-tetrahedra]
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "NNSBenchmarkData.h"
@@ -113,6 +113,7 @@ int main(int argc, char* argv[])
   const double maxCells = argc > 1 ? std::atof(argv[1]) : 1.0e6;
   const int frames = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const int size = argc > 3 ? std::max(64, std::atoi(argv[3])) : 512;
+  const double minCells = argc > 4 ? std::atof(argv[4]) : 0.0;
   std::printf("| tetrahedra | stock s | default s | ratio | per-fragment s | ratio | "
               "pre-integrated s | ratio |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -121,6 +122,10 @@ int main(int argc, char* argv[])
     if (5.0 * m * m * m > maxCells * 1.01)
     {
       break;
+    }
+    if (5.0 * m * m * m < minCells * 0.99)
+    {
+      continue;
     }
     auto grid = nnsbenchmark::MakeWavelet(m);
     const long long cells = grid->GetNumberOfCells();
