@@ -30,9 +30,11 @@
  *   segment is cut at every control point its scalar range crosses, colour and extinction
  *   are linear in each piece, and each piece's Williams-Max integral is composited front to
  *   back (as Moreland and Angel 2004's partial pre-integration, without its table).  The
- *   control points of both functions go to the shader as one sorted 1-D table (scalars
- *   with the RGB and extinction there; two entries at a jump), so discontinuous functions
- *   and functions with many points are exact.  Functions that are not piecewise linear
+ *   control points of both functions go to the shader as one sorted table in uniform arrays
+ *   (scalars with the RGB and extinction there; two entries at a jump), so discontinuous
+ *   functions and functions with many points are exact; more nodes than the fragment
+ *   shader's uniforms hold (about 3,200 on llvmpipe, 200 at OpenGL 3.2's minimum) draw as
+ *   PER_FRAGMENT_COLOR, with a warning.  Functions that are not piecewise linear
  *   in RGB (a midpoint or sharpness other than 0.5 and 0, a colour space other than RGB,
  *   log scale) are sampled 32 times between their points.  A tetrahedron with a NaN or
  *   infinite scalar at a vertex is left out by this method.
