@@ -610,7 +610,12 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
       colour->AddRGBPoint(node[0], node[1], node[1], node[1], node[2], node[3]);
     }
   }
-  this->Nodes = MergeTransferFunctions(colour, property->GetScalarOpacity(0), unit, range);
+  std::vector<double> nodes =
+    MergeTransferFunctions(colour, property->GetScalarOpacity(0), unit, range);
+  // Warned once per table: the same table again (the data or the mapper changed, not the
+  // functions) keeps the warning given.
+  const bool changed = nodes != this->Nodes;
+  this->Nodes.swap(nodes);
   const size_t count = this->Nodes.size() / 5;
   this->NodeOffset = count > 0 ? this->Nodes[0] : 0.0;
   const double width = count > 0 ? this->Nodes[5 * (count - 1)] - this->NodeOffset : 0.0;
@@ -633,7 +638,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
     }
   }
   ++this->NodesVersion;
-  this->WarnedTooManyNodes = false;
+  this->WarnedTooManyNodes = this->WarnedTooManyNodes && !changed;
 }
 
 //------------------------------------------------------------------------------
@@ -970,9 +975,9 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     {
       nodeCapacity *= 2;
     }
-    GLint vectors = 0;
-    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &vectors);
-    if (nodeCapacity + nodeCapacity / 4 + 32 > vectors)
+    GLint components = 0;
+    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &components);
+    if (4 * (nodeCapacity + nodeCapacity / 4 + 32) > components)
     {
       if (!internals.WarnedTooManyNodes)
       {

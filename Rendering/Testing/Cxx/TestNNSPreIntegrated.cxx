@@ -7,7 +7,8 @@
 // between the vertex values.  Asserts: the along-ray reference equals the exact model on
 // linear functions; PRE_INTEGRATED_COLOR within 1.5/255 on every function and view, also
 // with the camera inside the grid, a model transform, 40 control points, hexahedral cells,
-// and a vector's magnitude; with cell scalars it draws as PER_FRAGMENT_COLOR, with a warning.
+// and a vector's magnitude; with cell scalars, or more nodes than the shader holds, it draws
+// as PER_FRAGMENT_COLOR, with a warning.
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
@@ -411,6 +412,43 @@ int TestNNSPreIntegrated(int, char*[])
       warnings, differing);
     Check(warnings == 1, "cell scalars: one warning");
     Check(differing == 0, "cell scalars: drawn as PER_FRAGMENT_COLOR");
+  }
+  {
+    // More nodes than the fragment shader's uniforms hold (4000; llvmpipe holds about 3200):
+    // drawn as PER_FRAGMENT_COLOR, with one warning, over two frames.
+    std::vector<std::pair<double, double>> points;
+    for (int k = 0; k < 4000; ++k)
+    {
+      points.push_back({ k / 3999.0, 0.5 + 0.4 * std::sin(0.37 * k) });
+    }
+    auto property = nnsrenderscenes::MakeProperty(colour, Opacity(low, high, points), unit);
+    auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
+    int warnings = 0;
+    vtkNew<vtkCallbackCommand> counter;
+    counter->SetClientData(&warnings);
+    counter->SetCallback(
+      [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+    vtkSmartPointer<vtkImageData> images[2];
+    for (int m = 0; m < 2; ++m)
+    {
+      vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+      mapper->SetColorMethod(m ? vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR
+                               : vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR);
+      mapper->AddObserver(vtkCommand::WarningEvent, counter);
+      images[m] = Draw(mapper, grid, property, camera);
+      images[m] = Draw(mapper, grid, property, camera);
+    }
+    const auto* a = vtkUnsignedCharArray::SafeDownCast(images[0]->GetPointData()->GetScalars());
+    const auto* b = vtkUnsignedCharArray::SafeDownCast(images[1]->GetPointData()->GetScalars());
+    int differing = 0;
+    for (vtkIdType v = 0; v < a->GetNumberOfValues(); ++v)
+    {
+      differing += a->GetValue(v) != b->GetValue(v) ? 1 : 0;
+    }
+    std::printf("4000 nodes: %d warning(s), %d values differ from PER_FRAGMENT_COLOR\n", warnings,
+      differing);
+    Check(warnings == 1, "4000 nodes: one warning");
+    Check(differing == 0, "4000 nodes: drawn as PER_FRAGMENT_COLOR");
   }
   return nnstest::Result();
 }
