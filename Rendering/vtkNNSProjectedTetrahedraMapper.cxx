@@ -549,6 +549,7 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   int NodesVersion = 0, NodesUploaded = -1;
   double NodesLength = 0;
   bool WarnedTooManyNodes = false;
+  bool WarnedFallback = false; // cell scalars or direct colours with PRE_INTEGRATED_COLOR
   void PrepareNodes(vtkDataArray* scalars, vtkVolumeProperty* property, double unit);
 
   // Whether the transfer functions bend (or jump) over the scalars [low, high]: a node
@@ -908,14 +909,21 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
     {
       if (this->UsingCellColors || !property->GetIndependentComponents())
       {
-        vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: with "
-                        << (this->UsingCellColors ? "cell scalars (constant in each cell)"
-                                                  : "colours given directly (dependent components)")
-                        << " there is nothing to pre-integrate; drawing with PER_FRAGMENT_COLOR.");
+        if (!internals.WarnedFallback)
+        {
+          vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: with "
+                          << (this->UsingCellColors
+                                 ? "cell scalars (constant in each cell)"
+                                 : "colours given directly (dependent components)")
+                          << " there is nothing to pre-integrate; drawing with "
+                             "PER_FRAGMENT_COLOR.");
+          internals.WarnedFallback = true; // once, until pre-integration is possible again
+        }
         internals.ColorMethod = PER_FRAGMENT_COLOR;
       }
       else
       {
+        internals.WarnedFallback = false;
         internals.PrepareNodes(mapped, property, unit);
       }
     }

@@ -400,6 +400,7 @@ int TestNNSPreIntegrated(int, char*[])
       mapper->SelectScalarArray("cellScalar");
       mapper->AddObserver(vtkCommand::WarningEvent, counter);
       images[m] = Draw(mapper, cells, tent, camera);
+      images[m] = Draw(mapper, cells, tent, camera);
     }
     const auto* a = vtkUnsignedCharArray::SafeDownCast(images[0]->GetPointData()->GetScalars());
     const auto* b = vtkUnsignedCharArray::SafeDownCast(images[1]->GetPointData()->GetScalars());
