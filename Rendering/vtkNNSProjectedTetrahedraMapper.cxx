@@ -70,7 +70,8 @@ Corner Lerp(const Corner& a, const Corner& b, double t)
 }
 
 // Shared by the per-fragment shaders (at //VTK::AverageTransparency::Impl).
-const char* AverageTransparencySource = R"glsl(// zeta = (1/l) int T over pieces of the segment where the optical depth from the front
+const char* AverageTransparencySource = R"glsl(
+// zeta = (1/l) int T over pieces of the segment where the optical depth from the front
 // rises by at most 2 (4-point Gauss-Legendre each), as in vtkNNSRayIntegral.h; past an
 // optical depth of 16 the rest is below float precision.
 float averageTransparency(float a, float d)
@@ -258,7 +259,8 @@ void main()
 )glsl";
 
 // PRE_INTEGRATED_COLOR: the same vertex shader, with the front and back scalars (in the node
-// table's units) and a flag for tetrahedra whose scalars cross a node.  The segment from the entry scalar to the exit
+// table's units) and the piece of the tetrahedron's lowest scalar.  The segment from the entry
+// scalar to the exit
 // scalar is cut at every node of the table that it crosses; in each piece colour and
 // extinction are linear in the ray parameter (both transfer functions are linear in the
 // scalar there, and the scalar is linear along the ray), so each piece's emission and
@@ -541,7 +543,6 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   // table as a texture of NodeCount x 2 texels.
   std::vector<double> Nodes;
   std::vector<double> NodeScalars; // in the table's units
-  std::vector<char> NodeJumps;     // the node and the next share their scalar
   std::vector<double> Scalars;
   double NodeOffset = 0, NodeScale = 1;
   std::vector<float> NodeValues;  // RGB, extinction per unit of the longest edge
@@ -551,22 +552,6 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   bool WarnedTooManyNodes = false;
   bool WarnedFallback = false; // cell scalars or direct colours with PRE_INTEGRATED_COLOR
   void PrepareNodes(vtkDataArray* scalars, vtkVolumeProperty* property, double unit);
-
-  // Whether the transfer functions bend (or jump) over the scalars [low, high]: a node
-  // strictly inside, or a jump at either end.  Otherwise colour and extinction are linear
-  // there and the vertices' values (mapped by VTK) are exact.
-  bool CrossesNodes(double low, double high) const
-  {
-    auto k = std::lower_bound(this->NodeScalars.begin(), this->NodeScalars.end(), low);
-    for (; k != this->NodeScalars.end() && *k <= high; ++k)
-    {
-      if ((*k > low && *k < high) || this->NodeJumps[k - this->NodeScalars.begin()])
-      {
-        return true;
-      }
-    }
-    return false;
-  }
 
   int ColorMethod = WILLIAMS_MAX_COLOR; // the one drawn: PRE_INTEGRATED may fall back
   int ProgramKey = -1;
@@ -629,14 +614,9 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
                                             : std::numeric_limits<double>::quiet_NaN();
   }
   this->NodeScalars.resize(count);
-  this->NodeJumps.assign(count, 0);
   for (size_t k = 0; k < count; ++k)
   {
     this->NodeScalars[k] = (this->Nodes[5 * k] - this->NodeOffset) / this->NodeScale;
-    if (k > 0 && this->Nodes[5 * k] == this->Nodes[5 * (k - 1)])
-    {
-      this->NodeJumps[k] = this->NodeJumps[k - 1] = 1;
-    }
   }
   ++this->NodesVersion;
   this->WarnedTooManyNodes = this->WarnedTooManyNodes && !changed;
@@ -1014,7 +994,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", LinearSegmentSource);
     if (preIntegrated)
     {
-      vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
+      vtkShaderProgram::Substitute(
+        vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
       vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
     }
     const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) +
@@ -1211,8 +1192,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // One tetrahedron's triangles (Shirley-Tuckman), appended to the vertex and index lists.
   std::vector<float>& vertices = internals.Vertices;
   std::vector<unsigned int>& indices = internals.Indices;
-  // PRE_INTEGRATED: 0 where the tetrahedron being drawn lies in one piece of the table, else 2 +
-  // the piece holding its lowest scalar.
+  // PRE_INTEGRATED: 2 + the piece of the table holding the lowest scalar of the tetrahedron
+  // being drawn (the shader walks the table from there).
   int walk = 0;
   auto emitVertex = [&](const Corner& front, const Corner& back, const double colour[3],
                       const double opacity[3]) {
@@ -1450,9 +1431,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       {
         return; // no scalar to integrate through
       }
-      const double low = std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
-      const double high = std::max(std::max(c[0]->Scalar, c[1]->Scalar), std::max(c[2]->Scalar, c[3]->Scalar));
-      (void)high;
+      const double low =
+        std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
       walk = 2 + static_cast<int>(std::upper_bound(internals.NodeScalars.begin(),
                    internals.NodeScalars.end(), low) - internals.NodeScalars.begin()) - 1;
     }

@@ -461,7 +461,8 @@ struct TileRenderer
   void Sample(double s, double rgb[3], double& tau) const
   {
     const int last = static_cast<int>(this->TableTau->size()) - 1;
-    const double x = this->High > this->Low ? (s - this->Low) / (this->High - this->Low) * last : 0.0;
+    const double x =
+      this->High > this->Low ? (s - this->Low) / (this->High - this->Low) * last : 0.0;
     const double clamped = std::min(static_cast<double>(last), std::max(0.0, x));
     const int k = std::min(last - 1, static_cast<int>(clamped));
     const double t = clamped - k;

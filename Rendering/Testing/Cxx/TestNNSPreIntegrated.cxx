@@ -259,7 +259,8 @@ int TestNNSPreIntegrated(int, char*[])
     const auto along = nnsreference::Render(
       grid, nullptr, property, camera, nullptr, Size, Size, Background, 1, true);
     const double difference = ReferenceDifference(exact, along);
-    std::printf("along-ray reference vs the exact model on linear functions: RMS %.4f\n", difference);
+    std::printf(
+      "along-ray reference vs the exact model on linear functions: RMS %.4f\n", difference);
     Check(difference < 0.05, "the along-ray reference equals the exact model on linear functions");
   }
 
@@ -287,7 +288,8 @@ int TestNNSPreIntegrated(int, char*[])
       std::printf("\n");
       std::fflush(stdout);
       Check(errors[3] <= 1.5,
-        std::string(c.Name) + (view ? " parallel" : " perspective") + ": pre-integrated within 1.5/255");
+        std::string(c.Name) + (view ? " parallel" : " perspective") +
+          ": pre-integrated within 1.5/255");
     }
   }
 
