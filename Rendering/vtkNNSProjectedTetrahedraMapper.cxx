@@ -6,6 +6,7 @@
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -21,6 +22,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -34,6 +36,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -45,7 +48,8 @@ struct Corner
   double Eye[3];  // eye coordinates
   double Clip[4]; // clip coordinates
   double Colour[3];
-  double Tau; // extinction per world unit
+  double Tau;    // extinction per world unit
+  double Scalar; // for PRE_INTEGRATED_COLOR: (s - offset) / scale of the node table
 };
 
 Corner Lerp(const Corner& a, const Corner& b, double t)
@@ -61,8 +65,50 @@ Corner Lerp(const Corner& a, const Corner& b, double t)
     c.Clip[k] = a.Clip[k] + t * (b.Clip[k] - a.Clip[k]);
   }
   c.Tau = a.Tau + t * (b.Tau - a.Tau);
+  c.Scalar = a.Scalar + t * (b.Scalar - a.Scalar);
   return c;
 }
+
+// Shared by the per-fragment shaders (at //VTK::AverageTransparency::Impl).
+const char* AverageTransparencySource = R"glsl(
+// zeta = (1/l) int T over pieces of the segment where the optical depth from the front
+// rises by at most 2 (4-point Gauss-Legendre each), as in vtkNNSRayIntegral.h; past an
+// optical depth of 16 the rest is below float precision.
+float averageTransparency(float a, float d)
+{
+  float b = 0.5 * (d - a);
+  float c = 0.5 * (a + d);
+  if (abs(b) <= 1e-6 * (1.0 + c))
+  {
+    return (1.0 - exp(-c)) / c;
+  }
+  float nodes[2] = float[2](0.3399810436, 0.8611363116);
+  float weights[2] = float[2](0.6521451549, 0.3478548451);
+  float last = min(c, 16.0);
+  int pieces = max(1, int(ceil(last / 2.0)));
+  float sum = 0.0;
+  float x0 = 0.0;
+  for (int k = 1; k <= 8; ++k)
+  {
+    if (k > pieces)
+    {
+      break;
+    }
+    float p = last * float(k) / float(pieces);
+    float x1 = (k == pieces && last == c) ? 1.0 : 2.0 * p / (a + sqrt(max(0.0, a * a + 4.0 * b * p)));
+    float width = 0.5 * (x1 - x0);
+    float middle = 0.5 * (x1 + x0);
+    for (int i = 0; i < 2; ++i)
+    {
+      float xm = middle - width * nodes[i];
+      float xp = middle + width * nodes[i];
+      sum += width * weights[i] * (exp(-(a * xm + b * xm * xm)) + exp(-(a * xp + b * xp * xp)));
+    }
+    x0 = x1;
+  }
+  return sum;
+}
+)glsl";
 
 // Shaders.  The thick vertex's position is its front point A0, so fragments are depth
 // tested against opaque geometry at the front of the volume, as with VTK's mapper.  The
@@ -141,6 +187,7 @@ in vec4 vertexBack;     // the same at the back point
 in vec3 vertexFrontEye; // eye coordinates of the front point, over its w
 in vec3 vertexBackEye;
 in vec2 vertexInverseW; // 1 / w at the front and the back
+//VTK::Scalars::Dec
 out vec4 fFront;
 out vec4 fBack;
 out vec3 fFrontEye;
@@ -153,55 +200,14 @@ void main()
   fFrontEye = vertexFrontEye;
   fBackEye = vertexBackEye;
   fInverseW = vertexInverseW;
+  //VTK::Scalars::Impl
   gl_Position = vertexClip;
 }
 )glsl";
 
-const char* FragmentFragmentShader = R"glsl(//VTK::System::Dec
-//VTK::Output::Dec
-in vec4 fFront;
-in vec4 fBack;
-in vec3 fFrontEye;
-in vec3 fBackEye;
-in vec2 fInverseW;
-// zeta = (1/l) int T over pieces of the segment where the optical depth from the front
-// rises by at most 2 (4-point Gauss-Legendre each), as in vtkNNSRayIntegral.h; past an
-// optical depth of 16 the rest is below float precision.
-float averageTransparency(float a, float d)
-{
-  float b = 0.5 * (d - a);
-  float c = 0.5 * (a + d);
-  if (abs(b) <= 1e-6 * (1.0 + c))
-  {
-    return (1.0 - exp(-c)) / c;
-  }
-  float nodes[2] = float[2](0.3399810436, 0.8611363116);
-  float weights[2] = float[2](0.6521451549, 0.3478548451);
-  float last = min(c, 16.0);
-  int pieces = max(1, int(ceil(last / 2.0)));
-  float sum = 0.0;
-  float x0 = 0.0;
-  for (int k = 1; k <= 8; ++k)
-  {
-    if (k > pieces)
-    {
-      break;
-    }
-    float p = last * float(k) / float(pieces);
-    float x1 = (k == pieces && last == c) ? 1.0 : 2.0 * p / (a + sqrt(max(0.0, a * a + 4.0 * b * p)));
-    float width = 0.5 * (x1 - x0);
-    float middle = 0.5 * (x1 + x0);
-    for (int i = 0; i < 2; ++i)
-    {
-      float xm = middle - width * nodes[i];
-      float xp = middle + width * nodes[i];
-      sum += width * weights[i] * (exp(-(a * xm + b * xm * xm)) + exp(-(a * xp + b * xp * xp)));
-    }
-    x0 = x1;
-  }
-  return sum;
-}
-void main()
+// The segment's colour and opacity from the front and back colour and extinction (linear
+// along it), interpolated perspective-correctly.
+const char* LinearSegmentSource = R"glsl(vec4 linearSegment()
 {
   vec4 front = fFront / fInverseW.x;
   vec4 back = fBack / fInverseW.y;
@@ -212,7 +218,7 @@ void main()
   float alpha = 1.0 - exp(-depth);
   if (alpha <= 0.0)
   {
-    discard;
+    return vec4(0.0);
   }
   float w0;
   float w1;
@@ -228,9 +234,285 @@ void main()
     w1 = max(0.0, zeta - exp(-depth));
   }
   vec3 colour = (w0 + w1) > 0.0 ? (w0 * front.rgb + w1 * back.rgb) / (w0 + w1) : front.rgb;
-  gl_FragData[0] = vec4(colour, alpha);
+  return vec4(colour, alpha);
 }
 )glsl";
+
+const char* FragmentFragmentShader = R"glsl(//VTK::System::Dec
+//VTK::Output::Dec
+in vec4 fFront;
+in vec4 fBack;
+in vec3 fFrontEye;
+in vec3 fBackEye;
+in vec2 fInverseW;
+//VTK::AverageTransparency::Impl
+//VTK::LinearSegment::Impl
+void main()
+{
+  vec4 segment = linearSegment();
+  if (segment.a <= 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = segment;
+}
+)glsl";
+
+// PRE_INTEGRATED_COLOR: the same vertex shader, with the front and back scalars (in the node
+// table's units) and the piece of the tetrahedron's lowest scalar.  The segment from the entry
+// scalar to the exit
+// scalar is cut at every node of the table that it crosses; in each piece colour and
+// extinction are linear in the ray parameter (both transfer functions are linear in the
+// scalar there, and the scalar is linear along the ray), so each piece's emission and
+// absorption is the exact Williams-Max integral of vtkNNSRayIntegral.h; pieces are
+// composited front to back.  The table is in uniform arrays (on llvmpipe far cheaper to read
+// than a texture): per node its scalar (four to a vec4) and its RGB and extinction; two nodes at
+// one scalar make a jump.  NNS_NODES, the arrays' size, is a power of two.
+const char* PreIntegratedFragmentShader = R"glsl(//VTK::System::Dec
+//VTK::Output::Dec
+in vec4 fFront;
+in vec4 fBack;
+in vec3 fFrontEye;
+in vec3 fBackEye;
+in vec2 fInverseW;
+// Front and back scalar over their w; 2 + the piece holding the tetrahedron's lowest scalar.
+in vec3 fScalars;
+uniform vec4 nodeValues[NNS_NODES];
+uniform vec4 nodeScalars[NNS_NODES / 4];
+uniform int nodeCount;
+// The parameter where f(x) = a x + b x^2 reaches the depth p (f increasing on [0, 1]).
+float depthToParameter(float a, float b, float p)
+{
+  return 2.0 * p / max(a + sqrt(max(0.0, a * a + 4.0 * b * p)), 1e-30);
+}
+// The Williams-Max weights of the entry and exit values of a piece whose optical depth from
+// the entry is f(x) = a x + b x^2, b = (d - a) / 2: 1 - zeta and zeta - T with zeta the mean
+// transmittance, as in vtkNNSRayIntegral.h.  Straight-line code (llvmpipe runs every branch and
+// loop of a shader for all fragments, so fewer operations beat branches for special cases):
+// zeta by Simpson's rule on 8 intervals up to the depth 8 (the rest, below e^-8, left out),
+// the integrand at equally spaced points from two exponentials by the recurrence
+// e^-f(x + h) = e^-f(x) e^-(a h + b h^2) e^-(2 b h^2 x / h); relative error below 6e-3 on
+// the thickest pieces, 2e-6 on pieces of optical depth 1 or less.
+vec2 pieceWeights(float a, float d)
+{
+  float depth = 0.5 * (a + d);
+  float b = 0.5 * (d - a);
+  float xEnd = depth > 8.0 ? depthToParameter(a, b, 8.0) : 1.0;
+  float h = 0.125 * xEnd;
+  float step = exp(-(a * h + b * h * h));
+  float bend = exp(-2.0 * b * h * h);
+  float value = 1.0;
+  float sum = 1.0;
+  for (int i = 1; i <= 8; ++i)
+  {
+    value *= step;
+    step *= bend;
+    sum += (i == 8 ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * value;
+  }
+  float zeta = sum * h / 3.0;
+  float transmittance = exp(-depth);
+  vec2 thick = vec2(max(0.0, 1.0 - zeta), max(0.0, zeta - transmittance));
+  return depth < 1e-3 ? vec2(2.0 * a + d, a + 2.0 * d) / 6.0 : thick;
+}
+float nodeScalar(int k)
+{
+  int i = clamp(k, 0, nodeCount - 1);
+  return nodeScalars[i / 4][i % 4];
+}
+vec4 nodeValue(int k)
+{
+  return nodeValues[clamp(k, 0, nodeCount - 1)];
+}
+// Piece k runs from node k to node k + 1; piece -1 and piece nodeCount - 1 extend the end
+// values to all scalars beyond the table.
+float pieceLow(int k) { return k < 0 ? -3.0e38 : nodeScalar(k); }
+float pieceHigh(int k) { return k + 1 >= nodeCount ? 3.0e38 : nodeScalar(k + 1); }
+// k: the piece holding the tetrahedron's lowest scalar (found on the CPU).
+vec4 walkSegment(int k)
+{
+  float sFront = fScalars.x / fInverseW.x;
+  float sBack = fScalars.y / fInverseW.y;
+  float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
+  bool up = sBack >= sFront;
+  // The piece holding the entry, on the side the scalar moves to (at a jump: past it).
+  // Up: the last node at or below sFront; down: the last one below it (k starts at or below
+  // both, but for down where sFront is k's own scalar).
+  if (!up && k >= 0 && nodeScalar(k) >= sFront)
+  {
+    k = -1;
+  }
+  while (k + 1 < nodeCount && (up ? nodeScalar(k + 1) <= sFront : nodeScalar(k + 1) < sFront))
+  {
+    ++k;
+  }
+  float span = sBack - sFront;
+  vec3 colour = vec3(0.0);
+  float transmittance = 1.0;
+  float x0 = 0.0;
+  float s0 = sFront;
+  // Each piece shares a node with the one before: one scalar and one value fetched per piece.
+  float low = pieceLow(k);
+  float high = pieceHigh(k);
+  vec4 lowValue = nodeValue(k);
+  vec4 highValue = nodeValue(k + 1);
+  for (int step = 0; step <= nodeCount; ++step)
+  {
+    float edge = up ? high : low;
+    bool last = up ? edge >= sBack : edge <= sBack;
+    float x1 = last ? 1.0 : clamp((edge - sFront) / span, x0, 1.0);
+    float s1 = last ? sBack : edge;
+    if (x1 > x0)
+    {
+      float width = high - low;
+      bool inner = k >= 0 && k + 1 < nodeCount && width > 0.0;
+      vec4 v0 = inner ? mix(lowValue, highValue, clamp((s0 - low) / width, 0.0, 1.0)) : lowValue;
+      vec4 v1 = inner ? mix(lowValue, highValue, clamp((s1 - low) / width, 0.0, 1.0)) : lowValue;
+      float length = (x1 - x0) * l;
+      float a = max(v0.a, 0.0) * length;
+      float d = max(v1.a, 0.0) * length;
+      vec2 w = pieceWeights(a, d);
+      colour += transmittance * (w.x * v0.rgb + w.y * v1.rgb);
+      transmittance *= exp(-0.5 * (a + d));
+    }
+    if (last)
+    {
+      break;
+    }
+    x0 = x1;
+    s0 = edge;
+    // The next node along: its scalar and value (two fetches).
+    k += up ? 1 : -1;
+    int next = up ? k + 1 : k;
+    float nextScalar = next < 0 ? -3.0e38 : (next >= nodeCount ? 3.0e38 : nodeScalar(next));
+    vec4 nextValue = nodeValue(next);
+    float oldLow = low;
+    vec4 oldLowValue = lowValue;
+    low = up ? high : nextScalar;
+    high = up ? nextScalar : oldLow;
+    lowValue = up ? highValue : nextValue;
+    highValue = up ? nextValue : oldLowValue;
+  }
+  float alpha = 1.0 - transmittance;
+  return alpha > 0.0 ? vec4(colour / alpha, alpha) : vec4(0.0);
+}
+void main()
+{
+  vec4 segment = walkSegment(int(floor(fScalars.z + 0.5)) - 2);
+  if (segment.a <= 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = segment;
+}
+)glsl";
+
+// Both transfer functions' control points merged into one sorted table of scalars with the
+// colour and extinction there (see vtkNNSProjectedTetrahedraMapper.h); 5 doubles per node:
+// scalar, R, G, B, extinction per world unit.
+std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
+  vtkPiecewiseFunction* opacity, double unitDistance, const double dataRange[2])
+{
+  constexpr int maximumNodes = 4096;
+  std::vector<double> colourX, opacityX;
+  bool linear = colour->GetColorSpace() == VTK_CTF_RGB && colour->GetScale() == VTK_CTF_LINEAR;
+  for (int i = 0; i < colour->GetSize(); ++i)
+  {
+    double node[6];
+    colour->GetNodeValue(i, node);
+    colourX.push_back(node[0]);
+    linear = linear && node[4] == 0.5 && node[5] == 0.0;
+  }
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    opacityX.push_back(node[0]);
+    linear = linear && node[2] == 0.5 && node[3] == 0.0;
+  }
+  std::vector<double> xs = colourX;
+  xs.insert(xs.end(), opacityX.begin(), opacityX.end());
+  for (int k = 0; k < 2; ++k)
+  {
+    if (std::isfinite(dataRange[k]))
+    {
+      xs.push_back(dataRange[k]);
+    }
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  if (!linear && xs.size() > 1)
+  {
+    // Not linear between the points: sample each interval.
+    const int parts = static_cast<int>(std::max<size_t>(1,
+      std::min<size_t>(32, maximumNodes / (2 * xs.size()))));
+    std::vector<double> sampled;
+    for (size_t i = 0; i + 1 < xs.size(); ++i)
+    {
+      for (int p = 0; p < parts; ++p)
+      {
+        sampled.push_back(xs[i] + (xs[i + 1] - xs[i]) * p / parts);
+      }
+    }
+    sampled.push_back(xs.back());
+    xs.swap(sampled);
+  }
+  // A function's values just below and just above x: its own nodes at x where it has them
+  // (the first and the last of two at one scalar), else its value there.
+  auto colourAt = [&](double x, bool above, double rgb[3]) {
+    int found = -1;
+    for (int i = 0; i < colour->GetSize(); ++i)
+    {
+      if (colourX[i] == x && (found < 0 || above))
+      {
+        found = i;
+      }
+    }
+    if (found < 0)
+    {
+      colour->GetColor(x, rgb);
+      return;
+    }
+    double node[6];
+    colour->GetNodeValue(found, node);
+    std::copy(node + 1, node + 4, rgb);
+  };
+  auto opacityAt = [&](double x, bool above) {
+    int found = -1;
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      if (opacityX[i] == x && (found < 0 || above))
+      {
+        found = i;
+      }
+    }
+    if (found < 0)
+    {
+      return opacity->GetValue(x);
+    }
+    double node[4];
+    opacity->GetNodeValue(found, node);
+    return node[1];
+  };
+  std::vector<double> nodes;
+  for (double x : xs)
+  {
+    if (nodes.size() / 5 + 2 > static_cast<size_t>(maximumNodes))
+    {
+      break;
+    }
+    double below[5] = { x, 0, 0, 0, 0 }, above[5] = { x, 0, 0, 0, 0 };
+    colourAt(x, false, below + 1);
+    colourAt(x, true, above + 1);
+    below[4] = std::max(0.0, opacityAt(x, false)) / unitDistance;
+    above[4] = std::max(0.0, opacityAt(x, true)) / unitDistance;
+    nodes.insert(nodes.end(), below, below + 5);
+    if (!std::equal(below, below + 5, above))
+    {
+      nodes.insert(nodes.end(), above, above + 5);
+    }
+  }
+  return nodes;
+}
 
 }
 
@@ -256,13 +538,89 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   int TableSize = 0;
   double TableRange = 0, TableTau = 0, TableLength = 0;
 
+  // PRE_INTEGRATED_COLOR: the merged transfer functions (5 doubles per node: scalar, RGB,
+  // extinction), the point scalars in the table's units (s - NodeOffset) / NodeScale, and the
+  // table as a texture of NodeCount x 2 texels.
+  std::vector<double> Nodes;
+  std::vector<double> NodeScalars; // in the table's units
+  std::vector<double> Scalars;
+  double NodeOffset = 0, NodeScale = 1;
+  std::vector<float> NodeValues;  // RGB, extinction per unit of the longest edge
+  std::vector<float> NodeScalars4; // the scalars, four to a vec4
+  int NodesVersion = 0, NodesUploaded = -1;
+  double NodesLength = 0;
+  bool WarnedTooManyNodes = false;
+  bool WarnedFallback = false; // cell scalars or direct colours with PRE_INTEGRATED_COLOR
+  void PrepareNodes(vtkDataArray* scalars, vtkVolumeProperty* property, double unit);
+
+  int ColorMethod = WILLIAMS_MAX_COLOR; // the one drawn: PRE_INTEGRATED may fall back
   int ProgramKey = -1;
   bool WarnedNoCells = false;
   vtkTimeStamp NoScalarsReported;
   vtkUnstructuredGridBase* AnalyzedInput = nullptr; // compared only, never dereferenced
 
-  int Stride() const { return this->ProgramKey % 3 == PER_FRAGMENT_COLOR ? 20 : 10; }
+  int Stride() const
+  {
+    const int method = this->ProgramKey % 4;
+    return method == PRE_INTEGRATED_COLOR ? 15 : (method == PER_FRAGMENT_COLOR ? 20 : 10);
+  }
 };
+
+//------------------------------------------------------------------------------
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
+  vtkDataArray* scalars, vtkVolumeProperty* property, double unit)
+{
+  const vtkIdType n = scalars->GetNumberOfTuples();
+  double range[2] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double value = scalars->GetComponent(i, 0);
+    if (std::isfinite(value))
+    {
+      range[0] = std::min(range[0], value);
+      range[1] = std::max(range[1], value);
+    }
+  }
+  vtkSmartPointer<vtkColorTransferFunction> colour = property->GetRGBTransferFunction(0);
+  if (property->GetColorChannels(0) == 1)
+  {
+    // A grey transfer function, as an RGB one.
+    vtkPiecewiseFunction* grey = property->GetGrayTransferFunction(0);
+    colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+    colour->AllowDuplicateScalarsOn();
+    colour->SetClamping(grey->GetClamping());
+    for (int i = 0; i < grey->GetSize(); ++i)
+    {
+      double node[4];
+      grey->GetNodeValue(i, node);
+      colour->AddRGBPoint(node[0], node[1], node[1], node[1], node[2], node[3]);
+    }
+  }
+  std::vector<double> nodes =
+    MergeTransferFunctions(colour, property->GetScalarOpacity(0), unit, range);
+  // Warned once per table: the same table again (the data or the mapper changed, not the
+  // functions) keeps the warning given.
+  const bool changed = nodes != this->Nodes;
+  this->Nodes.swap(nodes);
+  const size_t count = this->Nodes.size() / 5;
+  this->NodeOffset = count > 0 ? this->Nodes[0] : 0.0;
+  const double width = count > 0 ? this->Nodes[5 * (count - 1)] - this->NodeOffset : 0.0;
+  this->NodeScale = width > 0 && std::isfinite(width) ? width : 1.0;
+  this->Scalars.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double value = scalars->GetComponent(i, 0);
+    this->Scalars[i] = std::isfinite(value) ? (value - this->NodeOffset) / this->NodeScale
+                                            : std::numeric_limits<double>::quiet_NaN();
+  }
+  this->NodeScalars.resize(count);
+  for (size_t k = 0; k < count; ++k)
+  {
+    this->NodeScalars[k] = (this->Nodes[5 * k] - this->NodeOffset) / this->NodeScale;
+  }
+  ++this->NodesVersion;
+  this->WarnedTooManyNodes = this->WarnedTooManyNodes && !changed;
+}
 
 //------------------------------------------------------------------------------
 vtkStandardNewMacro(vtkNNSProjectedTetrahedraMapper);
@@ -304,6 +662,8 @@ const char* vtkNNSProjectedTetrahedraMapper::GetColorMethodAsString()
       return "AVERAGE_COLOR";
     case PER_FRAGMENT_COLOR:
       return "PER_FRAGMENT_COLOR";
+    case PRE_INTEGRATED_COLOR:
+      return "PRE_INTEGRATED_COLOR";
     default:
       return "WILLIAMS_MAX_COLOR";
   }
@@ -328,6 +688,7 @@ void vtkNNSProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window
   {
     this->Internals->Table1D->ReleaseGraphicsResources(window);
     this->Internals->Table2D->ReleaseGraphicsResources(window);
+    this->Internals->NodesUploaded = -1;
     this->Internals->TableSize = 0;
     this->Internals->ProgramKey = -1;
   }
@@ -523,6 +884,29 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
       internals.Tau[i] = std::isfinite(tau) ? tau : 0.0;
       internals.TauScale = std::max(internals.TauScale, internals.Tau[i]);
     }
+    internals.ColorMethod = this->ColorMethod;
+    if (this->ColorMethod == PRE_INTEGRATED_COLOR)
+    {
+      if (this->UsingCellColors || !property->GetIndependentComponents())
+      {
+        if (!internals.WarnedFallback)
+        {
+          vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: with "
+                          << (this->UsingCellColors
+                                 ? "cell scalars (constant in each cell)"
+                                 : "colours given directly (dependent components)")
+                          << " there is nothing to pre-integrate; drawing with "
+                             "PER_FRAGMENT_COLOR.");
+          internals.WarnedFallback = true; // once, until pre-integration is possible again
+        }
+        internals.ColorMethod = PER_FRAGMENT_COLOR;
+      }
+      else
+      {
+        internals.WarnedFallback = false;
+        internals.PrepareNodes(mapped, property, unit);
+      }
+    }
     this->ColorsMappedTime.Modified();
     this->LastProperty = property;
   }
@@ -569,13 +953,53 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   }
 
   // The shader program of the methods.
-  const int key = 3 * this->OpacityMethod + this->ColorMethod;
+  int colourMethod = internals.ColorMethod;
+  // PRE_INTEGRATED: the node table's uniform arrays, a power of two of nodes (a program for
+  // each), within the fragment shader's uniforms (at least 1024 components by OpenGL 3.2).
+  int nodeCapacity = 16;
+  if (colourMethod == PRE_INTEGRATED_COLOR)
+  {
+    while (nodeCapacity < static_cast<int>(internals.Nodes.size() / 5))
+    {
+      nodeCapacity *= 2;
+    }
+    GLint components = 0;
+    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &components);
+    if (4 * (nodeCapacity + nodeCapacity / 4 + 32) > components)
+    {
+      if (!internals.WarnedTooManyNodes)
+      {
+        vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: " << internals.Nodes.size() / 5
+                        << " transfer function nodes are more than this OpenGL's fragment "
+                           "shader holds; drawing with PER_FRAGMENT_COLOR.");
+        internals.WarnedTooManyNodes = true;
+      }
+      colourMethod = PER_FRAGMENT_COLOR;
+    }
+  }
+  const bool perFragment = colourMethod >= PER_FRAGMENT_COLOR;
+  const bool preIntegrated = colourMethod == PRE_INTEGRATED_COLOR;
+  int capacityIndex = 0;
+  while ((16 << capacityIndex) < nodeCapacity)
+  {
+    ++capacityIndex;
+  }
+  const int key = 4 * (3 * capacityIndex + this->OpacityMethod) + colourMethod;
   if (!this->Tris.Program || internals.ProgramKey != key)
   {
-    const bool perFragment = this->ColorMethod == PER_FRAGMENT_COLOR;
     std::string vs = perFragment ? FragmentVertexShader : PaperVertexShader;
-    std::string fs = perFragment ? FragmentFragmentShader : PaperFragmentShader;
-    const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) + "\n";
+    std::string fs = preIntegrated ? PreIntegratedFragmentShader
+                                   : (perFragment ? FragmentFragmentShader : PaperFragmentShader);
+    vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", AverageTransparencySource);
+    vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", LinearSegmentSource);
+    if (preIntegrated)
+    {
+      vtkShaderProgram::Substitute(
+        vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
+      vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
+    }
+    const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) +
+      "\n#define NNS_NODES " + std::to_string(nodeCapacity) + "\n";
     fs.insert(fs.find('\n'), defines);
     vtkShaderProgram* program =
       window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
@@ -607,8 +1031,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // floating-point framebuffer, Mesa's llvmpipe draws nothing (seen with VTK 9.2 / Mesa
   // 22.3); binding them costs nothing.
   const bool textures = true;
-  const bool sampled =
-    this->OpacityMethod == TEXTURE_OPACITY && this->ColorMethod != PER_FRAGMENT_COLOR;
+  const bool sampled = this->OpacityMethod == TEXTURE_OPACITY && !perFragment;
   const double tauScale = internals.TauScale > 0 ? internals.TauScale : 1.0;
   const double lengthScale = internals.Tetrahedra.GetMaximumEdgeLength() > 0
     ? internals.Tetrahedra.GetMaximumEdgeLength()
@@ -661,6 +1084,32 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   {
     internals.Table1D->Activate();
     internals.Table2D->Activate();
+  }
+  if (preIntegrated)
+  {
+    const int count = static_cast<int>(internals.Nodes.size() / 5);
+    if (internals.NodesUploaded != internals.NodesVersion || internals.NodesLength != lengthScale)
+    {
+      // Extinctions per unit of lengthScale: the shader's lengths are in those units.
+      internals.NodeValues.assign(4 * static_cast<size_t>(nodeCapacity), 0.0f);
+      internals.NodeScalars4.assign(static_cast<size_t>(nodeCapacity), 0.0f);
+      for (int k = 0; k < count; ++k)
+      {
+        const double* node = internals.Nodes.data() + 5 * k;
+        internals.NodeScalars4[k] =
+          static_cast<float>((node[0] - internals.NodeOffset) / internals.NodeScale);
+        for (int c = 0; c < 3; ++c)
+        {
+          internals.NodeValues[4 * k + c] = static_cast<float>(node[1 + c]);
+        }
+        internals.NodeValues[4 * k + 3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
+      }
+      internals.NodesUploaded = internals.NodesVersion;
+      internals.NodesLength = lengthScale;
+    }
+    program->SetUniform4fv("nodeValues", nodeCapacity, internals.NodeValues.data());
+    program->SetUniform4fv("nodeScalars", nodeCapacity / 4, internals.NodeScalars4.data());
+    program->SetUniformi("nodeCount", count);
   }
   if (sampled)
   {
@@ -735,9 +1184,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   const int stride = internals.Stride();
-  const bool perFragment = this->ColorMethod == PER_FRAGMENT_COLOR;
   const int opacityMethod = this->OpacityMethod;
-  const int colourMethod = this->ColorMethod;
   const float* colours = internals.Colours->GetPointer(0);
   const bool cellColours = this->UsingCellColors != 0;
   internals.Rendered = internals.Clipped = 0;
@@ -745,6 +1192,9 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // One tetrahedron's triangles (Shirley-Tuckman), appended to the vertex and index lists.
   std::vector<float>& vertices = internals.Vertices;
   std::vector<unsigned int>& indices = internals.Indices;
+  // PRE_INTEGRATED: 2 + the piece of the table holding the lowest scalar of the tetrahedron
+  // being drawn (the shader walks the table from there).
+  int walk = 0;
   auto emitVertex = [&](const Corner& front, const Corner& back, const double colour[3],
                       const double opacity[3]) {
     const size_t base = vertices.size();
@@ -772,6 +1222,21 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     // it, and the 1 / w times it, so that every attribute is of order one in float whatever
     // the scale of the grid (1e30 as well as 1e-30); the shader divides by 1 / w.
     const double wf = lengthScale / front.Clip[3], wb = lengthScale / back.Clip[3];
+    if (preIntegrated)
+    {
+      // No colours: the front and back points, 1 / w, the scalars and the start piece.
+      for (int k = 0; k < 3; ++k)
+      {
+        v[4 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
+        v[7 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
+      }
+      v[10] = static_cast<float>(wf);
+      v[11] = static_cast<float>(wb);
+      v[12] = static_cast<float>(front.Scalar * wf);
+      v[13] = static_cast<float>(back.Scalar * wb);
+      v[14] = static_cast<float>(walk);
+      return;
+    }
     for (int k = 0; k < 3; ++k)
     {
       v[4 + k] = static_cast<float>(front.Colour[k] * wf);
@@ -793,60 +1258,102 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     }
     // Class 1 of Shirley and Tuckman: one vertex projects inside the triangle of the
     // others; it is the thick vertex, and A1 lies on the opposite face.  Class 2: two
-    // opposite edges cross; the thick vertex is the crossing.
+    // opposite edges cross; the thick vertex is the crossing.  A face seen edge-on puts a
+    // vertex on an edge of the others' triangle (or two edges' crossing at a vertex), where
+    // round-off decides the tests' signs: each test is scored by how far inside it is
+    // (barycentric coordinates, edge parameters), the best of class 1 is taken when it is
+    // inside up to a relative tolerance, else the best of class 2, and the parameters are
+    // clamped to the triangle or the edges.  Otherwise such a tetrahedron was dropped as if
+    // it had no area, leaving dark wedges in axis-aligned views.
+    constexpr double inside = -1e-7; // relative: barycentric coordinates, edge parameters
     Corner front, back;
     int thin[4];
     int thinCount = 0;
-    for (int i = 0; i < 4 && thinCount == 0; ++i)
     {
-      const int j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
-      const double area = (x[k] - x[j]) * (y[m] - y[j]) - (x[m] - x[j]) * (y[k] - y[j]);
-      if (!(std::abs(area) > 1e-300))
+      double extent = 0;
+      for (int i = 1; i < 4; ++i)
       {
-        continue;
+        extent = std::max(extent, std::max(std::abs(x[i] - x[0]), std::abs(y[i] - y[0])));
       }
-      const double bj = ((x[k] - x[i]) * (y[m] - y[i]) - (x[m] - x[i]) * (y[k] - y[i])) / area;
-      const double bk = ((x[m] - x[i]) * (y[j] - y[i]) - (x[j] - x[i]) * (y[m] - y[i])) / area;
-      const double bm = 1 - bj - bk;
-      if (bj < 0 || bk < 0 || bm < 0)
+      // Areas and cross products below this are those of points that coincide on screen.
+      const double degenerate = 1e-14 * extent * extent;
+      int best = -1;
+      double bestScore = -VTK_DOUBLE_MAX, bestWeights[3] = { 0, 0, 0 };
+      for (int i = 0; i < 4; ++i)
       {
-        continue;
+        const int j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
+        const double area = (x[k] - x[j]) * (y[m] - y[j]) - (x[m] - x[j]) * (y[k] - y[j]);
+        if (!(std::abs(area) > degenerate))
+        {
+          continue;
+        }
+        const double bj = ((x[k] - x[i]) * (y[m] - y[i]) - (x[m] - x[i]) * (y[k] - y[i])) / area;
+        const double bk = ((x[m] - x[i]) * (y[j] - y[i]) - (x[j] - x[i]) * (y[m] - y[i])) / area;
+        const double bm = 1 - bj - bk;
+        const double score = std::min(bj, std::min(bk, bm));
+        if (score > bestScore)
+        {
+          best = i;
+          bestScore = score;
+          bestWeights[0] = bj;
+          bestWeights[1] = bk;
+          bestWeights[2] = bm;
+        }
       }
-      // Perspective-correct: screen weights over w are the weights in space.
-      double lj = bj / c[j]->Clip[3], lk = bk / c[k]->Clip[3], lm = bm / c[m]->Clip[3];
-      const double sum = lj + lk + lm;
-      lj /= sum;
-      lk /= sum;
-      lm /= sum;
-      Corner face = Lerp(*c[j], *c[k], lk / std::max(lj + lk, 1e-300));
-      face = Lerp(face, *c[m], lm);
-      const bool vertexInFront = c[i]->Eye[2] >= face.Eye[2];
-      front = vertexInFront ? *c[i] : face;
-      back = vertexInFront ? face : *c[i];
-      thin[0] = j;
-      thin[1] = k;
-      thin[2] = m;
-      thinCount = 3;
+      if (best >= 0 && bestScore >= inside)
+      {
+        const int i = best, j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
+        const double bj = std::max(0.0, bestWeights[0]), bk = std::max(0.0, bestWeights[1]),
+                     bm = std::max(0.0, bestWeights[2]);
+        // Perspective-correct: screen weights over w are the weights in space.
+        double lj = bj / c[j]->Clip[3], lk = bk / c[k]->Clip[3], lm = bm / c[m]->Clip[3];
+        const double sum = lj + lk + lm;
+        lj /= sum;
+        lk /= sum;
+        lm /= sum;
+        Corner face = Lerp(*c[j], *c[k], lj + lk > 0 ? lk / (lj + lk) : 0.0);
+        face = Lerp(face, *c[m], lm);
+        const bool vertexInFront = c[i]->Eye[2] >= face.Eye[2];
+        front = vertexInFront ? *c[i] : face;
+        back = vertexInFront ? face : *c[i];
+        thin[0] = j;
+        thin[1] = k;
+        thin[2] = m;
+        thinCount = 3;
+      }
     }
     if (thinCount == 0)
     {
       static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
-      for (const auto& p : pairs)
+      int best = -1;
+      double bestScore = -VTK_DOUBLE_MAX, bestS = 0, bestT = 0;
+      for (int p = 0; p < 3; ++p)
       {
-        const int a = p[0], b = p[1], cc = p[2], d = p[3];
+        const int a = pairs[p][0], b = pairs[p][1], cc = pairs[p][2], d = pairs[p][3];
         const double rx = x[b] - x[a], ry = y[b] - y[a], sx = x[d] - x[cc], sy = y[d] - y[cc];
         const double denominator = rx * sy - ry * sx;
-        if (!(std::abs(denominator) > 1e-300))
+        // Parallel on screen (relative to the edges' lengths): they do not cross.
+        if (!(std::abs(denominator) > 1e-14 * (rx * rx + ry * ry + sx * sx + sy * sy)))
         {
           continue;
         }
         const double qx = x[cc] - x[a], qy = y[cc] - y[a];
         const double s = (qx * sy - qy * sx) / denominator;
         const double t = (qx * ry - qy * rx) / denominator;
-        if (!(s >= 0 && s <= 1 && t >= 0 && t <= 1))
+        const double score = std::min(std::min(s, 1 - s), std::min(t, 1 - t));
+        if (score > bestScore)
         {
-          continue;
+          best = p;
+          bestScore = score;
+          bestS = s;
+          bestT = t;
         }
+      }
+      if (best >= 0 && bestScore >= inside)
+      {
+        const int a = pairs[best][0], b = pairs[best][1], cc = pairs[best][2], d = pairs[best][3];
+        const double s = std::min(1.0, std::max(0.0, bestS));
+        const double t = std::min(1.0, std::max(0.0, bestT));
         // Screen parameters to parameters in space: s w_a / ((1 - s) w_b + s w_a).
         const double wa = c[a]->Clip[3], wb = c[b]->Clip[3], wc = c[cc]->Clip[3], wd = c[d]->Clip[3];
         const Corner first = Lerp(*c[a], *c[b], s * wa / ((1 - s) * wb + s * wa));
@@ -859,7 +1366,6 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         thin[2] = b;
         thin[3] = d;
         thinCount = 4;
-        break;
       }
     }
     if (thinCount == 0)
@@ -918,6 +1424,18 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // The near plane: clip z + w >= 0 is in front of it.  A tetrahedron crossing it is cut
   // there and its part beyond the plane drawn as up to three tetrahedra.
   auto drawTetrahedron = [&](const Corner* c[4]) {
+    if (preIntegrated)
+    {
+      if (!(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
+            std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
+      {
+        return; // no scalar to integrate through
+      }
+      const double low =
+        std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
+      walk = 2 + static_cast<int>(std::upper_bound(internals.NodeScalars.begin(),
+                   internals.NodeScalars.end(), low) - internals.NodeScalars.begin()) - 1;
+    }
     const bool constantTau =
       c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
     double h[4];
@@ -1043,7 +1561,10 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         const char* Name;
         int Offset, Components;
       };
-      const std::vector<Attribute> attributes = perFragment
+      const std::vector<Attribute> attributes = preIntegrated
+        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 4, 3 },
+            { "vertexBackEye", 7, 3 }, { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 3 } }
+        : perFragment
         ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
             { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
             { "vertexInverseW", 18, 2 } }
@@ -1114,6 +1635,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
             k.Colour[j] = colours[4 * colourIndex + j];
           }
           k.Tau = internals.Tau[colourIndex];
+          k.Scalar = preIntegrated ? internals.Scalars[p] : 0.0;
           c[i] = &k;
         }
         drawTetrahedron(c);
@@ -1129,6 +1651,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     internals.Table1D->Deactivate();
     internals.Table2D->Deactivate();
   }
+
   if (framebuffer)
   {
     framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Frame time (sort + render, the camera moving every frame) of vtkNNSProjectedTetrahedraMapper
-// with its defaults (exact sort, texture opacity, Williams-Max colour) against VTK's stock
+// with its defaults (exact sort, texture opacity, Williams-Max colour), with
+// PER_FRAGMENT_COLOR and with PRE_INTEGRATED_COLOR against VTK's stock
 // vtkOpenGLProjectedTetrahedraMapper (vtkCellCenterDepthSort), on the same tetrahedralised
-// wavelets and window, side by side in one run.  Prints a table of median frame seconds.
-// Needs an X display (xvfb-run -a).
+// wavelets, transfer functions (an opacity ramp with a narrow peak: five control points) and
+// window, side by side in one run.  Prints a table of median frame seconds and the ratios to
+// the stock mapper.  Needs an X display (xvfb-run -a).
 //
-//   NNSVolumeBenchmarkRender [max-tetrahedra] [frames] [window-size]
+//   NNSVolumeBenchmarkRender [max-tetrahedra] [frames] [window-size] [min-tetrahedra]
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "NNSBenchmarkData.h"
@@ -27,6 +29,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -47,6 +50,19 @@ vtkRenderWindow* Window(int size)
   return window;
 }
 
+// Wall-clock seconds; with NNS_BENCHMARK_CPU set, the process's CPU seconds (all threads,
+// llvmpipe's included), which other programs on a shared machine disturb less.
+double Now()
+{
+  if (std::getenv("NNS_BENCHMARK_CPU"))
+  {
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+  }
+  return vtkTimerLog::GetUniversalTime();
+}
+
 double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, int frames,
   int size)
 {
@@ -56,6 +72,9 @@ double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid*
   colour->AddRGBPoint(277, 1.0, 1.0, 0.6);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(37, 0.0);
+  opacity->AddPoint(150, 0.15);
+  opacity->AddPoint(160, 0.8);
+  opacity->AddPoint(170, 0.17);
   opacity->AddPoint(277, 0.4);
   vtkNew<vtkVolumeProperty> property;
   property->SetColor(colour);
@@ -79,9 +98,9 @@ double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid*
     renderer->GetActiveCamera()->Elevation(7);
     renderer->GetActiveCamera()->OrthogonalizeViewUp();
     renderer->ResetCameraClippingRange();
-    const double start = vtkTimerLog::GetUniversalTime();
+    const double start = Now();
     window->Render();
-    seconds.push_back(vtkTimerLog::GetUniversalTime() - start);
+    seconds.push_back(Now() - start);
   }
   window->RemoveRenderer(renderer);
   std::sort(seconds.begin(), seconds.end());
@@ -94,23 +113,35 @@ int main(int argc, char* argv[])
   const double maxCells = argc > 1 ? std::atof(argv[1]) : 1.0e6;
   const int frames = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const int size = argc > 3 ? std::max(64, std::atoi(argv[3])) : 512;
-  std::printf("| tetrahedra | mapper | median frame s | ratio to stock |\n");
-  std::printf("|---:|---|---:|---:|\n");
-  for (int m : { 13, 22, 29, 37, 46, 58 })
+  const double minCells = argc > 4 ? std::atof(argv[4]) : 0.0;
+  std::printf("| tetrahedra | stock s | default s | ratio | per-fragment s | ratio | "
+              "pre-integrated s | ratio |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int m : { 13, 22, 29, 40, 46, 58 })
   {
     if (5.0 * m * m * m > maxCells * 1.01)
     {
       break;
     }
+    if (5.0 * m * m * m < minCells * 0.99)
+    {
+      continue;
+    }
     auto grid = nnsbenchmark::MakeWavelet(m);
     const long long cells = grid->GetNumberOfCells();
     vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
     const double reference = MedianFrame(stock, grid, frames, size);
-    vtkNew<vtkNNSProjectedTetrahedraMapper> nns;
-    const double ours = MedianFrame(nns, grid, frames, size);
-    std::printf("| %lld | vtkOpenGLProjectedTetrahedraMapper | %.4f | 1.00 |\n", cells, reference);
-    std::printf("| %lld | vtkNNSProjectedTetrahedraMapper | %.4f | %.2f |\n", cells, ours,
-      ours / reference);
+    std::printf("| %lld | %.4f |", cells, reference);
+    for (int method : { vtkNNSProjectedTetrahedraMapper::WILLIAMS_MAX_COLOR,
+           vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR,
+           vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR })
+    {
+      vtkNew<vtkNNSProjectedTetrahedraMapper> nns;
+      nns->SetColorMethod(method);
+      const double ours = MedianFrame(nns, grid, frames, size);
+      std::printf(" %.4f | %.2f |", ours, ours / reference);
+    }
+    std::printf("\n");
     std::fflush(stdout);
   }
   return 0;

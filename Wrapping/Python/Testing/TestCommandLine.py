@@ -277,17 +277,20 @@ class CommandLine(unittest.TestCase):
                              "-o", output, "-q")
         self.assertEqual(code, 0, err)
         panels = read_png(output)
-        self.assertEqual(panels.shape[:2], (100, 480))
+        self.assertEqual(panels.shape[:2], (100, 600))  # five panels
         top_down = panels[::-1]  # read_png's rows run bottom to top, as VTK's
-        for k in range(4):  # a label, white text, in each panel's top left corner
+        for k in range(5):  # a label, white text, in each panel's top left corner
             corner = top_down[:24, 120 * k:120 * k + 60, :3].astype(int)
             self.assertGreater((corner.min(axis=2) > 200).sum(), 10, f"panel {k}")
-        error_map = top_down[30:, 360:, :3].astype(int)
+        error_map = top_down[30:, 480:, :3].astype(int)
         self.assertTrue(np.all(error_map[:, :, 0] == error_map[:, :, 1]))
         self.assertLess(error_map.mean(), 40)
         errors = [float(line.split("RMS")[1].split("/")[0]) for line in out.splitlines() if "RMS" in line]
         self.assertEqual(len(errors), 2)
-        self.assertLess(errors[1], errors[0])  # nnsvolume closer to the reference than VTK's stock
+        # Against the true transfer functions: nnsvolume (pre-integrated, the default) closer
+        # than VTK's stock mapper.
+        true = [float(line.split(", ")[-1].split("/")[0]) for line in out.splitlines() if "RMS" in line]
+        self.assertLess(true[1], true[0])
 
     # ------------------------------------------------------------------ what a new user tried
     def assertOneLineError(self, code, err, message, label=""):
@@ -526,6 +529,52 @@ class Helpers(unittest.TestCase):
             scene.make_volume = original
         self.assertLess(nnsvolume.rms_error(pixels, reference, coverage), 1.5)
         self.assertGreater(nnsvolume.rms_error(np.zeros_like(pixels), reference, coverage), 20)
+
+    def test_true_transfer_function_reference(self):
+        """reference_image(along_rays=True): the exact model where the functions are linear,
+        and with a narrow opacity peak the picture PRE_INTEGRATED_COLOR draws."""
+        wavelet = vtk.vtkRTAnalyticSource()
+        wavelet.SetWholeExtent(0, 5, 0, 5, 0, 5)
+        wavelet.SetCenter(2.5, 2.5, 2.5)
+        tetrahedra = vtk.vtkDataSetTriangleFilter()
+        tetrahedra.SetInputConnection(wavelet.GetOutputPort())
+        tetrahedra.Update()
+        grid = tetrahedra.GetOutput()
+        camera = vtk.vtkCamera()
+        camera.SetFocalPoint(2.5, 2.5, 2.5)
+        camera.SetPosition(2.5, -16, 7)
+        camera.SetViewUp(0, 0, 1)
+        camera.SetClippingRange(4, 40)
+        volume = nnsvolume.scene.make_volume(grid, unit_distance=1.0)
+        prop = volume.GetProperty()
+        low, high = grid.GetPointData().GetScalars().GetRange()
+        linear = vtk.vtkColorTransferFunction()  # the default colour map bends: a linear one
+        linear.AddRGBPoint(low, 0.1, 0.2, 0.8)
+        linear.AddRGBPoint(high, 0.9, 0.6, 0.1)
+        prop.SetColor(linear)
+        exact = nnsvolume.reference_image(grid, prop, camera, size=(100, 100))
+        along = nnsvolume.reference_image(grid, prop, camera, size=(100, 100), along_rays=True)
+        self.assertLessEqual(np.abs(exact.astype(int) - along.astype(int)).max(), 1)
+        peak = vtk.vtkPiecewiseFunction()
+        for t, value in ((0.5, 0.0), (0.55, 1.0), (0.6, 0.0)):
+            peak.AddPoint(low + t * (high - low), value)
+        prop.SetScalarOpacity(peak)
+        true, coverage = nnsvolume.reference_image(grid, prop, camera, size=(100, 100),
+                                                   with_coverage=True, along_rays=True)
+        vertex = nnsvolume.reference_image(grid, prop, camera, size=(100, 100))
+        self.assertGreater(nnsvolume.rms_error(vertex, true, coverage), 5)
+        renderer = vtk.vtkRenderer()
+        renderer.AddVolume(volume)
+        renderer.SetActiveCamera(camera)
+        window = vtk.vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        window.SetMultiSamples(0)
+        window.SetSize(100, 100)
+        window.AddRenderer(renderer)
+        volume.GetMapper().SetColorMethodToPreIntegrated()
+        window.Render()
+        pixels = nnsvolume.scene.grab_window(window)
+        self.assertLess(nnsvolume.rms_error(pixels, true, coverage), 1.5)
 
 
 if __name__ == "__main__":

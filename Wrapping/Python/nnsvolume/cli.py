@@ -32,7 +32,7 @@ IMAGE_WRITERS = {".png": "vtkPNGWriter", ".jpg": "vtkJPEGWriter", ".jpeg": "vtkJ
 MAX_PIXELS = 4096 * 4096
 SORTS = {"exact": "SetMethodToExact", "nns-list": "SetMethodToNNSList", "rough": "SetMethodToRough"}
 OPACITY_METHODS = {"linear": 0, "texture": 1, "exact": 2}
-COLOR_METHODS = {"average": 0, "williams-max": 1, "per-fragment": 2}
+COLOR_METHODS = {"average": 0, "williams-max": 1, "per-fragment": 2, "pre-integrated": 3}
 
 
 class UserError(Exception):
@@ -465,12 +465,12 @@ def _check_arguments(args):
             raise UserError(f"{option}: values must be between 0 and 1 "
                             f"(got {' '.join(f'{v:g}' for v in values)})")
     width, height = args.size
-    panels = 4 if args.compare else 1
+    panels = 5 if args.compare else 1
     if width < 1 or height < 1:
         raise UserError(f"--size {width} {height}: both must be at least 1")
     if width * panels * height > MAX_PIXELS:
         raise UserError(f"--size {width} {height}: {width * panels * height:,} pixels "
-                        f"{'in the four panels ' if panels > 1 else ''}is more than this "
+                        f"{'in the five panels ' if panels > 1 else ''}is more than this "
                         f"command draws ({MAX_PIXELS:,}, 4096 x 4096)")
     _check_output(args.output)
 
@@ -591,12 +591,13 @@ def _render(args):
 REFERENCE_SECONDS_PER_TETRAHEDRON_PIXEL = 69.0 / (40000 * 600 * 600)
 
 
-def reference_warning(tetrahedra, size):
-    """What to say before an exact reference that takes more than 20 s (None otherwise)."""
-    seconds = REFERENCE_SECONDS_PER_TETRAHEDRON_PIXEL * tetrahedra * size[0] * size[1]
+def reference_warning(tetrahedra, size, references=1):
+    """What to say before exact references that take more than 20 s (None otherwise)."""
+    seconds = REFERENCE_SECONDS_PER_TETRAHEDRON_PIXEL * tetrahedra * size[0] * size[1] * references
     if seconds <= 20:
         return None
-    return (f"the exact reference of {tetrahedra:,} tetrahedra at {size[0]} x {size[1]} will "
+    what = "the exact reference" if references == 1 else f"the {references} exact references"
+    return (f"{what} of {tetrahedra:,} tetrahedra at {size[0]} x {size[1]} will "
             f"take about {max(1, round(seconds / 60))} min and gigabytes of memory "
             "(a smaller --size is faster)")
 
@@ -627,10 +628,11 @@ def _label(panel, text):
 
 
 def _compare(args, grid, prop, kind, name, camera, mapper):
-    """Four panels -- VTK's stock mapper, this project, the exact CPU reference, and this
-    project's error against the reference (amplified 8 times) -- all of the same tetrahedra
-    (VTK's tetrahedralisation of the grid), so that they show one volume; each renderer's RMS
-    error against the reference is printed."""
+    """Five panels -- VTK's stock mapper, this project, the exact CPU reference of the vertex
+    model (transfer functions applied at the vertices), the true picture (transfer functions
+    applied along the rays) and this project's error against the true picture (amplified 8
+    times) -- all of the same tetrahedra (VTK's tetrahedralisation of the grid), so that they
+    show one volume; each renderer's RMS error against both references is printed."""
     import numpy as np
     from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
     from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLProjectedTetrahedraMapper
@@ -643,7 +645,7 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     tetrahedralise.TetrahedraOnlyOn()
     tetrahedralise.Update()
     tets = tetrahedralise.GetOutput()
-    warning = reference_warning(tets.GetNumberOfCells(), args.size)
+    warning = reference_warning(tets.GetNumberOfCells(), args.size, references=2)
     if warning and not args.quiet:
         print(f"nnsvolume: warning: {warning}", file=sys.stderr)
     stock, _camera, _window = _render_with(vtkOpenGLProjectedTetrahedraMapper(), tets, prop,
@@ -658,16 +660,23 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
                                           background=args.background, array=name,
                                           cell_data=(kind == "cell"), with_coverage=True,
                                           progress=bar.show)
+    # Cell scalars are constant in each cell: the vertex model is then the true picture.
+    bar = _Progress("true transfer functions", not args.quiet)
+    true, true_coverage = reference_image(tets, prop, camera, size=tuple(args.size),
+                                          background=args.background, array=name,
+                                          cell_data=(kind == "cell"), with_coverage=True,
+                                          along_rays=True, progress=bar.show)
     methods = f"{mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}"
-    errors = {}
     for label, panel in (("VTK stock (vtkOpenGLProjectedTetrahedraMapper)", stock),
                          (f"nnsvolume ({methods})", ours)):
-        errors[label] = rms_error(panel, reference, coverage)
-        print(f"{label}: RMS {errors[label]:.2f} / 255 against the exact reference")
-    difference = np.abs(ours.astype(int) - reference.astype(int)).max(axis=2)
+        print(f"{label}: RMS {rms_error(panel, reference, coverage):.2f} / 255 against the exact "
+              f"reference, {rms_error(panel, true, true_coverage):.2f} / 255 against the true "
+              "transfer functions")
+    difference = np.abs(ours.astype(int) - true.astype(int)).max(axis=2)
     error_map = np.repeat(np.clip(difference * 8, 0, 255).astype(np.uint8)[:, :, None], 3, axis=2)
     panels = [_label(stock, "VTK stock"), _label(ours, "nnsvolume"),
-              _label(reference, "exact reference"), _label(error_map, "nnsvolume error x8")]
+              _label(reference, "exact reference (vertex model)"),
+              _label(true, "true transfer functions"), _label(error_map, "nnsvolume error x8")]
     return np.ascontiguousarray(np.concatenate(panels, axis=1))
 
 
@@ -742,15 +751,20 @@ def _parser():
     render.add_argument("--opacity-method", choices=sorted(OPACITY_METHODS), default="texture",
                         help="per-tetrahedron opacity: Shirley-Tuckman linear, the paper's "
                         "texture lookup, or exact")
-    render.add_argument("--color-method", choices=sorted(COLOR_METHODS), default="williams-max",
-                        help="colour along each ray: average, Williams-Max thick vertex, or the "
-                        "exact integral per fragment")
+    # Pre-integrated by default: exact for any piecewise-linear transfer function (0.29/255
+    # RMS against the true picture where the vertex methods are off by 2-38/255), at about
+    # 1.2-1.6x the stock mapper's frame time (README: the error and speed tables).
+    render.add_argument("--color-method", choices=sorted(COLOR_METHODS), default="pre-integrated",
+                        help="colour along each ray: average, Williams-Max thick vertex, the "
+                        "exact integral per fragment of the vertex colours, or the transfer "
+                        "functions pre-integrated along the ray (exact for the true picture)")
     render.add_argument("--stats", action="store_true",
                         help="print the sort's statistics (pairs per test of the paper, cycles, "
                         "times of the first render) and the tetrahedra drawn")
     render.add_argument("--compare", action="store_true",
-                        help="four labelled panels: VTK's stock mapper, nnsvolume, the exact CPU "
-                        "reference and nnsvolume's error map; prints each one's RMS error")
+                        help="five labelled panels: VTK's stock mapper, nnsvolume, the exact CPU "
+                        "reference of the vertex model, the true transfer functions and "
+                        "nnsvolume's error map; prints each one's RMS errors")
     render.add_argument("-q", "--quiet", action="store_true", help="no warnings or progress bar")
     return parser
 
