@@ -355,7 +355,7 @@ class CommandLine(unittest.TestCase):
             self.assertLess(time.monotonic() - start, 20)
         code, _out, err = run("render", "--compare", "-o", self.path("huge.png"),
                               "--size", "2100", "2100")
-        self.assertOneLineError(code, err, "in the four panels")
+        self.assertOneLineError(code, err, "in the five panels")
 
     def test_render_without_a_display_raises(self):
         script = ("import nnsvolume\n"
