@@ -3,9 +3,12 @@
 
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkTimerLog.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -17,6 +20,31 @@ namespace nnsvolume
 namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// Seconds per phase of GraphOrder, printed to stderr when NNSVOLUME_PROFILE is set (for
+// profiling by hand: README, "Benchmarks"; nothing else reads it).
+class PhaseTimer
+{
+public:
+  PhaseTimer()
+    : Enabled(std::getenv("NNSVOLUME_PROFILE") != nullptr)
+  {
+    this->Last = this->Enabled ? vtkTimerLog::GetUniversalTime() : 0;
+  }
+  void Mark(const char* phase)
+  {
+    if (this->Enabled)
+    {
+      const double now = vtkTimerLog::GetUniversalTime();
+      std::fprintf(stderr, "NNSVOLUME_PROFILE %s %.6f\n", phase, now - this->Last);
+      this->Last = now;
+    }
+  }
+  bool Enabled;
+
+private:
+  double Last;
+};
 
 // The Z extent (nearest, rearmost) of one cell: the rough key and the cycle-breaking key.
 void ZExtent(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double& front,
@@ -418,6 +446,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
 {
   const vtkIdType n = cells.GetNumberOfCells();
   using Edge = std::pair<std::int32_t, std::int32_t>; // first must be drawn before second
+  PhaseTimer timer;
 
   // Face neighbours: the shared face's plane separates them; the one on the eye's side is
   // in front.  A face seen edge-on orders nothing.  Nor does a face wholly behind the eye
@@ -487,6 +516,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
   }
   statistics.FaceRelations = static_cast<long long>(edges.size());
+  timer.Mark("shared-faces");
 
   // Boundary cells.  A ray leaves a cell A through one of its back-facing boundary faces
   // (an exit) and, past a cavity or across a sliding interface, enters a cell B through
@@ -558,6 +588,9 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
                   [&](const BoundaryFace& f) { return isUnboxed[f.Cell] != 0; }),
       faces.end());
   }
+  view.ComputeHulls(cells, cells.GetBoundaryFlags());
+  timer.Mark("boundary-faces");
+  const size_t boundaryFaces = faces.size();
 
   using CellPair = std::pair<std::int32_t, std::int32_t>;
   struct Local
@@ -620,6 +653,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     {
       forBins(faces[k], [&](size_t bin) { binFaces[fill[bin]++] = static_cast<std::int32_t>(k); });
     }
+    timer.Mark("binning");
 
     // An exit u and an entry v of another cell, boxes overlapping, v reaching behind u.
     auto candidate = [&](const BoundaryFace& u, const BoundaryFace& v) {
@@ -683,9 +717,12 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     local.Pairs.clear();
     local.Pairs.shrink_to_fit();
   }
+  const size_t facePairs = pairs.size();
+  timer.Mark("face-pairs");
   vtkSMPTools::Sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
+  timer.Mark("cell-pairs");
   // Each pair's verdict goes to its own slot, and the edges are gathered from the slots in
   // pair order: the graph, and so the order, must not depend on how the threads split the
   // pairs (thread-local edge lists, concatenated, did: the Tarjan walk follows the
@@ -712,6 +749,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   {
     statistics.Pairs.Add(local.Statistics);
   }
+  timer.Mark("pair-tests");
   const size_t faceEdges = edges.size();
   edges.reserve(faceEdges +
     static_cast<size_t>(std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) {
@@ -746,6 +784,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   edges.shrink_to_fit();
   std::vector<std::int32_t> roots(n);
   std::iota(roots.begin(), roots.end(), 0);
+  timer.Mark("graph-build");
   ComponentWalker walker(n);
   std::unique_ptr<ComponentWalker> inner; // for the cycles, made when one is met
   std::vector<std::int32_t> stamps;
@@ -769,6 +808,21 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
   });
   std::sort(statistics.CycleCells.begin(), statistics.CycleCells.end());
+  timer.Mark("components");
+  if (timer.Enabled)
+  {
+    std::fprintf(stderr,
+      "NNSVOLUME_PROFILE counts shared %zu boundary-cells %zu boundary-faces %zu face-pairs %zu "
+      "candidates %lld relations %lld cycles %lld\n",
+      shared.size(), boundaryCells.size(), boundaryFaces, facePairs, statistics.CandidatePairs,
+      statistics.PairRelations, statistics.CyclesBroken);
+    std::fprintf(stderr, "NNSVOLUME_PROFILE stages");
+    for (int i = 0; i < PairStatistics::Stages; ++i)
+    {
+      std::fprintf(stderr, " %lld/%lld", statistics.Pairs.Decided[i], statistics.Pairs.Reached[i]);
+    }
+    std::fprintf(stderr, "\n");
+  }
 }
 
 }

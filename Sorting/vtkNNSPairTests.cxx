@@ -234,13 +234,15 @@ bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType
   auto ha = reinterpret_cast<double(*)[2]>(haStore.data());
   auto hb = reinterpret_cast<double(*)[2]>(hbStore.data());
   auto overlap = reinterpret_cast<double(*)[2]>(overlapStore.data());
-  const int na = Hull(cells, view, a, ha);
-  const int nb = Hull(cells, view, b, hb);
+  const double(*hullA)[2] = view.Hull(a);
+  const double(*hullB)[2] = view.Hull(b);
+  const int na = hullA ? view.HullSize(a) : Hull(cells, view, a, ha);
+  const int nb = hullB ? view.HullSize(b) : Hull(cells, view, b, hb);
   if (na < 3 || nb < 3)
   {
     return false; // seen edge-on: the projection has no area
   }
-  const int n = Intersect(ha, na, hb, nb, overlap);
+  const int n = Intersect(hullA ? hullA : ha, na, hullB ? hullB : hb, nb, overlap);
   double area = 0, cx = 0, cy = 0;
   for (int i = 0; i < n; ++i)
   {
@@ -287,6 +289,7 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
     this->Direction[k] = direction[k];
   }
 
+  this->HullSizes.clear();
   const vtkIdType n = input->GetNumberOfPoints();
   this->Model.resize(3 * static_cast<size_t>(n));
   vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
@@ -354,6 +357,34 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
       for (int i = 0; i < cells.NumberOfPoints(c); ++i)
       {
         e.Add(this->Point(ids[i]));
+      }
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void ScreenView::ComputeHulls(const ConvexCells& cells, const std::vector<std::uint8_t>& needed)
+{
+  const vtkIdType n = cells.GetNumberOfCells();
+  this->HullSizes.assign(n, -1);
+  this->HullOffsets.resize(n);
+  vtkIdType total = 0;
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    this->HullOffsets[c] = total;
+    if (needed[c])
+    {
+      total += 2 * (cells.NumberOfPoints(c) + 1); // Hull's room
+    }
+  }
+  this->HullPoints.resize(total);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      if (needed[c])
+      {
+        this->HullSizes[c] = nnsvolume::Hull(cells, *this, c,
+          reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[c]));
       }
     }
   });

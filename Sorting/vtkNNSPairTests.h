@@ -107,11 +107,33 @@ public:
   };
   std::vector<Extent> Extents; // per cell, filled by ComputeExtents
 
+  /**
+   * The convex hulls of the projections of the cells flagged in `needed`, made once per view
+   * (in parallel, each cell's to its own slot) so that the pair tests, which meet a cell in
+   * many pairs, do not make one per pair.  Transform() forgets them.
+   */
+  void ComputeHulls(const ConvexCells& cells, const std::vector<std::uint8_t>& needed);
+  /// Cell c's hull (counterclockwise, HullSize(c) points of 2 doubles), or nullptr if none.
+  const double (*Hull(vtkIdType c) const)[2]
+  {
+    if (this->HullSizes.empty() || this->HullSizes[c] < 0)
+    {
+      return nullptr;
+    }
+    return reinterpret_cast<const double(*)[2]>(this->HullPoints.data() + this->HullOffsets[c]);
+  }
+  int HullSize(vtkIdType c) const { return this->HullSizes[c]; }
+
   const double* Point(vtkIdType id) const { return this->Screen.data() + 3 * id; }
   const double* ModelPoint(vtkIdType id) const { return this->Model.data() + 3 * id; }
 
   /// Facing of a plane: > 0 front-facing (eye on its outer side), < 0 back-facing.
   double Facing(const FacePlane& plane) const;
+
+private:
+  std::vector<int> HullSizes;          // per cell; -1: no hull made; empty: none made
+  std::vector<vtkIdType> HullOffsets;  // per cell: first double of its hull in HullPoints
+  std::vector<double> HullPoints;
 };
 
 /// The answer of an exact comparison of two cells.

@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -304,6 +306,11 @@ void vtkNNSVisibilitySort::InitTraversal()
         break;
       default:
         internals.View.ComputeExtents(internals.Cells, &internals.Cells.GetBoundaryFlags());
+        if (std::getenv("NNSVOLUME_PROFILE"))
+        {
+          std::fprintf(stderr, "NNSVOLUME_PROFILE transform %.6f\nNNSVOLUME_PROFILE extents %.6f\n",
+            internals.TransformTime, vtkTimerLog::GetUniversalTime() - start);
+        }
         nnsvolume::GraphOrder(
           internals.Cells, internals.View, internals.Order, internals.Statistics);
         internals.FineTime = vtkTimerLog::GetUniversalTime() - start;
