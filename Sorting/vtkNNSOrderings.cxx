@@ -631,8 +631,10 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     auto row = [&](double y) {
       return std::min(ny - 1, std::max(0, static_cast<int>((y - lo[1]) / height * ny)));
     };
-    // Bins in compressed rows: count, then fill.
-    std::vector<std::int32_t> binOffsets(static_cast<size_t>(nx) * ny + 1, 0);
+    // Bins in compressed rows, one set for the exits and one for the entries (a face seen
+    // edge-on, or without a plane, is both): count, then fill.
+    const size_t binCount = static_cast<size_t>(nx) * ny;
+    std::vector<std::int32_t> exitOffsets(binCount + 1, 0), entryOffsets(binCount + 1, 0);
     auto forBins = [&](const BoundaryFace& f, auto&& visit) {
       for (int j = row(f.Y[0]); j <= row(f.Y[1]); ++j)
       {
@@ -644,33 +646,47 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     };
     for (const BoundaryFace& f : faces)
     {
-      forBins(f, [&](size_t bin) { ++binOffsets[bin + 1]; });
+      forBins(f, [&](size_t bin) {
+        exitOffsets[bin + 1] += f.Exit;
+        entryOffsets[bin + 1] += f.Entry;
+      });
     }
-    std::partial_sum(binOffsets.begin(), binOffsets.end(), binOffsets.begin());
-    std::vector<std::int32_t> binFaces(binOffsets.back());
-    std::vector<std::int32_t> fill(binOffsets.begin(), binOffsets.end() - 1);
-    for (size_t k = 0; k < faces.size(); ++k)
+    std::partial_sum(exitOffsets.begin(), exitOffsets.end(), exitOffsets.begin());
+    std::partial_sum(entryOffsets.begin(), entryOffsets.end(), entryOffsets.begin());
+    std::vector<std::int32_t> exitFaces(exitOffsets.back()), entryFaces(entryOffsets.back());
     {
-      forBins(faces[k], [&](size_t bin) { binFaces[fill[bin]++] = static_cast<std::int32_t>(k); });
+      std::vector<std::int32_t> exitFill(exitOffsets.begin(), exitOffsets.end() - 1);
+      std::vector<std::int32_t> entryFill(entryOffsets.begin(), entryOffsets.end() - 1);
+      for (size_t k = 0; k < faces.size(); ++k)
+      {
+        const BoundaryFace& f = faces[k];
+        forBins(f, [&](size_t bin) {
+          if (f.Exit)
+          {
+            exitFaces[exitFill[bin]++] = static_cast<std::int32_t>(k);
+          }
+          if (f.Entry)
+          {
+            entryFaces[entryFill[bin]++] = static_cast<std::int32_t>(k);
+          }
+        });
+      }
     }
     timer.Mark("binning");
 
     // An exit u and an entry v of another cell, boxes overlapping, v reaching behind u.
-    auto candidate = [&](const BoundaryFace& u, const BoundaryFace& v) {
-      return u.Exit && v.Entry && u.Cell != v.Cell && !NearerThan(v.Z[1], u.Z[0]);
-    };
-    vtkSMPTools::For(0, static_cast<vtkIdType>(nx) * ny, [&](vtkIdType begin, vtkIdType end) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
       Local& local = locals.Local();
       for (vtkIdType bin = begin; bin < end; ++bin)
       {
         const int i = static_cast<int>(bin % nx), j = static_cast<int>(bin / nx);
-        for (std::int32_t a = binOffsets[bin]; a < binOffsets[bin + 1]; ++a)
+        for (std::int32_t a = exitOffsets[bin]; a < exitOffsets[bin + 1]; ++a)
         {
-          const BoundaryFace& u = faces[binFaces[a]];
-          for (std::int32_t b = a + 1; b < binOffsets[bin + 1]; ++b)
+          const BoundaryFace& u = faces[exitFaces[a]];
+          for (std::int32_t b = entryOffsets[bin]; b < entryOffsets[bin + 1]; ++b)
           {
-            const BoundaryFace& v = faces[binFaces[b]];
-            if (!candidate(u, v) && !candidate(v, u))
+            const BoundaryFace& v = faces[entryFaces[b]];
+            if (u.Cell == v.Cell || NearerThan(v.Z[1], u.Z[0]))
             {
               continue;
             }
@@ -709,18 +725,57 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
   }
 
-  // Each cell pair once, then the paper's tests on it.
-  std::vector<CellPair> pairs;
+  // Each cell pair once, in (first, second) order, then the paper's tests on it.  The pairs
+  // are gathered by their first cell (a counting sort), and each cell's few partners sorted
+  // and made unique: cheaper than sorting all face pairs.
+  std::vector<vtkIdType> firstOffsets(n + 1, 0);
+  size_t facePairs = 0;
   for (Local& local : locals)
   {
-    pairs.insert(pairs.end(), local.Pairs.begin(), local.Pairs.end());
-    local.Pairs.clear();
-    local.Pairs.shrink_to_fit();
+    facePairs += local.Pairs.size();
+    for (const CellPair& pair : local.Pairs)
+    {
+      ++firstOffsets[pair.first + 1];
+    }
   }
-  const size_t facePairs = pairs.size();
   timer.Mark("face-pairs");
-  vtkSMPTools::Sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::partial_sum(firstOffsets.begin(), firstOffsets.end(), firstOffsets.begin());
+  std::vector<std::int32_t> partners(facePairs);
+  {
+    std::vector<vtkIdType> fill(firstOffsets.begin(), firstOffsets.end() - 1);
+    for (Local& local : locals)
+    {
+      for (const CellPair& pair : local.Pairs)
+      {
+        partners[fill[pair.first]++] = pair.second;
+      }
+      local.Pairs.clear();
+      local.Pairs.shrink_to_fit();
+    }
+  }
+  std::vector<vtkIdType> uniqueOffsets(n + 1, 0);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      auto first = partners.begin() + firstOffsets[c], last = partners.begin() + firstOffsets[c + 1];
+      std::sort(first, last);
+      uniqueOffsets[c + 1] = std::unique(first, last) - first;
+    }
+  });
+  std::partial_sum(uniqueOffsets.begin(), uniqueOffsets.end(), uniqueOffsets.begin());
+  std::vector<CellPair> pairs(uniqueOffsets[n]);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      for (vtkIdType k = uniqueOffsets[c]; k < uniqueOffsets[c + 1]; ++k)
+      {
+        pairs[k] = CellPair(
+          static_cast<std::int32_t>(c), partners[firstOffsets[c] + k - uniqueOffsets[c]]);
+      }
+    }
+  });
+  partners.clear();
+  partners.shrink_to_fit();
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
   timer.Mark("cell-pairs");
   // Each pair's verdict goes to its own slot, and the edges are gathered from the slots in
