@@ -184,7 +184,7 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
   for (int e = 0; e < nc && n > 0; ++e)
   {
     const double* p = clip[e];
-    const double* q = clip[(e + 1) % nc];
+    const double* q = clip[e + 1 < nc ? e + 1 : 0];
     auto side = [&](const double* x) {
       return (q[0] - p[0]) * (x[1] - p[1]) - (q[1] - p[1]) * (x[0] - p[0]);
     };
@@ -192,7 +192,7 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
     for (int i = 0; i < n && m + 2 <= room; ++i)
     {
       const double* u = a[i];
-      const double* v = a[(i + 1) % n];
+      const double* v = a[i + 1 < n ? i + 1 : 0];
       const double su = side(u), sv = side(v);
       if (su >= 0)
       {
@@ -209,11 +209,7 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
       }
     }
     n = m;
-    for (int i = 0; i < n; ++i)
-    {
-      a[i][0] = b[i][0];
-      a[i][1] = b[i][1];
-    }
+    std::swap(a, b); // the clipped polygon is the next edge's subject
   }
   for (int i = 0; i < n; ++i)
   {
@@ -247,7 +243,7 @@ bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType
   for (int i = 0; i < n; ++i)
   {
     const double* p = overlap[i];
-    const double* q = overlap[(i + 1) % n];
+    const double* q = overlap[i + 1 < n ? i + 1 : 0];
     const double cross = p[0] * q[1] - q[0] * p[1];
     area += cross;
     cx += (p[0] + q[0]) * cross;
