@@ -653,21 +653,28 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
     std::partial_sum(exitOffsets.begin(), exitOffsets.end(), exitOffsets.begin());
     std::partial_sum(entryOffsets.begin(), entryOffsets.end(), entryOffsets.begin());
-    std::vector<std::int32_t> exitFaces(exitOffsets.back()), entryFaces(entryOffsets.back());
+    // The bins hold copies of what the pairing reads (the box, the exit's frontmost or the
+    // entry's rearmost Z, the cell), one after the other: no indirection in the inner loop.
+    struct BinnedFace
+    {
+      double X[2], Y[2], Z;
+      std::int32_t Cell;
+    };
+    std::vector<BinnedFace> exitFaces(exitOffsets.back()), entryFaces(entryOffsets.back());
     {
       std::vector<std::int32_t> exitFill(exitOffsets.begin(), exitOffsets.end() - 1);
       std::vector<std::int32_t> entryFill(entryOffsets.begin(), entryOffsets.end() - 1);
-      for (size_t k = 0; k < faces.size(); ++k)
+      for (const BoundaryFace& f : faces)
       {
-        const BoundaryFace& f = faces[k];
         forBins(f, [&](size_t bin) {
           if (f.Exit)
           {
-            exitFaces[exitFill[bin]++] = static_cast<std::int32_t>(k);
+            exitFaces[exitFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[0], f.Cell };
           }
           if (f.Entry)
           {
-            entryFaces[entryFill[bin]++] = static_cast<std::int32_t>(k);
+            entryFaces[entryFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[1],
+              f.Cell };
           }
         });
       }
@@ -680,27 +687,28 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       for (vtkIdType bin = begin; bin < end; ++bin)
       {
         const int i = static_cast<int>(bin % nx), j = static_cast<int>(bin / nx);
+        const BinnedFace* entries = entryFaces.data() + entryOffsets[bin];
+        const BinnedFace* entriesEnd = entryFaces.data() + entryOffsets[bin + 1];
         for (std::int32_t a = exitOffsets[bin]; a < exitOffsets[bin + 1]; ++a)
         {
-          const BoundaryFace& u = faces[exitFaces[a]];
-          for (std::int32_t b = entryOffsets[bin]; b < entryOffsets[bin + 1]; ++b)
+          const BinnedFace& u = exitFaces[a];
+          for (const BinnedFace* v = entries; v != entriesEnd; ++v)
           {
-            const BoundaryFace& v = faces[entryFaces[b]];
-            if (u.Cell == v.Cell || NearerThan(v.Z[1], u.Z[0]))
+            if (u.X[1] < v->X[0] || v->X[1] < u.X[0] || u.Y[1] < v->Y[0] || v->Y[1] < u.Y[0])
             {
               continue;
             }
-            if (u.X[1] < v.X[0] || v.X[1] < u.X[0] || u.Y[1] < v.Y[0] || v.Y[1] < u.Y[0])
+            if (u.Cell == v->Cell || NearerThan(v->Z, u.Z))
             {
               continue;
             }
             // Each overlapping pair is found in one bin only: the one holding the lower
             // corner of the boxes' intersection.
-            if (column(std::max(u.X[0], v.X[0])) != i || row(std::max(u.Y[0], v.Y[0])) != j)
+            if (column(std::max(u.X[0], v->X[0])) != i || row(std::max(u.Y[0], v->Y[0])) != j)
             {
               continue;
             }
-            local.Pairs.emplace_back(std::min(u.Cell, v.Cell), std::max(u.Cell, v.Cell));
+            local.Pairs.emplace_back(std::min(u.Cell, v->Cell), std::max(u.Cell, v->Cell));
           }
         }
       }
