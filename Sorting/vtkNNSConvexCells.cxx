@@ -439,7 +439,7 @@ void NewellNormal(const double (*p)[3], int n, double normal[3], double centroid
   for (int i = 0; i < n; ++i)
   {
     const double* a = p[i];
-    const double* b = p[(i + 1) % n];
+    const double* b = p[i + 1 < n ? i + 1 : 0];
     normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
     normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
     normal[2] += (a[0] - b[0]) * (a[1] + b[1]);

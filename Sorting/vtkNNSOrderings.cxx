@@ -460,7 +460,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      if (!view.Parallel)
+      if (view.AnyBehindEye)
       {
         const int* local;
         const int nv = cells.FaceVertices(shared[i].A, shared[i].FaceOfA, local);

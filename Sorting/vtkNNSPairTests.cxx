@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -304,6 +305,7 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   const double* m = toClip->GetData();
   const double* e = toEye->GetData();
   const bool parallel = this->Parallel;
+  std::atomic<bool> behind(false);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
@@ -330,9 +332,11 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
         out[0] = x;
         out[1] = y;
         out[2] = -Infinity; // on or behind the eye plane: nearer than anything in front
+        behind.store(true, std::memory_order_relaxed);
       }
     }
   });
+  this->AnyBehindEye = behind.load();
 }
 
 //------------------------------------------------------------------------------

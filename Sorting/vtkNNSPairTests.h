@@ -78,6 +78,7 @@ public:
   void ComputeExtents(const ConvexCells& cells, const std::vector<std::uint8_t>* needed);
 
   bool Parallel = false;
+  bool AnyBehindEye = false; // has any point Z = -infinity (on or behind the eye plane)?
   double Eye[3] = { 0, 0, 0 };       // perspective: the eye in model coordinates
   double Direction[3] = { 0, 0, -1 }; // parallel: the direction of projection, model coords
   std::vector<double> Screen;        // 3 per point: x, y, Z
