@@ -679,6 +679,15 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
         });
       }
     }
+    // Each bin's entries by their rearmost Z, so that an exit skips at once those wholly in
+    // front of it.
+    vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType bin = begin; bin < end; ++bin)
+      {
+        std::sort(entryFaces.begin() + entryOffsets[bin], entryFaces.begin() + entryOffsets[bin + 1],
+          [](const BinnedFace& a, const BinnedFace& b) { return a.Z < b.Z; });
+      }
+    });
     timer.Mark("binning");
 
     // An exit u and an entry v of another cell, boxes overlapping, v reaching behind u.
@@ -692,7 +701,12 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
         for (std::int32_t a = exitOffsets[bin]; a < exitOffsets[bin + 1]; ++a)
         {
           const BinnedFace& u = exitFaces[a];
-          for (const BinnedFace* v = entries; v != entriesEnd; ++v)
+          // An entry whose Z is below u's by more than this is nearer than u for NearerThan
+          // too (whatever its size), and is not reached.
+          const double skip = u.Z - (1e-9 * std::abs(u.Z) + 1e-290);
+          const BinnedFace* first = std::lower_bound(entries, entriesEnd, skip,
+            [](const BinnedFace& f, double z) { return f.Z < z; });
+          for (const BinnedFace* v = first; v != entriesEnd; ++v)
           {
             if (u.X[1] < v->X[0] || v->X[1] < u.X[0] || u.Y[1] < v->Y[0] || v->Y[1] < u.Y[0])
             {
