@@ -684,7 +684,8 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType bin = begin; bin < end; ++bin)
       {
-        std::sort(entryFaces.begin() + entryOffsets[bin], entryFaces.begin() + entryOffsets[bin + 1],
+        std::sort(entryFaces.begin() + entryOffsets[bin],
+          entryFaces.begin() + entryOffsets[bin + 1],
           [](const BinnedFace& a, const BinnedFace& b) { return a.Z < b.Z; });
       }
     });
