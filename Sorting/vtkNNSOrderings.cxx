@@ -780,7 +780,8 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType c = begin; c < end; ++c)
     {
-      auto first = partners.begin() + firstOffsets[c], last = partners.begin() + firstOffsets[c + 1];
+      auto first = partners.begin() + firstOffsets[c];
+      auto last = partners.begin() + firstOffsets[c + 1];
       std::sort(first, last);
       uniqueOffsets[c + 1] = std::unique(first, last) - first;
     }
