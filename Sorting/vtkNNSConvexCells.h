@@ -197,6 +197,9 @@ public:
   const std::vector<SharedFace>& GetSharedFaces() const { return this->SharedFaces; }
 
   bool HasPlanes(vtkIdType c) const { return this->PlaneOffsets[c] >= 0; }
+  /// Index of cell c's first plane among all cells' planes (HasPlanes(c) must hold).
+  vtkIdType PlaneIndex(vtkIdType c) const { return this->PlaneOffsets[c]; }
+  vtkIdType GetNumberOfPlanes() const { return static_cast<vtkIdType>(this->PlaneStore.size()); }
   /// The planes of cell c, NumberOfFaces(c) of them (HasPlanes(c) must hold).
   const FacePlane* Planes(vtkIdType c) const
   {

@@ -528,6 +528,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   struct BoundaryFace : ScreenView::Extent
   {
     std::int32_t Cell = -1;
+    std::int32_t Index = -1; // of Cell in boundaryCells
     std::uint8_t Exit = 1, Entry = 1;
   };
   std::vector<BoundaryFace> faces;
@@ -557,6 +558,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       }
       BoundaryFace face;
       face.Cell = static_cast<std::int32_t>(c);
+      face.Index = static_cast<std::int32_t>(boundaryCells.size() - 1);
       if (planes[f].Delta >= 0)
       {
         const double facing = view.Facing(planes[f]);
@@ -574,21 +576,22 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
     if (behind || view.Extents[c].BehindEye)
     {
-      unboxed.push_back(static_cast<std::int32_t>(c));
+      unboxed.push_back(static_cast<std::int32_t>(boundaryCells.size() - 1));
     }
   }
   // Faces of unboxed cells are left out of the grid (their cells meet everybody anyway).
   {
-    std::vector<std::uint8_t> isUnboxed(n, 0);
-    for (std::int32_t c : unboxed)
+    std::vector<std::uint8_t> isUnboxed(boundaryCells.size(), 0);
+    for (std::int32_t b : unboxed)
     {
-      isUnboxed[c] = 1;
+      isUnboxed[b] = 1;
     }
     faces.erase(std::remove_if(faces.begin(), faces.end(),
-                  [&](const BoundaryFace& f) { return isUnboxed[f.Cell] != 0; }),
+                  [&](const BoundaryFace& f) { return isUnboxed[f.Index] != 0; }),
       faces.end());
   }
   view.ComputeHulls(cells, cells.GetBoundaryFlags());
+  view.ComputeFacingSigns(cells, cells.GetBoundaryFlags());
   timer.Mark("boundary-faces");
   const size_t boundaryFaces = faces.size();
 
@@ -654,7 +657,8 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     std::partial_sum(exitOffsets.begin(), exitOffsets.end(), exitOffsets.begin());
     std::partial_sum(entryOffsets.begin(), entryOffsets.end(), entryOffsets.begin());
     // The bins hold copies of what the pairing reads (the box, the exit's frontmost or the
-    // entry's rearmost Z, the cell), one after the other: no indirection in the inner loop.
+    // entry's rearmost Z, the cell's index in boundaryCells), one after the other: no
+    // indirection in the inner loop.
     struct BinnedFace
     {
       double X[2], Y[2], Z;
@@ -669,12 +673,13 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
         forBins(f, [&](size_t bin) {
           if (f.Exit)
           {
-            exitFaces[exitFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[0], f.Cell };
+            exitFaces[exitFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[0],
+              f.Index };
           }
           if (f.Entry)
           {
             entryFaces[entryFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[1],
-              f.Cell };
+              f.Index };
           }
         });
       }
@@ -731,14 +736,15 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   }
   {
     Local& local = locals.Local();
-    std::vector<std::uint8_t> isUnboxed(n, 0);
-    for (std::int32_t c : unboxed)
+    std::vector<std::uint8_t> isUnboxed(boundaryCells.size(), 0);
+    for (std::int32_t b : unboxed)
     {
-      isUnboxed[c] = 1;
+      isUnboxed[b] = 1;
     }
+    const std::int32_t count = static_cast<std::int32_t>(boundaryCells.size());
     for (std::int32_t u : unboxed)
     {
-      for (std::int32_t b : boundaryCells)
+      for (std::int32_t b = 0; b < count; ++b)
       {
         if (b != u && !(isUnboxed[b] && b < u))
         {
@@ -748,10 +754,12 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
   }
 
-  // Each cell pair once, in (first, second) order, then the paper's tests on it.  The pairs
-  // are gathered by their first cell (a counting sort), and each cell's few partners sorted
-  // and made unique: cheaper than sorting all face pairs.
-  std::vector<vtkIdType> firstOffsets(n + 1, 0);
+  // Each cell pair once, in (first, second) order, then the paper's tests on it.  The pairs,
+  // in indices into boundaryCells (which is in cell order), are gathered by their first cell
+  // (a counting sort), and each cell's few partners sorted and made unique: cheaper than
+  // sorting all face pairs.
+  const vtkIdType boundaryCount = static_cast<vtkIdType>(boundaryCells.size());
+  std::vector<vtkIdType> firstOffsets(boundaryCount + 1, 0);
   size_t facePairs = 0;
   for (Local& local : locals)
   {
@@ -776,25 +784,25 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       local.Pairs.shrink_to_fit();
     }
   }
-  std::vector<vtkIdType> uniqueOffsets(n + 1, 0);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
+  std::vector<vtkIdType> uniqueOffsets(boundaryCount + 1, 0);
+  vtkSMPTools::For(0, boundaryCount, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType b = begin; b < end; ++b)
     {
-      auto first = partners.begin() + firstOffsets[c];
-      auto last = partners.begin() + firstOffsets[c + 1];
+      auto first = partners.begin() + firstOffsets[b];
+      auto last = partners.begin() + firstOffsets[b + 1];
       std::sort(first, last);
-      uniqueOffsets[c + 1] = std::unique(first, last) - first;
+      uniqueOffsets[b + 1] = std::unique(first, last) - first;
     }
   });
   std::partial_sum(uniqueOffsets.begin(), uniqueOffsets.end(), uniqueOffsets.begin());
-  std::vector<CellPair> pairs(uniqueOffsets[n]);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
+  std::vector<CellPair> pairs(uniqueOffsets[boundaryCount]);
+  vtkSMPTools::For(0, boundaryCount, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType b = begin; b < end; ++b)
     {
-      for (vtkIdType k = uniqueOffsets[c]; k < uniqueOffsets[c + 1]; ++k)
+      for (vtkIdType k = uniqueOffsets[b]; k < uniqueOffsets[b + 1]; ++k)
       {
         pairs[k] = CellPair(
-          static_cast<std::int32_t>(c), partners[firstOffsets[c] + k - uniqueOffsets[c]]);
+          boundaryCells[b], boundaryCells[partners[firstOffsets[b] + k - uniqueOffsets[b]]]);
       }
     }
   });
@@ -828,6 +836,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   {
     statistics.Pairs.Add(local.Statistics);
   }
+  view.ClearCaches(); // the hulls and facing signs: nothing kept between frames
   timer.Mark("pair-tests");
   const size_t faceEdges = edges.size();
   edges.reserve(faceEdges +

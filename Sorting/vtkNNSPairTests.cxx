@@ -286,7 +286,8 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
     this->Direction[k] = direction[k];
   }
 
-  this->HullSizes.clear();
+  this->HullSlots.clear();
+  this->FacingSignStore.clear();
   const vtkIdType n = input->GetNumberOfPoints();
   this->Model.resize(3 * static_cast<size_t>(n));
   vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
@@ -366,28 +367,71 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
 void ScreenView::ComputeHulls(const ConvexCells& cells, const std::vector<std::uint8_t>& needed)
 {
   const vtkIdType n = cells.GetNumberOfCells();
-  this->HullSizes.assign(n, -1);
-  this->HullOffsets.resize(n);
+  this->HullSlots.assign(n, -1);
+  this->HullSizes.clear();
+  this->HullOffsets.clear();
   vtkIdType total = 0;
   for (vtkIdType c = 0; c < n; ++c)
   {
-    this->HullOffsets[c] = total;
     if (needed[c])
     {
+      this->HullSlots[c] = static_cast<std::int32_t>(this->HullOffsets.size());
+      this->HullOffsets.push_back(total);
       total += 2 * (cells.NumberOfPoints(c) + 1); // Hull's room
     }
   }
+  this->HullSizes.resize(this->HullOffsets.size());
   this->HullPoints.resize(total);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType c = begin; c < end; ++c)
     {
-      if (needed[c])
+      const std::int32_t slot = this->HullSlots[c];
+      if (slot >= 0)
       {
-        this->HullSizes[c] = nnsvolume::Hull(cells, *this, c,
-          reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[c]));
+        this->HullSizes[slot] = nnsvolume::Hull(cells, *this, c,
+          reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]));
       }
     }
   });
+}
+
+//------------------------------------------------------------------------------
+void ScreenView::ComputeFacingSigns(
+  const ConvexCells& cells, const std::vector<std::uint8_t>& needed)
+{
+  const vtkIdType n = cells.GetNumberOfCells();
+  this->FacingSignStore.assign(std::max<vtkIdType>(cells.GetNumberOfPlanes(), 1), NoSign);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      if (!needed[c] || !cells.HasPlanes(c))
+      {
+        continue;
+      }
+      const FacePlane* planes = cells.Planes(c);
+      std::int8_t* signs = this->FacingSignStore.data() + cells.PlaneIndex(c);
+      for (int f = 0; f < cells.NumberOfFaces(c); ++f)
+      {
+        const double facing = this->Facing(planes[f]);
+        signs[f] = facing > 0 ? 1 : (facing < 0 ? -1 : 0);
+      }
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void ScreenView::ClearCaches()
+{
+  this->HullSizes.clear();
+  this->HullSizes.shrink_to_fit();
+  this->HullSlots.clear();
+  this->HullSlots.shrink_to_fit();
+  this->HullOffsets.clear();
+  this->HullOffsets.shrink_to_fit();
+  this->HullPoints.clear();
+  this->HullPoints.shrink_to_fit();
+  this->FacingSignStore.clear();
+  this->FacingSignStore.shrink_to_fit();
 }
 
 //------------------------------------------------------------------------------
@@ -413,11 +457,16 @@ bool SeparatedByFace(const ConvexCells& cells, const ScreenView& view, vtkIdType
   const int faces = cells.NumberOfFaces(owner);
   const ConvexCells::PointId* ids = cells.Points(other);
   const int n = cells.NumberOfPoints(other);
+  const std::int8_t* signs = view.FacingSigns(cells, owner);
   for (int f = 0; f < faces; ++f)
   {
     const FacePlane& plane = planes[f];
-    const double facing = view.Facing(plane);
-    if (plane.Delta < 0 || (backFacing ? facing > 0 : facing < 0))
+    if (plane.Delta < 0)
+    {
+      continue;
+    }
+    const double facing = signs ? signs[f] : view.Facing(plane);
+    if (backFacing ? facing > 0 : facing < 0)
     {
       continue;
     }

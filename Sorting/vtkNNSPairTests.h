@@ -111,19 +111,40 @@ public:
   /**
    * The convex hulls of the projections of the cells flagged in `needed`, made once per view
    * (in parallel, each cell's to its own slot) so that the pair tests, which meet a cell in
-   * many pairs, do not make one per pair.  Transform() forgets them.
+   * many pairs, do not make one per pair.  Transform() and ClearCaches() forget them.
    */
   void ComputeHulls(const ConvexCells& cells, const std::vector<std::uint8_t>& needed);
   /// Cell c's hull (counterclockwise, HullSize(c) points of 2 doubles), or nullptr if none.
   const double (*Hull(vtkIdType c) const)[2]
   {
-    if (this->HullSizes.empty() || this->HullSizes[c] < 0)
+    if (this->HullSlots.empty() || this->HullSlots[c] < 0)
     {
       return nullptr;
     }
-    return reinterpret_cast<const double(*)[2]>(this->HullPoints.data() + this->HullOffsets[c]);
+    return reinterpret_cast<const double(*)[2]>(
+      this->HullPoints.data() + this->HullOffsets[this->HullSlots[c]]);
   }
-  int HullSize(vtkIdType c) const { return this->HullSizes[c]; }
+  int HullSize(vtkIdType c) const { return this->HullSizes[this->HullSlots[c]]; }
+
+  /**
+   * The sign of Facing() of every face plane of the cells flagged in `needed` (which must
+   * have planes), made once per view for the pair tests.  Transform() and ClearCaches()
+   * forget them.
+   */
+  void ComputeFacingSigns(const ConvexCells& cells, const std::vector<std::uint8_t>& needed);
+  /// Cell c's facing signs (+1, -1, 0: edge-on or not a number), or nullptr if none.
+  const std::int8_t* FacingSigns(const ConvexCells& cells, vtkIdType c) const
+  {
+    if (this->FacingSignStore.empty() || !cells.HasPlanes(c) ||
+      this->FacingSignStore[cells.PlaneIndex(c)] == NoSign)
+    {
+      return nullptr;
+    }
+    return this->FacingSignStore.data() + cells.PlaneIndex(c);
+  }
+
+  /// Free the hulls and facing signs (GraphOrder does, so that they cost nothing between frames).
+  void ClearCaches();
 
   const double* Point(vtkIdType id) const { return this->Screen.data() + 3 * id; }
   const double* ModelPoint(vtkIdType id) const { return this->Model.data() + 3 * id; }
@@ -132,9 +153,13 @@ public:
   double Facing(const FacePlane& plane) const;
 
 private:
-  std::vector<int> HullSizes;          // per cell; -1: no hull made; empty: none made
-  std::vector<vtkIdType> HullOffsets;  // per cell: first double of its hull in HullPoints
+  std::vector<std::int32_t> HullSlots; // per cell: its hull's slot, -1: none; empty: none made
+  std::vector<int> HullSizes;          // per slot
+  std::vector<vtkIdType> HullOffsets;  // per slot: first double of its hull in HullPoints
   std::vector<double> HullPoints;
+  // Per plane (ConvexCells::PlaneIndex); a cell's first NoSign: not made; empty: none made.
+  static constexpr std::int8_t NoSign = 2;
+  std::vector<std::int8_t> FacingSignStore;
 };
 
 /// The answer of an exact comparison of two cells.
