@@ -3,9 +3,12 @@
 
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkTimerLog.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -17,6 +20,31 @@ namespace nnsvolume
 namespace
 {
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+// Seconds per phase of GraphOrder, printed to stderr when NNSVOLUME_PROFILE is set (for
+// profiling by hand: README, "Benchmarks"; nothing else reads it).
+class PhaseTimer
+{
+public:
+  PhaseTimer()
+    : Enabled(std::getenv("NNSVOLUME_PROFILE") != nullptr)
+  {
+    this->Last = this->Enabled ? vtkTimerLog::GetUniversalTime() : 0;
+  }
+  void Mark(const char* phase)
+  {
+    if (this->Enabled)
+    {
+      const double now = vtkTimerLog::GetUniversalTime();
+      std::fprintf(stderr, "NNSVOLUME_PROFILE %s %.6f\n", phase, now - this->Last);
+      this->Last = now;
+    }
+  }
+  bool Enabled;
+
+private:
+  double Last;
+};
 
 // The Z extent (nearest, rearmost) of one cell: the rough key and the cycle-breaking key.
 void ZExtent(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double& front,
@@ -418,6 +446,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
 {
   const vtkIdType n = cells.GetNumberOfCells();
   using Edge = std::pair<std::int32_t, std::int32_t>; // first must be drawn before second
+  PhaseTimer timer;
 
   // Face neighbours: the shared face's plane separates them; the one on the eye's side is
   // in front.  A face seen edge-on orders nothing.  Nor does a face wholly behind the eye
@@ -431,7 +460,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      if (!view.Parallel)
+      if (view.AnyBehindEye)
       {
         const int* local;
         const int nv = cells.FaceVertices(shared[i].A, shared[i].FaceOfA, local);
@@ -487,6 +516,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
   }
   statistics.FaceRelations = static_cast<long long>(edges.size());
+  timer.Mark("shared-faces");
 
   // Boundary cells.  A ray leaves a cell A through one of its back-facing boundary faces
   // (an exit) and, past a cavity or across a sliding interface, enters a cell B through
@@ -498,6 +528,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   struct BoundaryFace : ScreenView::Extent
   {
     std::int32_t Cell = -1;
+    std::int32_t Index = -1; // of Cell in boundaryCells
     std::uint8_t Exit = 1, Entry = 1;
   };
   std::vector<BoundaryFace> faces;
@@ -527,6 +558,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       }
       BoundaryFace face;
       face.Cell = static_cast<std::int32_t>(c);
+      face.Index = static_cast<std::int32_t>(boundaryCells.size() - 1);
       if (planes[f].Delta >= 0)
       {
         const double facing = view.Facing(planes[f]);
@@ -544,20 +576,24 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
     if (behind || view.Extents[c].BehindEye)
     {
-      unboxed.push_back(static_cast<std::int32_t>(c));
+      unboxed.push_back(static_cast<std::int32_t>(boundaryCells.size() - 1));
     }
   }
   // Faces of unboxed cells are left out of the grid (their cells meet everybody anyway).
   {
-    std::vector<std::uint8_t> isUnboxed(n, 0);
-    for (std::int32_t c : unboxed)
+    std::vector<std::uint8_t> isUnboxed(boundaryCells.size(), 0);
+    for (std::int32_t b : unboxed)
     {
-      isUnboxed[c] = 1;
+      isUnboxed[b] = 1;
     }
     faces.erase(std::remove_if(faces.begin(), faces.end(),
-                  [&](const BoundaryFace& f) { return isUnboxed[f.Cell] != 0; }),
+                  [&](const BoundaryFace& f) { return isUnboxed[f.Index] != 0; }),
       faces.end());
   }
+  view.ComputeHulls(cells, cells.GetBoundaryFlags());
+  view.ComputeFacingSigns(cells, cells.GetBoundaryFlags());
+  timer.Mark("boundary-faces");
+  const size_t boundaryFaces = faces.size();
 
   using CellPair = std::pair<std::int32_t, std::int32_t>;
   struct Local
@@ -598,8 +634,10 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     auto row = [&](double y) {
       return std::min(ny - 1, std::max(0, static_cast<int>((y - lo[1]) / height * ny)));
     };
-    // Bins in compressed rows: count, then fill.
-    std::vector<std::int32_t> binOffsets(static_cast<size_t>(nx) * ny + 1, 0);
+    // Bins in compressed rows, one set for the exits and one for the entries (a face seen
+    // edge-on, or without a plane, is both): count, then fill.
+    const size_t binCount = static_cast<size_t>(nx) * ny;
+    std::vector<std::int32_t> exitOffsets(binCount + 1, 0), entryOffsets(binCount + 1, 0);
     auto forBins = [&](const BoundaryFace& f, auto&& visit) {
       for (int j = row(f.Y[0]); j <= row(f.Y[1]); ++j)
       {
@@ -611,46 +649,86 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     };
     for (const BoundaryFace& f : faces)
     {
-      forBins(f, [&](size_t bin) { ++binOffsets[bin + 1]; });
+      forBins(f, [&](size_t bin) {
+        exitOffsets[bin + 1] += f.Exit;
+        entryOffsets[bin + 1] += f.Entry;
+      });
     }
-    std::partial_sum(binOffsets.begin(), binOffsets.end(), binOffsets.begin());
-    std::vector<std::int32_t> binFaces(binOffsets.back());
-    std::vector<std::int32_t> fill(binOffsets.begin(), binOffsets.end() - 1);
-    for (size_t k = 0; k < faces.size(); ++k)
+    std::partial_sum(exitOffsets.begin(), exitOffsets.end(), exitOffsets.begin());
+    std::partial_sum(entryOffsets.begin(), entryOffsets.end(), entryOffsets.begin());
+    // The bins hold copies of what the pairing reads (the box, the exit's frontmost or the
+    // entry's rearmost Z, the cell's index in boundaryCells), one after the other: no
+    // indirection in the inner loop.
+    struct BinnedFace
     {
-      forBins(faces[k], [&](size_t bin) { binFaces[fill[bin]++] = static_cast<std::int32_t>(k); });
+      double X[2], Y[2], Z;
+      std::int32_t Cell;
+    };
+    std::vector<BinnedFace> exitFaces(exitOffsets.back()), entryFaces(entryOffsets.back());
+    {
+      std::vector<std::int32_t> exitFill(exitOffsets.begin(), exitOffsets.end() - 1);
+      std::vector<std::int32_t> entryFill(entryOffsets.begin(), entryOffsets.end() - 1);
+      for (const BoundaryFace& f : faces)
+      {
+        forBins(f, [&](size_t bin) {
+          if (f.Exit)
+          {
+            exitFaces[exitFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[0],
+              f.Index };
+          }
+          if (f.Entry)
+          {
+            entryFaces[entryFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[1],
+              f.Index };
+          }
+        });
+      }
     }
+    // Each bin's entries by their rearmost Z, so that an exit skips at once those wholly in
+    // front of it.
+    vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType bin = begin; bin < end; ++bin)
+      {
+        std::sort(entryFaces.begin() + entryOffsets[bin],
+          entryFaces.begin() + entryOffsets[bin + 1],
+          [](const BinnedFace& a, const BinnedFace& b) { return a.Z < b.Z; });
+      }
+    });
+    timer.Mark("binning");
 
     // An exit u and an entry v of another cell, boxes overlapping, v reaching behind u.
-    auto candidate = [&](const BoundaryFace& u, const BoundaryFace& v) {
-      return u.Exit && v.Entry && u.Cell != v.Cell && !NearerThan(v.Z[1], u.Z[0]);
-    };
-    vtkSMPTools::For(0, static_cast<vtkIdType>(nx) * ny, [&](vtkIdType begin, vtkIdType end) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
       Local& local = locals.Local();
       for (vtkIdType bin = begin; bin < end; ++bin)
       {
         const int i = static_cast<int>(bin % nx), j = static_cast<int>(bin / nx);
-        for (std::int32_t a = binOffsets[bin]; a < binOffsets[bin + 1]; ++a)
+        const BinnedFace* entries = entryFaces.data() + entryOffsets[bin];
+        const BinnedFace* entriesEnd = entryFaces.data() + entryOffsets[bin + 1];
+        for (std::int32_t a = exitOffsets[bin]; a < exitOffsets[bin + 1]; ++a)
         {
-          const BoundaryFace& u = faces[binFaces[a]];
-          for (std::int32_t b = a + 1; b < binOffsets[bin + 1]; ++b)
+          const BinnedFace& u = exitFaces[a];
+          // An entry whose Z is below u's by more than this is nearer than u for NearerThan
+          // too (whatever its size), and is not reached.
+          const double skip = u.Z - (1e-9 * std::abs(u.Z) + 1e-290);
+          const BinnedFace* first = std::lower_bound(entries, entriesEnd, skip,
+            [](const BinnedFace& f, double z) { return f.Z < z; });
+          for (const BinnedFace* v = first; v != entriesEnd; ++v)
           {
-            const BoundaryFace& v = faces[binFaces[b]];
-            if (!candidate(u, v) && !candidate(v, u))
+            if (u.X[1] < v->X[0] || v->X[1] < u.X[0] || u.Y[1] < v->Y[0] || v->Y[1] < u.Y[0])
             {
               continue;
             }
-            if (u.X[1] < v.X[0] || v.X[1] < u.X[0] || u.Y[1] < v.Y[0] || v.Y[1] < u.Y[0])
+            if (u.Cell == v->Cell || NearerThan(v->Z, u.Z))
             {
               continue;
             }
             // Each overlapping pair is found in one bin only: the one holding the lower
             // corner of the boxes' intersection.
-            if (column(std::max(u.X[0], v.X[0])) != i || row(std::max(u.Y[0], v.Y[0])) != j)
+            if (column(std::max(u.X[0], v->X[0])) != i || row(std::max(u.Y[0], v->Y[0])) != j)
             {
               continue;
             }
-            local.Pairs.emplace_back(std::min(u.Cell, v.Cell), std::max(u.Cell, v.Cell));
+            local.Pairs.emplace_back(std::min(u.Cell, v->Cell), std::max(u.Cell, v->Cell));
           }
         }
       }
@@ -658,14 +736,15 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   }
   {
     Local& local = locals.Local();
-    std::vector<std::uint8_t> isUnboxed(n, 0);
-    for (std::int32_t c : unboxed)
+    std::vector<std::uint8_t> isUnboxed(boundaryCells.size(), 0);
+    for (std::int32_t b : unboxed)
     {
-      isUnboxed[c] = 1;
+      isUnboxed[b] = 1;
     }
+    const std::int32_t count = static_cast<std::int32_t>(boundaryCells.size());
     for (std::int32_t u : unboxed)
     {
-      for (std::int32_t b : boundaryCells)
+      for (std::int32_t b = 0; b < count; ++b)
       {
         if (b != u && !(isUnboxed[b] && b < u))
         {
@@ -675,17 +754,62 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
   }
 
-  // Each cell pair once, then the paper's tests on it.
-  std::vector<CellPair> pairs;
+  // Each cell pair once, in (first, second) order, then the paper's tests on it.  The pairs,
+  // in indices into boundaryCells (which is in cell order), are gathered by their first cell
+  // (a counting sort), and each cell's few partners sorted and made unique: cheaper than
+  // sorting all face pairs.
+  const vtkIdType boundaryCount = static_cast<vtkIdType>(boundaryCells.size());
+  std::vector<vtkIdType> firstOffsets(boundaryCount + 1, 0);
+  size_t facePairs = 0;
   for (Local& local : locals)
   {
-    pairs.insert(pairs.end(), local.Pairs.begin(), local.Pairs.end());
-    local.Pairs.clear();
-    local.Pairs.shrink_to_fit();
+    facePairs += local.Pairs.size();
+    for (const CellPair& pair : local.Pairs)
+    {
+      ++firstOffsets[pair.first + 1];
+    }
   }
-  vtkSMPTools::Sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  timer.Mark("face-pairs");
+  std::partial_sum(firstOffsets.begin(), firstOffsets.end(), firstOffsets.begin());
+  std::vector<std::int32_t> partners(facePairs);
+  {
+    std::vector<vtkIdType> fill(firstOffsets.begin(), firstOffsets.end() - 1);
+    for (Local& local : locals)
+    {
+      for (const CellPair& pair : local.Pairs)
+      {
+        partners[fill[pair.first]++] = pair.second;
+      }
+      local.Pairs.clear();
+      local.Pairs.shrink_to_fit();
+    }
+  }
+  std::vector<vtkIdType> uniqueOffsets(boundaryCount + 1, 0);
+  vtkSMPTools::For(0, boundaryCount, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType b = begin; b < end; ++b)
+    {
+      auto first = partners.begin() + firstOffsets[b];
+      auto last = partners.begin() + firstOffsets[b + 1];
+      std::sort(first, last);
+      uniqueOffsets[b + 1] = std::unique(first, last) - first;
+    }
+  });
+  std::partial_sum(uniqueOffsets.begin(), uniqueOffsets.end(), uniqueOffsets.begin());
+  std::vector<CellPair> pairs(uniqueOffsets[boundaryCount]);
+  vtkSMPTools::For(0, boundaryCount, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType b = begin; b < end; ++b)
+    {
+      for (vtkIdType k = uniqueOffsets[b]; k < uniqueOffsets[b + 1]; ++k)
+      {
+        pairs[k] = CellPair(
+          boundaryCells[b], boundaryCells[partners[firstOffsets[b] + k - uniqueOffsets[b]]]);
+      }
+    }
+  });
+  partners.clear();
+  partners.shrink_to_fit();
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
+  timer.Mark("cell-pairs");
   // Each pair's verdict goes to its own slot, and the edges are gathered from the slots in
   // pair order: the graph, and so the order, must not depend on how the threads split the
   // pairs (thread-local edge lists, concatenated, did: the Tarjan walk follows the
@@ -712,6 +836,8 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   {
     statistics.Pairs.Add(local.Statistics);
   }
+  view.ClearCaches(); // the hulls and facing signs: nothing kept between frames
+  timer.Mark("pair-tests");
   const size_t faceEdges = edges.size();
   edges.reserve(faceEdges +
     static_cast<size_t>(std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) {
@@ -746,6 +872,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   edges.shrink_to_fit();
   std::vector<std::int32_t> roots(n);
   std::iota(roots.begin(), roots.end(), 0);
+  timer.Mark("graph-build");
   ComponentWalker walker(n);
   std::unique_ptr<ComponentWalker> inner; // for the cycles, made when one is met
   std::vector<std::int32_t> stamps;
@@ -769,6 +896,21 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     }
   });
   std::sort(statistics.CycleCells.begin(), statistics.CycleCells.end());
+  timer.Mark("components");
+  if (timer.Enabled)
+  {
+    std::fprintf(stderr,
+      "NNSVOLUME_PROFILE counts shared %zu boundary-cells %zu boundary-faces %zu face-pairs %zu "
+      "candidates %lld relations %lld cycles %lld\n",
+      shared.size(), boundaryCells.size(), boundaryFaces, facePairs, statistics.CandidatePairs,
+      statistics.PairRelations, statistics.CyclesBroken);
+    std::fprintf(stderr, "NNSVOLUME_PROFILE stages");
+    for (int i = 0; i < PairStatistics::Stages; ++i)
+    {
+      std::fprintf(stderr, " %lld/%lld", statistics.Pairs.Decided[i], statistics.Pairs.Reached[i]);
+    }
+    std::fprintf(stderr, "\n");
+  }
 }
 
 }

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -184,7 +185,7 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
   for (int e = 0; e < nc && n > 0; ++e)
   {
     const double* p = clip[e];
-    const double* q = clip[(e + 1) % nc];
+    const double* q = clip[e + 1 < nc ? e + 1 : 0];
     auto side = [&](const double* x) {
       return (q[0] - p[0]) * (x[1] - p[1]) - (q[1] - p[1]) * (x[0] - p[0]);
     };
@@ -192,7 +193,7 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
     for (int i = 0; i < n && m + 2 <= room; ++i)
     {
       const double* u = a[i];
-      const double* v = a[(i + 1) % n];
+      const double* v = a[i + 1 < n ? i + 1 : 0];
       const double su = side(u), sv = side(v);
       if (su >= 0)
       {
@@ -209,11 +210,7 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
       }
     }
     n = m;
-    for (int i = 0; i < n; ++i)
-    {
-      a[i][0] = b[i][0];
-      a[i][1] = b[i][1];
-    }
+    std::swap(a, b); // the clipped polygon is the next edge's subject
   }
   for (int i = 0; i < n; ++i)
   {
@@ -234,18 +231,20 @@ bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType
   auto ha = reinterpret_cast<double(*)[2]>(haStore.data());
   auto hb = reinterpret_cast<double(*)[2]>(hbStore.data());
   auto overlap = reinterpret_cast<double(*)[2]>(overlapStore.data());
-  const int na = Hull(cells, view, a, ha);
-  const int nb = Hull(cells, view, b, hb);
+  const double(*hullA)[2] = view.Hull(a);
+  const double(*hullB)[2] = view.Hull(b);
+  const int na = hullA ? view.HullSize(a) : Hull(cells, view, a, ha);
+  const int nb = hullB ? view.HullSize(b) : Hull(cells, view, b, hb);
   if (na < 3 || nb < 3)
   {
     return false; // seen edge-on: the projection has no area
   }
-  const int n = Intersect(ha, na, hb, nb, overlap);
+  const int n = Intersect(hullA ? hullA : ha, na, hullB ? hullB : hb, nb, overlap);
   double area = 0, cx = 0, cy = 0;
   for (int i = 0; i < n; ++i)
   {
     const double* p = overlap[i];
-    const double* q = overlap[(i + 1) % n];
+    const double* q = overlap[i + 1 < n ? i + 1 : 0];
     const double cross = p[0] * q[1] - q[0] * p[1];
     area += cross;
     cx += (p[0] + q[0]) * cross;
@@ -287,6 +286,8 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
     this->Direction[k] = direction[k];
   }
 
+  this->HullSlots.clear();
+  this->FacingSignStore.clear();
   const vtkIdType n = input->GetNumberOfPoints();
   this->Model.resize(3 * static_cast<size_t>(n));
   vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
@@ -305,6 +306,7 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   const double* m = toClip->GetData();
   const double* e = toEye->GetData();
   const bool parallel = this->Parallel;
+  std::atomic<bool> behind(false);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
@@ -331,9 +333,11 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
         out[0] = x;
         out[1] = y;
         out[2] = -Infinity; // on or behind the eye plane: nearer than anything in front
+        behind.store(true, std::memory_order_relaxed);
       }
     }
   });
+  this->AnyBehindEye = behind.load();
 }
 
 //------------------------------------------------------------------------------
@@ -360,6 +364,77 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
 }
 
 //------------------------------------------------------------------------------
+void ScreenView::ComputeHulls(const ConvexCells& cells, const std::vector<std::uint8_t>& needed)
+{
+  const vtkIdType n = cells.GetNumberOfCells();
+  this->HullSlots.assign(n, -1);
+  this->HullSizes.clear();
+  this->HullOffsets.clear();
+  vtkIdType total = 0;
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    if (needed[c])
+    {
+      this->HullSlots[c] = static_cast<std::int32_t>(this->HullOffsets.size());
+      this->HullOffsets.push_back(total);
+      total += 2 * (cells.NumberOfPoints(c) + 1); // Hull's room
+    }
+  }
+  this->HullSizes.resize(this->HullOffsets.size());
+  this->HullPoints.resize(total);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      const std::int32_t slot = this->HullSlots[c];
+      if (slot >= 0)
+      {
+        this->HullSizes[slot] = nnsvolume::Hull(cells, *this, c,
+          reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]));
+      }
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void ScreenView::ComputeFacingSigns(
+  const ConvexCells& cells, const std::vector<std::uint8_t>& needed)
+{
+  const vtkIdType n = cells.GetNumberOfCells();
+  this->FacingSignStore.assign(std::max<vtkIdType>(cells.GetNumberOfPlanes(), 1), NoSign);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      if (!needed[c] || !cells.HasPlanes(c))
+      {
+        continue;
+      }
+      const FacePlane* planes = cells.Planes(c);
+      std::int8_t* signs = this->FacingSignStore.data() + cells.PlaneIndex(c);
+      for (int f = 0; f < cells.NumberOfFaces(c); ++f)
+      {
+        const double facing = this->Facing(planes[f]);
+        signs[f] = facing > 0 ? 1 : (facing < 0 ? -1 : 0);
+      }
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void ScreenView::ClearCaches()
+{
+  this->HullSizes.clear();
+  this->HullSizes.shrink_to_fit();
+  this->HullSlots.clear();
+  this->HullSlots.shrink_to_fit();
+  this->HullOffsets.clear();
+  this->HullOffsets.shrink_to_fit();
+  this->HullPoints.clear();
+  this->HullPoints.shrink_to_fit();
+  this->FacingSignStore.clear();
+  this->FacingSignStore.shrink_to_fit();
+}
+
+//------------------------------------------------------------------------------
 double ScreenView::Facing(const FacePlane& plane) const
 {
   if (this->Parallel)
@@ -382,11 +457,16 @@ bool SeparatedByFace(const ConvexCells& cells, const ScreenView& view, vtkIdType
   const int faces = cells.NumberOfFaces(owner);
   const ConvexCells::PointId* ids = cells.Points(other);
   const int n = cells.NumberOfPoints(other);
+  const std::int8_t* signs = view.FacingSigns(cells, owner);
   for (int f = 0; f < faces; ++f)
   {
     const FacePlane& plane = planes[f];
-    const double facing = view.Facing(plane);
-    if (plane.Delta < 0 || (backFacing ? facing > 0 : facing < 0))
+    if (plane.Delta < 0)
+    {
+      continue;
+    }
+    const double facing = signs ? signs[f] : view.Facing(plane);
+    if (backFacing ? facing > 0 : facing < 0)
     {
       continue;
     }
