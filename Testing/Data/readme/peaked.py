@@ -12,8 +12,8 @@ import numpy as np
 import vtk
 
 import nnsvolume
-from nnsvolume.cli import _write_png
-from nnsvolume.scene import grab_window
+from nnsvolume.cli import _write_image
+from nnsvolume.scene import grab_window, make_window
 
 SIZE = 200
 wavelet = vtk.vtkRTAnalyticSource()
@@ -52,17 +52,15 @@ def draw(mapper):
     renderer = vtk.vtkRenderer()
     renderer.AddVolume(volume)
     renderer.SetActiveCamera(camera)
-    window = vtk.vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.SetSize(SIZE, SIZE)
-    window.AddRenderer(renderer)
+    window = make_window(renderer, (SIZE, SIZE))
     window.Render()
     return grab_window(window)
 
 
 panels = [("VTK stock", draw(vtk.vtkOpenGLProjectedTetrahedraMapper()))]
-for label, method in (("nnsvolume default (Williams-Max)", 1), ("pre-integrated", 3)):
+for label, method in (("nnsvolume default (Williams-Max)",
+                       nnsvolume.vtkNNSProjectedTetrahedraMapper.WILLIAMS_MAX_COLOR),
+                      ("pre-integrated", nnsvolume.vtkNNSProjectedTetrahedraMapper.PRE_INTEGRATED_COLOR)):
     mapper = nnsvolume.vtkNNSProjectedTetrahedraMapper()
     mapper.SetColorMethod(method)
     panels.append((label, draw(mapper)))
@@ -70,5 +68,5 @@ true, coverage = nnsvolume.reference_image(grid, prop, camera, size=(SIZE, SIZE)
                                            with_coverage=True, along_rays=True)
 for label, pixels in panels:
     print(f"{label}: RMS {nnsvolume.rms_error(pixels, true, coverage):.2f} / 255")
-_write_png(np.ascontiguousarray(np.concatenate([p for _, p in panels] + [true], axis=1)),
+_write_image(np.ascontiguousarray(np.concatenate([p for _, p in panels] + [true], axis=1)),
            sys.argv[1] if len(sys.argv) > 1 else "peaked.png")

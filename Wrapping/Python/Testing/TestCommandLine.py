@@ -427,7 +427,7 @@ class CommandLine(unittest.TestCase):
         self.assertNotIn("``", out)
         options = [line.split()[0] for line in out.splitlines()
                    if line.startswith("  -") and line.split()[0] != "-h,"]
-        self.assertGreater(len(options), 20)
+        self.assertGreaterEqual(len(options), 20)
         # Every option has a description: argparse puts it on the line or the next one.
         lines = out.splitlines()
         for index, line in enumerate(lines):
@@ -458,6 +458,28 @@ class CommandLine(unittest.TestCase):
         self.assertNotIn("test 7", out)
         preparation = float(out.split("preparation ")[1].split(" s")[0])
         self.assertGreater(preparation, 0.0)
+
+    def test_method_options_reach_the_mapper_and_the_sort(self):
+        """Each --sort, --opacity-method and --color-method value sets the constant it names
+        (the --stats lines print the constants' names); --perspective is gone (the default)."""
+        cases = [("--sort", "exact", "EXACT"), ("--sort", "nns-list", "NNS_LIST"),
+                 ("--sort", "rough", "ROUGH"),
+                 ("--opacity-method", "linear", "LINEAR_OPACITY"),
+                 ("--opacity-method", "texture", "TEXTURE_OPACITY"),
+                 ("--opacity-method", "exact", "EXACT_OPACITY"),
+                 ("--color-method", "average", "AVERAGE_COLOR"),
+                 ("--color-method", "williams-max", "WILLIAMS_MAX_COLOR"),
+                 ("--color-method", "per-fragment", "PER_FRAGMENT_COLOR"),
+                 ("--color-method", "pre-integrated", "PRE_INTEGRATED_COLOR")]
+        for option, value, constant in cases:
+            code, out, err, _output = self.render(option, value, "--stats")
+            self.assertEqual(code, 0, f"{option} {value}: {err}")
+            named = out.split("sort: ")[1].split(",")[0] if option == "--sort" else \
+                out.split("methods ")[1].split()
+            self.assertIn(constant, named, f"{option} {value}")
+        code, _out, err, _output = self.render("--perspective")
+        self.assertEqual(code, 2, err)
+        self.assertIn("unrecognized arguments: --perspective", err)
 
     def test_compare_warns_before_a_long_reference(self):
         from nnsvolume.cli import reference_warning
@@ -496,20 +518,25 @@ class CommandLine(unittest.TestCase):
         self.assertLess(error, 3.0)
 
 
+def wavelet_scene():
+    """A tetrahedralised 6^3 wavelet and a perspective camera looking at it from -y."""
+    wavelet = vtk.vtkRTAnalyticSource()
+    wavelet.SetWholeExtent(0, 5, 0, 5, 0, 5)
+    wavelet.SetCenter(2.5, 2.5, 2.5)
+    tetrahedra = vtk.vtkDataSetTriangleFilter()
+    tetrahedra.SetInputConnection(wavelet.GetOutputPort())
+    tetrahedra.Update()
+    camera = vtk.vtkCamera()
+    camera.SetFocalPoint(2.5, 2.5, 2.5)
+    camera.SetPosition(2.5, -16, 7)
+    camera.SetViewUp(0, 0, 1)
+    camera.SetClippingRange(4, 40)
+    return tetrahedra.GetOutput(), camera
+
+
 class Helpers(unittest.TestCase):
     def test_reference_matches_per_fragment_rendering(self):
-        wavelet = vtk.vtkRTAnalyticSource()
-        wavelet.SetWholeExtent(0, 5, 0, 5, 0, 5)
-        wavelet.SetCenter(2.5, 2.5, 2.5)
-        tetrahedra = vtk.vtkDataSetTriangleFilter()
-        tetrahedra.SetInputConnection(wavelet.GetOutputPort())
-        tetrahedra.Update()
-        grid = tetrahedra.GetOutput()
-        camera = vtk.vtkCamera()
-        camera.SetFocalPoint(2.5, 2.5, 2.5)
-        camera.SetPosition(2.5, -16, 7)
-        camera.SetViewUp(0, 0, 1)
-        camera.SetClippingRange(4, 40)
+        grid, camera = wavelet_scene()
         volume = nnsvolume.scene.make_volume(grid, unit_distance=1.0)
         reference, coverage = nnsvolume.reference_image(grid, volume.GetProperty(), camera,
                                                         size=(120, 120), with_coverage=True)
@@ -530,21 +557,62 @@ class Helpers(unittest.TestCase):
         self.assertLess(nnsvolume.rms_error(pixels, reference, coverage), 1.5)
         self.assertGreater(nnsvolume.rms_error(np.zeros_like(pixels), reference, coverage), 20)
 
+    def test_vertex_values_match_vtks_evaluation(self):
+        """The reference's table lookup of the transfer functions at the vertices gives what
+        VTK's GetColor and GetValue give, value by value (NaN included)."""
+        from nnsvolume.scene import _vertex_values
+        grid, _camera = wavelet_scene()
+        prop = nnsvolume.scene.make_volume(grid, unit_distance=0.7).GetProperty()
+        values = vtk_to_numpy(grid.GetPointData().GetScalars()).astype(float)
+        values = np.r_[values, float("nan")]
+        colours, tau = _vertex_values(prop, values)
+        colour_tf, opacity_tf = prop.GetRGBTransferFunction(), prop.GetScalarOpacity()
+        expected = np.array([colour_tf.GetColor(v) for v in values])
+        expected_tau = np.array([max(opacity_tf.GetValue(v), 0.0) for v in values]) / 0.7
+        self.assertLess(np.abs(colours - expected).max(), 1e-6)
+        self.assertLess(np.abs(tau - expected_tau).max(), 1e-6)
+
+    def test_gmsh_cells_by_type(self):
+        """_read_meshio turns meshio's cell blocks into VTK cells of the wrapped cell types,
+        leaving out the blocks of other types (a stand-in meshio module: no .msh reader is
+        installed here)."""
+        import types
+        from nnsvolume.cli import _read_meshio
+
+        class Block:
+            def __init__(self, kind, data):
+                self.type, self.data = kind, np.array(data)
+
+        mesh = types.SimpleNamespace(
+            points=np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [1, 1, 0]],
+                            float),
+            cells=[Block("tetra", [[0, 1, 2, 3], [1, 2, 3, 4]]), Block("triangle", [[0, 1, 2]]),
+                   Block("pyramid", [[0, 1, 5, 2, 3]])],
+            point_data={"v": np.arange(6.0)})
+        fake = types.ModuleType("meshio")
+        fake.read = lambda _path: mesh
+        saved = sys.modules.get("meshio")
+        sys.modules["meshio"] = fake
+        try:
+            grid = _read_meshio("fake.msh")
+        finally:
+            if saved is None:
+                del sys.modules["meshio"]
+            else:
+                sys.modules["meshio"] = saved
+        self.assertEqual([grid.GetCellType(i) for i in range(grid.GetNumberOfCells())],
+                         [vtk.VTK_TETRA, vtk.VTK_TETRA, vtk.VTK_PYRAMID])
+        ids = [[grid.GetCell(i).GetPointId(k) for k in range(grid.GetCell(i).GetNumberOfPoints())]
+               for i in range(grid.GetNumberOfCells())]
+        self.assertEqual(ids, [[0, 1, 2, 3], [1, 2, 3, 4], [0, 1, 5, 2, 3]])
+        self.assertEqual(grid.GetNumberOfPoints(), 6)
+        self.assertEqual(vtk_to_numpy(grid.GetPointData().GetArray("v")).tolist(),
+                         list(range(6)))
+
     def test_true_transfer_function_reference(self):
         """reference_image(along_rays=True): the exact model where the functions are linear,
         and with a narrow opacity peak the picture PRE_INTEGRATED_COLOR draws."""
-        wavelet = vtk.vtkRTAnalyticSource()
-        wavelet.SetWholeExtent(0, 5, 0, 5, 0, 5)
-        wavelet.SetCenter(2.5, 2.5, 2.5)
-        tetrahedra = vtk.vtkDataSetTriangleFilter()
-        tetrahedra.SetInputConnection(wavelet.GetOutputPort())
-        tetrahedra.Update()
-        grid = tetrahedra.GetOutput()
-        camera = vtk.vtkCamera()
-        camera.SetFocalPoint(2.5, 2.5, 2.5)
-        camera.SetPosition(2.5, -16, 7)
-        camera.SetViewUp(0, 0, 1)
-        camera.SetClippingRange(4, 40)
+        grid, camera = wavelet_scene()
         volume = nnsvolume.scene.make_volume(grid, unit_distance=1.0)
         prop = volume.GetProperty()
         low, high = grid.GetPointData().GetScalars().GetRange()
@@ -566,11 +634,7 @@ class Helpers(unittest.TestCase):
         renderer = vtk.vtkRenderer()
         renderer.AddVolume(volume)
         renderer.SetActiveCamera(camera)
-        window = vtk.vtkRenderWindow()
-        window.SetOffScreenRendering(1)
-        window.SetMultiSamples(0)
-        window.SetSize(100, 100)
-        window.AddRenderer(renderer)
+        window = nnsvolume.scene.make_window(renderer, (100, 100))
         volume.GetMapper().SetColorMethodToPreIntegrated()
         window.Render()
         pixels = nnsvolume.scene.grab_window(window)

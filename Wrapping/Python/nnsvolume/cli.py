@@ -6,22 +6,16 @@ sort of Stein, Becker & Max (1994), headless.
 """
 
 import argparse
+import contextlib
 import json
 import math
 import os
 import sys
 
-COLORMAPS = {
-    # name: list of (t, r, g, b) over the scalar range
-    "blackbody": [(0.0, 0.15, 0.35, 0.85), (0.35, 0.55, 0.15, 0.55), (0.65, 0.95, 0.35, 0.05),
-                  (0.85, 1.0, 0.8, 0.1), (1.0, 1.0, 1.0, 0.85)],
-    "coolwarm": [(0.0, 0.23, 0.30, 0.75), (0.5, 0.87, 0.87, 0.87), (1.0, 0.71, 0.02, 0.15)],
-    "viridis": [(0.0, 0.27, 0.00, 0.33), (0.25, 0.23, 0.32, 0.55), (0.5, 0.13, 0.57, 0.55),
-                (0.75, 0.37, 0.79, 0.38), (1.0, 0.99, 0.91, 0.14)],
-    "rainbow": [(0.0, 0.0, 0.0, 1.0), (0.25, 0.0, 1.0, 1.0), (0.5, 0.0, 1.0, 0.0),
-                (0.75, 1.0, 1.0, 0.0), (1.0, 1.0, 0.0, 0.0)],
-    "grey": [(0.0, 0.0, 0.0, 0.0), (1.0, 1.0, 1.0, 1.0)],
-}
+from .NNSVolumeRendering import vtkNNSProjectedTetrahedraMapper
+from .NNSVolumeSorting import vtkNNSVisibilitySort
+from .scene import COLORMAPS, default_transfer_functions, make_window, place_camera
+
 INPUT_FORMATS = ".vtu .pvtu .vti .pvti .vts .pvts .vtr .pvtr .vtm .vtk .e .exo .ex2 .msh"
 IMAGE_WRITERS = {".png": "vtkPNGWriter", ".jpg": "vtkJPEGWriter", ".jpeg": "vtkJPEGWriter",
                  ".tif": "vtkTIFFWriter", ".tiff": "vtkTIFFWriter"}
@@ -30,13 +24,35 @@ IMAGE_WRITERS = {".png": "vtkPNGWriter", ".jpg": "vtkJPEGWriter", ".jpeg": "vtkJ
 # memory after minutes; beyond this the command refuses at once.  Each side is also held
 # to the GL limits of the display (GL_MAX_RENDERBUFFER_SIZE, GL_MAX_VIEWPORT_DIMS).
 MAX_PIXELS = 4096 * 4096
-SORTS = {"exact": "SetMethodToExact", "nns-list": "SetMethodToNNSList", "rough": "SetMethodToRough"}
-OPACITY_METHODS = {"linear": 0, "texture": 1, "exact": 2}
-COLOR_METHODS = {"average": 0, "williams-max": 1, "per-fragment": 2, "pre-integrated": 3}
-
+# The option values and the wrapped classes' constants they stand for.
+SORTS = {"exact": vtkNNSVisibilitySort.EXACT, "nns-list": vtkNNSVisibilitySort.NNS_LIST,
+         "rough": vtkNNSVisibilitySort.ROUGH}
+OPACITY_METHODS = {"linear": vtkNNSProjectedTetrahedraMapper.LINEAR_OPACITY,
+                   "texture": vtkNNSProjectedTetrahedraMapper.TEXTURE_OPACITY,
+                   "exact": vtkNNSProjectedTetrahedraMapper.EXACT_OPACITY}
+COLOR_METHODS = {"average": vtkNNSProjectedTetrahedraMapper.AVERAGE_COLOR,
+                 "williams-max": vtkNNSProjectedTetrahedraMapper.WILLIAMS_MAX_COLOR,
+                 "per-fragment": vtkNNSProjectedTetrahedraMapper.PER_FRAGMENT_COLOR,
+                 "pre-integrated": vtkNNSProjectedTetrahedraMapper.PRE_INTEGRATED_COLOR}
 
 class UserError(Exception):
     """An error the user can act on: reported in one line, no traceback."""
+
+
+@contextlib.contextmanager
+def _vtk_output_silenced():
+    """VTK's warnings and log lines off while the block runs (put back after it)."""
+    from vtkmodules.vtkCommonCore import vtkLogger, vtkObject
+
+    display = vtkObject.GetGlobalWarningDisplay()
+    verbosity = vtkLogger.GetCurrentVerbosityCutoff()
+    vtkObject.GlobalWarningDisplayOff()
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    try:
+        yield
+    finally:
+        vtkObject.SetGlobalWarningDisplay(display)
+        vtkLogger.SetStderrVerbosity(verbosity)
 
 
 # ----------------------------------------------------------------------------- reading
@@ -72,33 +88,32 @@ def _read_meshio(path):
     import numpy as np
     from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
     from vtkmodules.vtkCommonCore import vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkUnstructuredGrid
+    from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_PYRAMID, VTK_TETRA, VTK_WEDGE,
+                                               vtkCellArray, vtkUnstructuredGrid)
 
     try:
         mesh = meshio.read(path)
     except Exception as error:  # meshio raises many kinds
         raise UserError(f"{path}: not a readable mesh ({error})") from None
-    types = {"tetra": 10, "hexahedron": 12, "wedge": 13, "pyramid": 14}
+    types = {"tetra": VTK_TETRA, "hexahedron": VTK_HEXAHEDRON, "wedge": VTK_WEDGE,
+             "pyramid": VTK_PYRAMID}
     grid = vtkUnstructuredGrid()
     points = vtkPoints()
     points.SetData(numpy_to_vtk(np.ascontiguousarray(mesh.points[:, :3], dtype=float), deep=True))
     grid.SetPoints(points)
-    cell_types, connectivity, offsets = [], [], [0]
-    for block in mesh.cells:
-        if block.type not in types:
-            continue
-        for cell in block.data:
-            cell_types.append(types[block.type])
-            connectivity.extend(cell.tolist())
-            offsets.append(len(connectivity))
+    blocks = [(types[block.type], np.asarray(block.data, dtype=np.int64))
+              for block in mesh.cells if block.type in types and len(block.data)]
+    cell_types = np.concatenate([np.full(len(data), kind, np.uint8) for kind, data in blocks]) \
+        if blocks else np.zeros(0, np.uint8)
+    connectivity = np.concatenate([data.ravel() for _, data in blocks]) \
+        if blocks else np.zeros(0, np.int64)
+    sizes = np.concatenate([np.full(len(data), data.shape[1]) for _, data in blocks]) \
+        if blocks else np.zeros(0, np.int64)
+    offsets = np.r_[0, np.cumsum(sizes)].astype(np.int64)
     cells = vtkCellArray()
-    cells.SetData(numpy_to_vtkIdTypeArray(np.array(offsets, dtype=np.int64), deep=True),
-                  numpy_to_vtkIdTypeArray(np.array(connectivity, dtype=np.int64), deep=True))
-    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
-    type_array = vtkUnsignedCharArray()
-    for t in cell_types:
-        type_array.InsertNextValue(t)
-    grid.SetCells(type_array, cells)
+    cells.SetData(numpy_to_vtkIdTypeArray(offsets, deep=True),
+                  numpy_to_vtkIdTypeArray(connectivity, deep=True))
+    grid.SetCells(numpy_to_vtk(cell_types, deep=True), cells)
     for name, values in mesh.point_data.items():
         array = numpy_to_vtk(np.ascontiguousarray(values, dtype=float), deep=True)
         array.SetName(name)
@@ -148,20 +163,14 @@ def read_grid(path):
         if extension != ".vtk" and not reader.CanReadFile(path):
             raise UserError(f"{path}: not a valid {extension} file")
     reader.SetFileName(path)
-    from vtkmodules.vtkCommonCore import vtkCommand, vtkObject
+    from vtkmodules.vtkCommonCore import vtkCommand
     failed = []
     observer = reader.AddObserver(vtkCommand.ErrorEvent, lambda *_: failed.append(True))
     # The readers' parsers report their own errors over several lines; one line here says it.
-    from vtkmodules.vtkCommonCore import vtkLogger
-    display = vtkObject.GetGlobalWarningDisplay()
-    verbosity = vtkLogger.GetCurrentVerbosityCutoff()
-    vtkObject.GlobalWarningDisplayOff()
-    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
     try:
-        reader.Update()
+        with _vtk_output_silenced():
+            reader.Update()
     finally:
-        vtkObject.SetGlobalWarningDisplay(display)
-        vtkLogger.SetStderrVerbosity(verbosity)
         reader.RemoveObserver(observer)
     if reader.GetErrorCode() if hasattr(reader, "GetErrorCode") else False:
         failed.append(True)
@@ -230,20 +239,13 @@ def _count_3d(grid):
 
 
 def _build_property(args, grid, kind, name, mapper):
-    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+    from vtkmodules.vtkRenderingCore import vtkVolumeProperty
 
     data = (grid.GetPointData() if kind == "point" else grid.GetCellData()).GetArray(name)
     # The finite range: NaN and infinite values are drawn transparent by the mapper.
-    low, high = args.range if args.range else \
+    scalar_range = args.range if args.range else \
         data.GetFiniteRange(-1 if data.GetNumberOfComponents() > 1 else 0)
-    span = (high - low) or 1.0
-    colour = vtkColorTransferFunction()
-    for t, r, g, b in COLORMAPS[args.colormap]:
-        colour.AddRGBPoint(low + t * span, r, g, b)
-    ramp = vtkPiecewiseFunction()
-    ramp.AddPoint(low, args.opacity[0])
-    ramp.AddPoint(high, args.opacity[1])
+    colour, ramp = default_transfer_functions(scalar_range, args.opacity, args.colormap)
     prop = vtkVolumeProperty()
     prop.SetColor(colour)
     prop.SetScalarOpacity(ramp)
@@ -279,17 +281,7 @@ def _set_camera(renderer, args):
             raise UserError(f"{args.camera}: {problem}")
         renderer.ResetCameraClippingRange()
         return camera
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetPosition(0, -1, 0)
-    camera.SetViewUp(0, 0, 1)
-    camera.SetParallelProjection(bool(args.parallel))
-    renderer.ResetCamera()
-    camera.Azimuth(args.azimuth)
-    camera.Elevation(args.elevation)
-    camera.OrthogonalizeViewUp()
-    camera.Zoom(args.zoom)
-    renderer.ResetCameraClippingRange()
-    return camera
+    return place_camera(renderer, args.azimuth, args.elevation, args.zoom, args.parallel)
 
 
 def _camera_problem(camera):
@@ -366,7 +358,7 @@ class _Messages:
 
 
 def _render_with(mapper, grid, prop, args, kind, name, progress=None, after_render=None):
-    from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume
+    from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume
 
     from .scene import grab_window
 
@@ -382,11 +374,7 @@ def _render_with(mapper, grid, prop, args, kind, name, progress=None, after_rend
     renderer = vtkRenderer()
     renderer.SetBackground(*args.background)
     renderer.AddVolume(volume)
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.SetSize(*args.size)
-    window.AddRenderer(renderer)
+    window = make_window(renderer, args.size)
     camera = _set_camera(renderer, args)
     if progress is not None:
         from vtkmodules.vtkCommonCore import vtkCommand
@@ -425,7 +413,6 @@ def _write_image(pixels, path):
     """Write the picture in the format its extension names, VTK's own output silenced (its
     writers' messages say "Ran out of disk space" for any failed write)."""
     from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonCore import vtkLogger, vtkObject
     from vtkmodules.vtkCommonDataModel import vtkImageData
     import vtkmodules.vtkIOImage as io_image
 
@@ -438,15 +425,8 @@ def _write_image(pixels, path):
     writer = getattr(io_image, IMAGE_WRITERS[os.path.splitext(path)[1].lower()])()
     writer.SetFileName(path)
     writer.SetInputData(image)
-    display = vtkObject.GetGlobalWarningDisplay()
-    verbosity = vtkLogger.GetCurrentVerbosityCutoff()
-    vtkObject.GlobalWarningDisplayOff()
-    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
-    try:
+    with _vtk_output_silenced():
         writer.Write()
-    finally:
-        vtkObject.SetGlobalWarningDisplay(display)
-        vtkLogger.SetStderrVerbosity(verbosity)
     if writer.GetErrorCode():
         raise UserError(f"{path}: could not write the picture")
 
@@ -532,8 +512,6 @@ def _statistics(grid, sort, mapper):
 def _render(args):
     from vtkmodules.vtkCommonCore import vtkCommand
 
-    from .NNSVolumeRendering import vtkNNSProjectedTetrahedraMapper
-    from .NNSVolumeSorting import vtkNNSVisibilitySort
     from .scene import demo_grid, require_display
 
     _check_arguments(args)
@@ -556,7 +534,7 @@ def _render(args):
     mapper.SetOpacityMethod(OPACITY_METHODS[args.opacity_method])
     mapper.SetColorMethod(COLOR_METHODS[args.color_method])
     sort = vtkNNSVisibilitySort()
-    getattr(sort, SORTS[args.sort])()
+    sort.SetMethod(SORTS[args.sort])
     mapper.SetVisibilitySort(sort)
     # The sort's and the mapper's warnings (cells left out, NaN scalars, far non-planar
     # faces) and errors, each printed once as one line.
@@ -637,7 +615,6 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
     from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLProjectedTetrahedraMapper
 
-    from .NNSVolumeRendering import vtkNNSProjectedTetrahedraMapper
     from .scene import reference_image, rms_error
 
     tetrahedralise = vtkDataSetTriangleFilter()
@@ -731,10 +708,8 @@ def _parser():
     render.add_argument("--elevation", type=float, default=25.0,
                         help="degrees the camera rises after the azimuth")
     render.add_argument("--zoom", type=_positive, default=1.0, help="camera magnification")
-    projection = render.add_mutually_exclusive_group()
-    projection.add_argument("--parallel", action="store_true", help="parallel projection")
-    projection.add_argument("--perspective", action="store_true",
-                            help="perspective projection (the default)")
+    render.add_argument("--parallel", action="store_true",
+                        help="parallel projection (default: perspective)")
     render.add_argument("--camera", metavar="FILE",
                         help="read the camera from FILE (JSON written by --save-camera); "
                         "overrides --azimuth, --elevation, --zoom and the projection")

@@ -47,14 +47,27 @@ def visibility_order(grid, camera, front_to_back=False):
     return vtk_to_numpy(ids).copy() if ids.GetNumberOfTuples() else np.zeros(0, np.int64)
 
 
-def default_transfer_functions(scalar_range, opacity=(0.08, 0.6)):
-    """A black-body colour map and a linear opacity ramp over ``scalar_range``."""
+# Colour maps: (t, r, g, b) nodes over the scalar range, t from 0 to 1.
+COLORMAPS = {
+    "blackbody": [(0.0, 0.15, 0.35, 0.85), (0.35, 0.55, 0.15, 0.55), (0.65, 0.95, 0.35, 0.05),
+                  (0.85, 1.0, 0.8, 0.1), (1.0, 1.0, 1.0, 0.85)],
+    "coolwarm": [(0.0, 0.23, 0.30, 0.75), (0.5, 0.87, 0.87, 0.87), (1.0, 0.71, 0.02, 0.15)],
+    "viridis": [(0.0, 0.27, 0.00, 0.33), (0.25, 0.23, 0.32, 0.55), (0.5, 0.13, 0.57, 0.55),
+                (0.75, 0.37, 0.79, 0.38), (1.0, 0.99, 0.91, 0.14)],
+    "rainbow": [(0.0, 0.0, 0.0, 1.0), (0.25, 0.0, 1.0, 1.0), (0.5, 0.0, 1.0, 0.0),
+                (0.75, 1.0, 1.0, 0.0), (1.0, 1.0, 0.0, 0.0)],
+    "grey": [(0.0, 0.0, 0.0, 0.0), (1.0, 1.0, 1.0, 1.0)],
+}
+
+
+def default_transfer_functions(scalar_range, opacity=(0.08, 0.6), colormap="blackbody"):
+    """A colour map of :data:`COLORMAPS` (default black-body) and a linear opacity ramp from
+    ``opacity[0]`` to ``opacity[1]`` over ``scalar_range``."""
     low, high = scalar_range
     span = (high - low) or 1.0
     colour = vtkColorTransferFunction()
-    for t, rgb in ((0.0, (0.15, 0.35, 0.85)), (0.35, (0.55, 0.15, 0.55)),
-                   (0.65, (0.95, 0.35, 0.05)), (0.85, (1.0, 0.8, 0.1)), (1.0, (1.0, 1.0, 0.85))):
-        colour.AddRGBPoint(low + t * span, *rgb)
+    for t, r, g, b in COLORMAPS[colormap]:
+        colour.AddRGBPoint(low + t * span, r, g, b)
     ramp = vtkPiecewiseFunction()
     ramp.AddPoint(low, opacity[0])
     ramp.AddPoint(high, opacity[1])
@@ -127,6 +140,35 @@ def require_display():
 _DISPLAY_PROBES = []
 
 
+def place_camera(renderer, azimuth=30.0, elevation=25.0, zoom=1.0, parallel=False):
+    """Point ``renderer``'s active camera at its props along -y with +z up, fit them in
+    view, then turn it by ``azimuth`` and ``elevation`` degrees and magnify by ``zoom``;
+    return the camera."""
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(0, -1, 0)
+    camera.SetViewUp(0, 0, 1)
+    camera.SetParallelProjection(bool(parallel))
+    renderer.ResetCamera()
+    camera.Azimuth(azimuth)
+    camera.Elevation(elevation)
+    camera.OrthogonalizeViewUp()
+    camera.Zoom(zoom)
+    renderer.ResetCameraClippingRange()
+    return camera
+
+
+def make_window(renderer, size=(400, 400), offscreen=True):
+    """A ``vtkRenderWindow`` of ``size`` pixels showing ``renderer``: off screen by default
+    and without multisampling, so that the picture is what the mapper drew."""
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1 if offscreen else 0)
+    window.SetMultiSamples(0)
+    window.SetSize(int(size[0]), int(size[1]))
+    window.AddRenderer(renderer)
+    return window
+
+
 def render(grid, size=(400, 400), array=None, azimuth=30.0, elevation=25.0, zoom=1.0,
            background=(0.08, 0.08, 0.12), unit_distance=0.3, camera=None, offscreen=True):
     """Volume-render ``grid`` and return the picture as a ``(height, width, 3)`` uint8 array.
@@ -140,24 +182,11 @@ def render(grid, size=(400, 400), array=None, azimuth=30.0, elevation=25.0, zoom
     renderer = vtkRenderer()
     renderer.SetBackground(*background)
     renderer.AddVolume(make_volume(grid, array=array, unit_distance=unit_distance))
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1 if offscreen else 0)
-    window.SetMultiSamples(0)
-    window.SetSize(int(size[0]), int(size[1]))
-    window.AddRenderer(renderer)
+    window = make_window(renderer, size, offscreen)
     if camera is not None:
         renderer.SetActiveCamera(camera)
     else:
-        active = renderer.GetActiveCamera()
-        active.SetFocalPoint(0, 0, 0)
-        active.SetPosition(0, -1, 0)
-        active.SetViewUp(0, 0, 1)
-        renderer.ResetCamera()
-        active.Azimuth(azimuth)
-        active.Elevation(elevation)
-        active.OrthogonalizeViewUp()
-        active.Zoom(zoom)
-        renderer.ResetCameraClippingRange()
+        place_camera(renderer, azimuth, elevation, zoom)
     window.Render()
     result = grab_window(window)
     window.Finalize()
@@ -198,21 +227,47 @@ def _average_transparency(a, d, pieces=16):
     return total
 
 
+def _transfer_tables(volume_property, low, high, size=65537):
+    """The scalars, colours and extinctions (opacity / unit distance) of ``size`` samples of
+    VTK's own evaluation of the volume property's functions over [low, high]."""
+    colour_table = np.zeros(3 * size)
+    opacity_table = np.zeros(size)
+    volume_property.GetRGBTransferFunction().GetTable(low, high, size, colour_table)
+    volume_property.GetScalarOpacity().GetTable(low, high, size, opacity_table)
+    unit = volume_property.GetScalarOpacityUnitDistance() or 1.0
+    return (np.linspace(low, high, size), colour_table.reshape(size, 3),
+            np.maximum(opacity_table, 0.0) / unit)
+
+
+def _vertex_values(volume_property, values):
+    """The colour (n x 3) and extinction (n) of the transfer functions at each of ``values``,
+    interpolated in a table of 2^16 + 1 samples of VTK's evaluation over their finite range
+    (exact at the samples; VTK evaluates the NaN and infinite ones itself)."""
+    finite = np.isfinite(values)
+    colours = np.zeros((len(values), 3))
+    tau = np.zeros(len(values))
+    if finite.any():
+        low, high = float(values[finite].min()), float(values[finite].max())
+        grid_x, colour_table, tau_table = _transfer_tables(volume_property, low, high)
+        for c in range(3):
+            colours[finite, c] = np.interp(values[finite], grid_x, colour_table[:, c])
+        tau[finite] = np.interp(values[finite], grid_x, tau_table)
+    colour_tf = volume_property.GetRGBTransferFunction()
+    opacity_tf = volume_property.GetScalarOpacity()
+    unit = volume_property.GetScalarOpacityUnitDistance() or 1.0
+    for i in np.nonzero(~finite)[0]:  # rare: evaluated one by one
+        colours[i] = colour_tf.GetColor(values[i])
+        tau[i] = max(opacity_tf.GetValue(values[i]), 0.0) / unit
+    return colours, tau
+
+
 def _along_rays(volume_property, values, s0, s1, span, chunk=200000):
     """Intensity and optical depth of ray segments with the transfer functions applied to the
     scalar along them (linear from s0 to s1 over length span): sub-steps of at most 1/1024 of
     the scalar range, each with the mean colour and extinction of its ends, from a table of
     2^16 + 1 samples of VTK's own evaluation of the functions, composited front to back."""
     low, high = float(np.min(values)), float(np.max(values))
-    size = 65537
-    colour_table = np.zeros(3 * size)
-    opacity_table = np.zeros(size)
-    volume_property.GetRGBTransferFunction().GetTable(low, high, size, colour_table)
-    volume_property.GetScalarOpacity().GetTable(low, high, size, opacity_table)
-    colour_table = colour_table.reshape(size, 3)
-    unit = volume_property.GetScalarOpacityUnitDistance() or 1.0
-    tau_table = np.maximum(opacity_table, 0.0) / unit
-    grid_x = np.linspace(low, high, size)
+    grid_x, colour_table, tau_table = _transfer_tables(volume_property, low, high)
     scale = (high - low) or 1.0
     steps = np.ceil(np.maximum(np.abs(s1 - s0) / scale * 1024,
                                tau_table.max() * span / 0.05)).astype(np.int64)
@@ -261,11 +316,9 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
     ``along_rays``: the transfer functions applied to the scalar along each ray instead (the
     true picture when they are not linear over a cell's scalars; point scalars only).
     """
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-
     width, height = int(size[0]), int(size[1])
     points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
-    types = np.array([grid.GetCellType(i) for i in range(grid.GetNumberOfCells())])
+    types = vtk_to_numpy(grid.GetCellTypesArray()) if grid.GetNumberOfCells() else np.zeros(0)
     cells = grid.GetCells()
     offsets = vtk_to_numpy(cells.GetOffsetsArray()).astype(np.int64)
     connectivity = vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64)
@@ -278,11 +331,7 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
         raise KeyError(f"no {'cell' if cell_data else 'point'} array {array!r}")
     values = vtk_to_numpy(scalars).astype(float)
     values = values if values.ndim == 1 else values[:, 0]
-    colour_tf = volume_property.GetRGBTransferFunction()
-    opacity_tf = volume_property.GetScalarOpacity()
-    unit = volume_property.GetScalarOpacityUnitDistance() or 1.0
-    colours = np.array([colour_tf.GetColor(v) for v in values])
-    tau = np.array([max(opacity_tf.GetValue(v), 0.0) for v in values]) / unit
+    colours, tau = _vertex_values(volume_property, values)
 
     # Rays through pixel centres from the inverse of the composite projection.
     matrix = camera.GetCompositeProjectionTransformMatrix(width / height, -1, 1)
@@ -292,7 +341,7 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
     ys = (np.arange(height) + 0.5) / height * 2 - 1
     gx, gy = np.meshgrid(xs, ys)
     def unproject(z):
-        h = np.stack([gx.ravel(), gy.ravel(), np.full(gx.size, z), np.ones(gx.size)]) 
+        h = np.stack([gx.ravel(), gy.ravel(), np.full(gx.size, z), np.ones(gx.size)])
         w = inverse @ h
         return (w[:3] / w[3]).T
     near, far = unproject(-1.0), unproject(1.0)
@@ -351,14 +400,12 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
         def weights(t):
             local = (origin + t[:, None] * ray - p[0]) @ basis.T
             return np.c_[1 - local.sum(axis=1), local]
-        ids = t_index if cell_data else tet
         cols = colours[keep[t_index]][None, :].repeat(4, 0) if cell_data else colours[tet]
         taus = np.full(4, tau[keep[t_index]]) if cell_data else tau[tet]
         w0, w1 = weights(entry), weights(leave)
         scalar = np.full(4, values[keep[t_index]]) if cell_data else values[tet]
         segments.append((pixel, entry, leave - entry, w0 @ cols, w0 @ taus, w1 @ cols, w1 @ taus,
                          w0 @ scalar, w1 @ scalar))
-        del ids
 
     if progress is not None:
         progress(1.0)
