@@ -11,7 +11,7 @@ paraview_plugin_scan(
 paraview_plugin_build(
   PLUGINS              ${nnsvolume_plugins}
   AUTOLOAD             ${nnsvolume_plugins}
-  LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
+  LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
   TARGET               NNSVolume::ParaViewPlugins
   HEADERS_DESTINATION  "${CMAKE_INSTALL_INCLUDEDIR}/nnsvolume")
 

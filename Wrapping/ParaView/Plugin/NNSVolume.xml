@@ -11,16 +11,18 @@
       <Documentation>Volume rendering of unstructured grids by projected tetrahedra with the
         exact NNS visibility sort, texture-lookup opacity and Williams-Max colours (Stein,
         Becker and Max 1994).</Documentation>
+      <StringVectorProperty name="VolumeMapperNames" command="GetVolumeMapperNames"
+        information_only="1">
+        <StringArrayHelper />
+      </StringVectorProperty>
       <StringVectorProperty name="SelectMapper" command="SetActiveVolumeMapper"
-        default_values="NNS Projected Tetra" number_of_elements="1" override="1">
-        <Documentation>The volume mapper: NNS Projected Tetra (this plugin) or one of
-          ParaView's.</Documentation>
+        number_of_elements="1" override="1">
+        <Documentation>The volume mapper: vtkNNSProjectedTetrahedraMapper (the first, and the
+          default) or one of those this ParaView registers.</Documentation>
         <StringListDomain name="list">
-          <String value="NNS Projected Tetra" />
-          <String value="Projected tetra" />
-          <String value="Z sweep" />
-          <String value="Bunyk ray cast" />
-          <String value="Resample To Image" />
+          <RequiredProperties>
+            <Property name="VolumeMapperNames" function="ArrayList" />
+          </RequiredProperties>
         </StringListDomain>
       </StringVectorProperty>
       <IntVectorProperty name="SortMethod" command="SetSortMethod" default_values="0"

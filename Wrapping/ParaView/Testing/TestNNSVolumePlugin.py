@@ -24,9 +24,9 @@ from paraview import servermanager
 from paraview.simple import (
     Calculator, Delete, GetActiveViewOrCreate, OpenFOAMReader, GetColorTransferFunction, GetOpacityTransferFunction,
     LoadPlugin, Render, Show, Tetrahedralize, Wavelet)
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.util.numpy_support import numpy_to_vtk
-from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import (
+    VTK_HEXAHEDRON, VTK_POLYHEDRON, VTK_PYRAMID, VTK_TETRA, VTK_WEDGE, vtkImageData)
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
@@ -156,6 +156,28 @@ if state.get("ActiveVolumeMapper") != "vtkNNSProjectedTetrahedraMapper":
 if int(state.get("NumberOfSortedCells", 0)) != n:
     fail("the NNS sort ordered %s cells, not %d" % (state.get("NumberOfSortedCells"), n))
 
+# The mapper choice: the NNS mapper first and by default, then every mapper ParaView's own
+# Volume representation offers (the plugin's XML names none of them), each reaching the
+# representation.
+names = state.get("VolumeMapperNames", "").split(", ")
+available = list(display.GetProperty("NNSSelectMapper").Available)
+if available != names or display.NNSSelectMapper != names[0]:
+    fail("the mapper list %s (selected %s) is not the representation's %s"
+         % (available, display.NNSSelectMapper, names))
+stock_display = Show(tets, view)
+stock_display.SetRepresentationType("Volume")
+stock_names = list(stock_display.GetProperty("SelectMapper").Available)
+Delete(stock_display)
+if not stock_names or names[1:] != stock_names:
+    fail("the NNS Volume mappers %s are not the NNS mapper and ParaView's %s"
+         % (names, stock_names))
+display.NNSSelectMapper = "Projected tetra"
+if printed().get("ActiveVolumeMapper") == "vtkNNSProjectedTetrahedraMapper":
+    fail("NNSSelectMapper = Projected tetra did not reach the representation")
+display.NNSSelectMapper = names[0]
+if printed().get("ActiveVolumeMapper") != "vtkNNSProjectedTetrahedraMapper":
+    fail("NNSSelectMapper = %s did not select the NNS mapper again" % names[0])
+print("mappers: %s" % ", ".join(names))
 
 if methods() != (0, 1, 1):
     fail("properties did not reach the representation: %s" % str(methods()))
@@ -235,8 +257,9 @@ for decompose in (0, 1):
     reader.Decomposepolyhedra = decompose
     mesh = servermanager.Fetch(reader).GetBlock(0)
     cells = mesh.GetNumberOfCells()
-    types = {mesh.GetCellType(i) for i in range(cells)}
-    wanted = {12, 13, 42} if decompose == 0 else {10, 12, 13, 14}
+    types = set(np.unique(vtk_to_numpy(mesh.GetCellTypesArray())).tolist())
+    wanted = {VTK_HEXAHEDRON, VTK_WEDGE, VTK_POLYHEDRON} if decompose == 0 else \
+        {VTK_TETRA, VTK_HEXAHEDRON, VTK_WEDGE, VTK_PYRAMID}
     if types != wanted:
         fail("the OpenFOAM reader gave cell types %s, not %s" % (sorted(types), sorted(wanted)))
     b = mesh.GetBounds()

@@ -12,26 +12,53 @@
 #include "vtkMath.h"
 #include "vtkMergeBlocks.h"
 #include "vtkObjectFactory.h"
+#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
 
 vtkStandardNewMacro(vtkNNSUnstructuredGridVolumeRepresentation);
 
-//------------------------------------------------------------------------------
-vtkNNSUnstructuredGridVolumeRepresentation::vtkNNSUnstructuredGridVolumeRepresentation()
+namespace
 {
-  this->NNSMapper = vtkNNSProjectedTetrahedraMapper::New();
-  this->NNSSort = vtkNNSVisibilitySort::New();
-  this->NNSMapper->SetVisibilitySort(this->NNSSort);
-  this->AddVolumeMapper("NNS Projected Tetra", this->NNSMapper);
-  this->SetActiveVolumeMapper("NNS Projected Tetra");
+// The one place the NNS mapper's name is written: the XML lists GetVolumeMapperNames().
+constexpr const char* NNSMapperName = "NNS Projected Tetra";
 }
 
 //------------------------------------------------------------------------------
-vtkNNSUnstructuredGridVolumeRepresentation::~vtkNNSUnstructuredGridVolumeRepresentation()
+vtkNNSUnstructuredGridVolumeRepresentation::vtkNNSUnstructuredGridVolumeRepresentation()
 {
-  this->NNSMapper->Delete();
-  this->NNSSort->Delete();
+  this->NNSMapper->SetVisibilitySort(this->NNSSort);
+  this->AddVolumeMapper(NNSMapperName, this->NNSMapper);
+  this->SetActiveVolumeMapper(NNSMapperName);
+}
+
+//------------------------------------------------------------------------------
+vtkNNSUnstructuredGridVolumeRepresentation::~vtkNNSUnstructuredGridVolumeRepresentation() = default;
+
+//------------------------------------------------------------------------------
+void vtkNNSUnstructuredGridVolumeRepresentation::AddVolumeMapper(
+  const char* name, vtkAbstractVolumeMapper* mapper)
+{
+  if (!name || !*name)
+  {
+    vtkErrorMacro("A volume mapper needs a name.");
+    return;
+  }
+  if (this->VolumeMapperNames->LookupValue(name) < 0)
+  {
+    this->VolumeMapperNames->InsertNextValue(name);
+  }
+  this->Superclass::AddVolumeMapper(name, mapper);
+}
+
+vtkStringArray* vtkNNSUnstructuredGridVolumeRepresentation::GetVolumeMapperNames()
+{
+  return this->VolumeMapperNames;
+}
+
+void vtkNNSUnstructuredGridVolumeRepresentation::SetActiveVolumeMapper(const char* name)
+{
+  this->Superclass::SetActiveVolumeMapper(name && *name ? name : NNSMapperName);
 }
 
 //------------------------------------------------------------------------------
@@ -166,6 +193,12 @@ void vtkNNSUnstructuredGridVolumeRepresentation::PrintSelf(ostream& os, vtkInden
   os << indent << "SortMethod: " << this->GetSortMethod() << "\n";
   os << indent << "OpacityMethod: " << this->GetOpacityMethod() << "\n";
   os << indent << "ColorMethod: " << this->GetColorMethod() << "\n";
+  os << indent << "VolumeMapperNames:";
+  for (vtkIdType i = 0; i < this->VolumeMapperNames->GetNumberOfValues(); ++i)
+  {
+    os << (i ? ", " : " ") << this->VolumeMapperNames->GetValue(i);
+  }
+  os << "\n";
   vtkAbstractVolumeMapper* active = this->GetActiveVolumeMapper();
   os << indent << "ActiveVolumeMapper: " << (active ? active->GetClassName() : "(none)") << "\n";
   // Cells the NNS sort ordered for the last frame it drew (0 before the first).

@@ -4,8 +4,9 @@
  * @brief   ParaView's unstructured volume representation with the NNS mapper.
  *
  * The volume representation of ParaView's "NNS Volume" mode: vtkUnstructuredGridVolumeRepresentation
- * with vtkNNSProjectedTetrahedraMapper registered as the volume mapper "NNS Projected Tetra"
- * (the default) and its sort, opacity and colour methods as properties.
+ * with vtkNNSProjectedTetrahedraMapper registered as the first volume mapper (the default) and
+ * its sort, opacity and colour methods as properties.  GetVolumeMapperNames() lists it and the
+ * mappers this ParaView registers, so that the server-manager XML names none of them.
  *
  * ParaView's representation splits every cell into tetrahedra before its mapper
  * (vtkVolumeRepresentationPreprocessor).  With the NNS mapper active this one gives the mapper
@@ -24,7 +25,9 @@
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
+class vtkAbstractVolumeMapper;
 class vtkExtractBlockUsingDataAssembly;
+class vtkStringArray;
 class vtkUnstructuredGrid;
 
 class vtkNNSProjectedTetrahedraMapper;
@@ -41,7 +44,9 @@ public:
   ///@{
   /**
    * The sort's method (vtkNNSVisibilitySort::EXACT, NNS_LIST, ROUGH; default EXACT), the
-   * mapper's opacity method (default texture) and colour method (default Williams-Max).
+   * mapper's opacity method and color method (vtkNNSProjectedTetrahedraMapper's constants
+   * and defaults; ParaView sets them from the XML, default TEXTURE_OPACITY and
+   * PRE_INTEGRATED_COLOR).
    */
   void SetSortMethod(int method);
   int GetSortMethod();
@@ -49,6 +54,17 @@ public:
   int GetOpacityMethod();
   void SetColorMethod(int method);
   int GetColorMethod();
+  ///@}
+
+  ///@{
+  /**
+   * The volume mappers by name, vtkNNSProjectedTetrahedraMapper's first, then those ParaView
+   * registers (AddVolumeMapper hides the superclass's to list them).  A null or empty name
+   * selects vtkNNSProjectedTetrahedraMapper, the default.
+   */
+  void AddVolumeMapper(const char* name, vtkAbstractVolumeMapper* mapper);
+  vtkStringArray* GetVolumeMapperNames();
+  void SetActiveVolumeMapper(const char* name) override;
   ///@}
 
   ///@{
@@ -71,9 +87,10 @@ protected:
   /// The input's cells as one vtkUnstructuredGrid (composite input merged), or nullptr.
   vtkSmartPointer<vtkUnstructuredGrid> WholeCells(vtkDataObject* input);
 
-  vtkNNSProjectedTetrahedraMapper* NNSMapper;
-  vtkNNSVisibilitySort* NNSSort;
+  vtkNew<vtkNNSProjectedTetrahedraMapper> NNSMapper;
+  vtkNew<vtkNNSVisibilitySort> NNSSort;
   vtkNew<vtkExtractBlockUsingDataAssembly> BlockExtractor;
+  vtkNew<vtkStringArray> VolumeMapperNames;
 
 private:
   vtkNNSUnstructuredGridVolumeRepresentation(
