@@ -358,6 +358,8 @@ class _Messages:
 
 
 def _render_with(mapper, grid, prop, args, kind, name, progress=None, after_render=None):
+    """Render ``grid`` with ``mapper`` off screen as the options say; return the picture and
+    the camera."""
     from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume
 
     from .scene import grab_window
@@ -383,7 +385,7 @@ def _render_with(mapper, grid, prop, args, kind, name, progress=None, after_rend
     if after_render is not None:
         after_render()  # grabbing the picture renders again, with the sort's work cached
     pixels = grab_window(window)
-    return pixels, camera, window
+    return pixels, camera
 
 
 def _check_output(path):
@@ -544,7 +546,7 @@ def _render(args):
         source.AddObserver(vtkCommand.ErrorEvent, errors)
     progress = _Progress("rendering", not args.quiet)
     statistics = []
-    pixels, camera, _window = _render_with(
+    pixels, camera = _render_with(
         mapper, grid, prop, args, kind, name, progress,
         after_render=lambda: statistics.extend(_statistics(grid, sort, mapper)))
     if errors.texts:
@@ -625,13 +627,13 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     warning = reference_warning(tets.GetNumberOfCells(), args.size, references=2)
     if warning and not args.quiet:
         print(f"nnsvolume: warning: {warning}", file=sys.stderr)
-    stock, _camera, _window = _render_with(vtkOpenGLProjectedTetrahedraMapper(), tets, prop,
-                                           args, kind, name)
+    stock, _camera = _render_with(vtkOpenGLProjectedTetrahedraMapper(), tets, prop, args, kind,
+                                  name)
     ours_mapper = vtkNNSProjectedTetrahedraMapper()
     ours_mapper.SetOpacityMethod(mapper.GetOpacityMethod())
     ours_mapper.SetColorMethod(mapper.GetColorMethod())
     ours_mapper.SetVisibilitySort(mapper.GetVisibilitySort())
-    ours, _camera, _window = _render_with(ours_mapper, tets, prop, args, kind, name)
+    ours, _camera = _render_with(ours_mapper, tets, prop, args, kind, name)
     bar = _Progress("exact reference", not args.quiet)
     reference, coverage = reference_image(tets, prop, camera, size=tuple(args.size),
                                           background=args.background, array=name,
