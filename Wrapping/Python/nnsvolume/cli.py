@@ -634,27 +634,27 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     ours_mapper.SetColorMethod(mapper.GetColorMethod())
     ours_mapper.SetVisibilitySort(mapper.GetVisibilitySort())
     ours, _camera = _render_with(ours_mapper, tets, prop, args, kind, name)
-    bar = _Progress("exact reference", not args.quiet)
-    reference, coverage = reference_image(tets, prop, camera, size=tuple(args.size),
-                                          background=args.background, array=name,
-                                          cell_data=(kind == "cell"), with_coverage=True,
-                                          progress=bar.show)
+
+    def reference(label, along_rays):
+        bar = _Progress(label, not args.quiet)
+        return reference_image(tets, prop, camera, size=tuple(args.size),
+                               background=args.background, array=name,
+                               cell_data=(kind == "cell"), with_coverage=True,
+                               along_rays=along_rays, progress=bar.show)
+
+    vertex, coverage = reference("exact reference", False)
     # Cell scalars are constant in each cell: the vertex model is then the true picture.
-    bar = _Progress("true transfer functions", not args.quiet)
-    true, true_coverage = reference_image(tets, prop, camera, size=tuple(args.size),
-                                          background=args.background, array=name,
-                                          cell_data=(kind == "cell"), with_coverage=True,
-                                          along_rays=True, progress=bar.show)
+    true, true_coverage = reference("true transfer functions", True)
     methods = f"{mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}"
     for label, panel in (("VTK stock (vtkOpenGLProjectedTetrahedraMapper)", stock),
                          (f"nnsvolume ({methods})", ours)):
-        print(f"{label}: RMS {rms_error(panel, reference, coverage):.2f} / 255 against the exact "
+        print(f"{label}: RMS {rms_error(panel, vertex, coverage):.2f} / 255 against the exact "
               f"reference, {rms_error(panel, true, true_coverage):.2f} / 255 against the true "
               "transfer functions")
     difference = np.abs(ours.astype(int) - true.astype(int)).max(axis=2)
     error_map = np.repeat(np.clip(difference * 8, 0, 255).astype(np.uint8)[:, :, None], 3, axis=2)
     panels = [_label(stock, "VTK stock"), _label(ours, "nnsvolume"),
-              _label(reference, "exact reference (vertex model)"),
+              _label(vertex, "exact reference (vertex model)"),
               _label(true, "true transfer functions"), _label(error_map, "nnsvolume error x8")]
     return np.ascontiguousarray(np.concatenate(panels, axis=1))
 
