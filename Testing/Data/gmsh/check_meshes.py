@@ -33,7 +33,8 @@ import os
 import sys
 
 from vtkmodules.vtkCommonCore import vtkVersion
-from vtkmodules.vtkCommonDataModel import vtkWedge
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_PYRAMID, VTK_TETRA, VTK_WEDGE,
+                                           vtkWedge)
 try:                                    # VTK >= 9.6
     from vtkmodules.vtkCommonDataModel import vtkCellTypeUtilities as vtkCellTypes
 except ImportError:
@@ -44,15 +45,16 @@ from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter, vtkMeshQuality
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT = [os.path.join(HERE, f) for f in ("part-tetra.vtu", "part-mixed.vtu")]
-NAMES = {10: "VTK_TETRA", 12: "VTK_HEXAHEDRON", 13: "VTK_WEDGE", 14: "VTK_PYRAMID"}
+NAMES = {VTK_TETRA: "VTK_TETRA", VTK_HEXAHEDRON: "VTK_HEXAHEDRON", VTK_WEDGE: "VTK_WEDGE",
+         VTK_PYRAMID: "VTK_PYRAMID"}
 
 # Outward faces in VTK 9.2's node ordering (same tables as make_meshes.py).
 VTK92_FACES = {
-    10: [[0, 1, 3], [1, 2, 3], [2, 0, 3], [0, 2, 1]],
-    12: [[0, 4, 7, 3], [1, 2, 6, 5], [0, 1, 5, 4], [3, 7, 6, 2], [0, 3, 2, 1],
-         [4, 5, 6, 7]],
-    13: [[0, 1, 2], [3, 5, 4], [0, 3, 4, 1], [1, 4, 5, 2], [2, 5, 3, 0]],
-    14: [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
+    VTK_TETRA: [[0, 1, 3], [1, 2, 3], [2, 0, 3], [0, 2, 1]],
+    VTK_HEXAHEDRON: [[0, 4, 7, 3], [1, 2, 6, 5], [0, 1, 5, 4], [3, 7, 6, 2], [0, 3, 2, 1],
+                     [4, 5, 6, 7]],
+    VTK_WEDGE: [[0, 1, 2], [3, 5, 4], [0, 3, 4, 1], [1, 4, 5, 2], [2, 5, 3, 0]],
+    VTK_PYRAMID: [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
 }
 VALIDITY = {1: "WrongNumberOfPoints", 2: "IntersectingEdges", 4: "IntersectingFaces",
             8: "NoncontiguousEdges", 16: "Nonconvex", 32: "FacesAreOrientedIncorrectly"}
@@ -66,7 +68,7 @@ def this_vtk_has_vtk92_wedge():
     for f in range(w.GetNumberOfFaces()):
         face = w.GetFace(f)
         faces.append([face.GetPointId(k) for k in range(face.GetNumberOfPoints())])
-    return faces == VTK92_FACES[13]
+    return faces == VTK92_FACES[VTK_WEDGE]
 
 
 def sub(a, b):
@@ -160,7 +162,7 @@ def check(path, vtk92_wedge):
             fail("cell type %d is not a linear 3-D cell" % t)
     if not ok:
         return False
-    has_wedges = 13 in counts
+    has_wedges = VTK_WEDGE in counts
 
     s = g.GetPointData().GetScalars()
     if s is None or s.GetName() != "Distance" or s.GetNumberOfTuples() != npts:
@@ -223,13 +225,13 @@ def check(path, vtk92_wedge):
     for t in sorted(per):
         lo, hi = min(per[t]), max(per[t])
         ranges.append("%s [%.3g, %.3g]" % (NAMES[t][4:].lower(), lo, hi))
-        if t == 13:
+        if t == VTK_WEDGE:
             if not (lo > 0 or hi < 0):
                 fail("vtkMeshQuality wedge volumes zero or of both signs")
         elif not lo > 0:
             fail("vtkMeshQuality volume <= 0 for %s" % NAMES[t])
     print("  vtkMeshQuality volume: " + ", ".join(ranges))
-    if 13 in per and max(per[13]) < 0:
+    if VTK_WEDGE in per and max(per[VTK_WEDGE]) < 0:
         print("  (all wedge volumes negative: verdict's wedge is the mirror of VTK 9.2's)")
 
     states = run_validator(g)
