@@ -32,14 +32,15 @@ import tempfile
 import numpy as np
 import gmsh
 from vtkmodules.vtkCommonCore import vtkPoints, vtkUnsignedCharArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkUnstructuredGrid
+from vtkmodules.vtkCommonDataModel import (VTK_HEXAHEDRON, VTK_PYRAMID, VTK_TETRA, VTK_WEDGE,
+                                           vtkCellArray, vtkUnstructuredGrid)
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # gmsh element type -> (VTK cell type, number of nodes).
-GMSH_TO_VTK = {4: (10, 4), 5: (12, 8), 6: (13, 6), 7: (14, 5)}
+GMSH_TO_VTK = {4: (VTK_TETRA, 4), 5: (VTK_HEXAHEDRON, 8), 6: (VTK_WEDGE, 6), 7: (VTK_PYRAMID, 5)}
 
 # Faces of each cell, outward by the right-hand rule, in the node ordering of
 # VTK 9.2 (ParaView 5.11), the VTK this project builds against: these are the
@@ -51,19 +52,19 @@ GMSH_TO_VTK = {4: (10, 4), 5: (12, 8), 6: (13, 6), 7: (14, 5)}
 # vtkWedge to gmsh's convention; the tables are fixed here on purpose so that
 # the output does not depend on which VTK writes it.
 VTK92_FACES = {
-    10: [[0, 1, 3], [1, 2, 3], [2, 0, 3], [0, 2, 1]],
-    12: [[0, 4, 7, 3], [1, 2, 6, 5], [0, 1, 5, 4], [3, 7, 6, 2], [0, 3, 2, 1],
-         [4, 5, 6, 7]],
-    13: [[0, 1, 2], [3, 5, 4], [0, 3, 4, 1], [1, 4, 5, 2], [2, 5, 3, 0]],
-    14: [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
+    VTK_TETRA: [[0, 1, 3], [1, 2, 3], [2, 0, 3], [0, 2, 1]],
+    VTK_HEXAHEDRON: [[0, 4, 7, 3], [1, 2, 6, 5], [0, 1, 5, 4], [3, 7, 6, 2], [0, 3, 2, 1],
+                     [4, 5, 6, 7]],
+    VTK_WEDGE: [[0, 1, 2], [3, 5, 4], [0, 3, 4, 1], [1, 4, 5, 2], [2, 5, 3, 0]],
+    VTK_PYRAMID: [[0, 3, 2, 1], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
 }
 
 # Permutations that invert a cell (mirror its node ordering), per VTK type.
 INVERT = {
-    10: [0, 2, 1, 3],                    # tetra
-    12: [0, 3, 2, 1, 4, 7, 6, 5],        # hexahedron
-    13: [0, 2, 1, 3, 5, 4],              # wedge
-    14: [0, 3, 2, 1, 4],                 # pyramid
+    VTK_TETRA: [0, 2, 1, 3],
+    VTK_HEXAHEDRON: [0, 3, 2, 1, 4, 7, 6, 5],
+    VTK_WEDGE: [0, 2, 1, 3, 5, 4],
+    VTK_PYRAMID: [0, 3, 2, 1, 4],
 }
 
 
@@ -200,7 +201,8 @@ def mesh(geo, options, out):
     finally:
         gmsh.finalize()
     write_vtu(out, xyz, blocks)
-    names = {10: "tetra", 12: "hexahedron", 13: "wedge", 14: "pyramid"}
+    names = {VTK_TETRA: "tetra", VTK_HEXAHEDRON: "hexahedron", VTK_WEDGE: "wedge",
+             VTK_PYRAMID: "pyramid"}
     print("%s: %d points, %d cells" % (os.path.basename(out), len(xyz),
                                        sum(len(c) for _, c in blocks)))
     for t, (n, flipped, vmin) in sorted(report.items()):
