@@ -7,7 +7,9 @@ Usage: pvpython TestNNSVolumePlugin.py NNSVolume.so BASELINE.png FLANGE/case.foa
    rank, and across every shared face the cell behind the face (seen from the camera) has
    the lower rank: the exact back-to-front order of a convex mesh.
 2. The "NNS Volume" representation renders with vtkNNSProjectedTetrahedraMapper, its
-   properties reach the mapper and the sort, the picture matches a baseline image, and
+   properties reach the mapper and the sort, its mapper list is the NNS mapper (the
+   default) then ParaView's own Volume list, each choice reaching the representation, the
+   picture matches a baseline image, and
    it matches ParaView's own
    "Volume" representation with the stock projected-tetrahedra mapper to within the
    opacity/colour differences the paper describes (same coverage, small mean difference).
