@@ -33,6 +33,15 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
+// The shaders, from Rendering/glsl/ (vtk_encode_string).
+#include "vtkNNSAverageTransparency.h"
+#include "vtkNNSFragmentFS.h"
+#include "vtkNNSFragmentVS.h"
+#include "vtkNNSLinearSegment.h"
+#include "vtkNNSPaperFS.h"
+#include "vtkNNSPaperVS.h"
+#include "vtkNNSPreIntegratedFS.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -47,7 +56,7 @@ struct Corner
 {
   double Eye[3];  // eye coordinates
   double Clip[4]; // clip coordinates
-  double Colour[3];
+  double Color[3];
   double Tau;    // extinction per world unit
   double Scalar; // for PRE_INTEGRATED_COLOR: (s - offset) / scale of the node table
 };
@@ -58,7 +67,7 @@ Corner Lerp(const Corner& a, const Corner& b, double t)
   for (int k = 0; k < 3; ++k)
   {
     c.Eye[k] = a.Eye[k] + t * (b.Eye[k] - a.Eye[k]);
-    c.Colour[k] = a.Colour[k] + t * (b.Colour[k] - a.Colour[k]);
+    c.Color[k] = a.Color[k] + t * (b.Color[k] - a.Color[k]);
   }
   for (int k = 0; k < 4; ++k)
   {
@@ -69,357 +78,20 @@ Corner Lerp(const Corner& a, const Corner& b, double t)
   return c;
 }
 
-// Shared by the per-fragment shaders (at //VTK::AverageTransparency::Impl).
-const char* AverageTransparencySource = R"glsl(
-// zeta = (1/l) int T over pieces of the segment where the optical depth from the front
-// rises by at most 2 (4-point Gauss-Legendre each), as in vtkNNSRayIntegral.h; past an
-// optical depth of 16 the rest is below float precision.
-float averageTransparency(float a, float d)
-{
-  float b = 0.5 * (d - a);
-  float c = 0.5 * (a + d);
-  if (abs(b) <= 1e-6 * (1.0 + c))
-  {
-    return (1.0 - exp(-c)) / c;
-  }
-  float nodes[2] = float[2](0.3399810436, 0.8611363116);
-  float weights[2] = float[2](0.6521451549, 0.3478548451);
-  float last = min(c, 16.0);
-  int pieces = max(1, int(ceil(last / 2.0)));
-  float sum = 0.0;
-  float x0 = 0.0;
-  for (int k = 1; k <= 8; ++k)
-  {
-    if (k > pieces)
-    {
-      break;
-    }
-    float p = last * float(k) / float(pieces);
-    float x1 = (k == pieces && last == c) ? 1.0 : 2.0 * p / (a + sqrt(max(0.0, a * a + 4.0 * b * p)));
-    float width = 0.5 * (x1 - x0);
-    float middle = 0.5 * (x1 + x0);
-    for (int i = 0; i < 2; ++i)
-    {
-      float xm = middle - width * nodes[i];
-      float xp = middle + width * nodes[i];
-      sum += width * weights[i] * (exp(-(a * xm + b * xm * xm)) + exp(-(a * xp + b * xp * xp)));
-    }
-    x0 = x1;
-  }
-  return sum;
-}
-)glsl";
-
-// Shaders.  The thick vertex's position is its front point A0, so fragments are depth
-// tested against opaque geometry at the front of the volume, as with VTK's mapper.  The
-// thick vertex's values are found in space (perspective-correct); across a triangle the
-// ray-segment quantities (thickness, mean extinction, segment colour) are interpolated in
-// screen space: they belong to the ray, not to a surface, and the exactness test measures
-// this closer to the exact integral than interpolating them over the front surface.
-const char* PaperVertexShader = R"glsl(//VTK::System::Dec
-in vec4 vertexClip;
-in vec3 vertexColour;
-in vec3 vertexOpacity;
-out vec3 fColour;
-out vec3 fOpacity;
-void main()
-{
-  fColour = vertexColour;
-  fOpacity = vertexOpacity;
-  gl_Position = vertexClip;
-}
-)glsl";
-
-// Section "Volume Rendering": LINEAR interpolates the opacity (Shirley-Tuckman); TEXTURE
-// looks 1 - exp(-u) up with u = tau l (1-D table, constant tau) or 1 - exp(-tau l) with
-// the interpolated tau and l (2-D table); EXACT takes the exponential per fragment.
-const char* PaperFragmentShader = R"glsl(//VTK::System::Dec
-//VTK::Output::Dec
-in vec3 fColour;
-in vec3 fOpacity; // LINEAR: (alpha, -, -); TEXTURE and EXACT: (tau, l, tau constant)
-#if NNS_OPACITY == 1
-// Declared only when used: an unused sampler left on a unit holding a depth texture
-// makes the draw invalid on some drivers.
-uniform sampler2D table1D;
-uniform sampler2D table2D;
-uniform vec4 tableScales; // range of u, of tau, of l; unused
-uniform vec2 tableSizes;  // entries of the 1-D table, of the 2-D table per axis
-// Table entry t holds the value at x = R t / (1 - t): the whole half-line is covered.
-float warp(float x, float range) { return x / (x + range); }
-float texel(float t, float size) { return (t * (size - 1.0) + 0.5) / size; }
-#endif
-void main()
-{
-  float alpha;
-#if NNS_OPACITY == 0
-  alpha = fOpacity.x;
-#elif NNS_OPACITY == 1
-  if (fOpacity.z > 0.5)
-  {
-    float t = warp(max(fOpacity.x * fOpacity.y, 0.0), tableScales.x);
-    alpha = texture(table1D, vec2(texel(t, tableSizes.x), 0.5)).r;
-  }
-  else
-  {
-    float s = warp(max(fOpacity.x, 0.0), tableScales.y);
-    float t = warp(max(fOpacity.y, 0.0), tableScales.z);
-    alpha = texture(table2D, vec2(texel(s, tableSizes.y), texel(t, tableSizes.y))).r;
-  }
-#else
-  alpha = 1.0 - exp(-max(fOpacity.x * fOpacity.y, 0.0));
-#endif
-  if (alpha <= 0.0)
-  {
-    discard;
-  }
-  gl_FragData[0] = vec4(fColour, alpha);
-}
-)glsl";
-
-// Beyond the paper: the front and back colour and extinction and the front and back points
-// are interpolated perspective-correctly (attributes over w and 1 / w, linear in screen
-// space, divided per fragment) and the segment integral of vtkNNSRayIntegral.h is evaluated
-// per fragment.
-const char* FragmentVertexShader = R"glsl(//VTK::System::Dec
-in vec4 vertexClip;
-in vec4 vertexFront;    // colour, tau of the front point, over its w
-in vec4 vertexBack;     // the same at the back point
-in vec3 vertexFrontEye; // eye coordinates of the front point, over its w
-in vec3 vertexBackEye;
-in vec2 vertexInverseW; // 1 / w at the front and the back
-//VTK::Scalars::Dec
-out vec4 fFront;
-out vec4 fBack;
-out vec3 fFrontEye;
-out vec3 fBackEye;
-out vec2 fInverseW;
-void main()
-{
-  fFront = vertexFront;
-  fBack = vertexBack;
-  fFrontEye = vertexFrontEye;
-  fBackEye = vertexBackEye;
-  fInverseW = vertexInverseW;
-  //VTK::Scalars::Impl
-  gl_Position = vertexClip;
-}
-)glsl";
-
-// The segment's colour and opacity from the front and back colour and extinction (linear
-// along it), interpolated perspective-correctly.
-const char* LinearSegmentSource = R"glsl(vec4 linearSegment()
-{
-  vec4 front = fFront / fInverseW.x;
-  vec4 back = fBack / fInverseW.y;
-  float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
-  float a = max(front.w, 0.0) * l;
-  float d = max(back.w, 0.0) * l;
-  float depth = 0.5 * (a + d);
-  float alpha = 1.0 - exp(-depth);
-  if (alpha <= 0.0)
-  {
-    return vec4(0.0);
-  }
-  float w0;
-  float w1;
-  if (depth < 1e-3)
-  {
-    w0 = 2.0 * a + d;
-    w1 = a + 2.0 * d;
-  }
-  else
-  {
-    float zeta = averageTransparency(a, d);
-    w0 = max(0.0, 1.0 - zeta);
-    w1 = max(0.0, zeta - exp(-depth));
-  }
-  vec3 colour = (w0 + w1) > 0.0 ? (w0 * front.rgb + w1 * back.rgb) / (w0 + w1) : front.rgb;
-  return vec4(colour, alpha);
-}
-)glsl";
-
-const char* FragmentFragmentShader = R"glsl(//VTK::System::Dec
-//VTK::Output::Dec
-in vec4 fFront;
-in vec4 fBack;
-in vec3 fFrontEye;
-in vec3 fBackEye;
-in vec2 fInverseW;
-//VTK::AverageTransparency::Impl
-//VTK::LinearSegment::Impl
-void main()
-{
-  vec4 segment = linearSegment();
-  if (segment.a <= 0.0)
-  {
-    discard;
-  }
-  gl_FragData[0] = segment;
-}
-)glsl";
-
-// PRE_INTEGRATED_COLOR: the same vertex shader, with the front and back scalars (in the node
-// table's units) and the piece of the tetrahedron's lowest scalar.  The segment from the entry
-// scalar to the exit
-// scalar is cut at every node of the table that it crosses; in each piece colour and
-// extinction are linear in the ray parameter (both transfer functions are linear in the
-// scalar there, and the scalar is linear along the ray), so each piece's emission and
-// absorption is the exact Williams-Max integral of vtkNNSRayIntegral.h; pieces are
-// composited front to back.  The table is in uniform arrays (on llvmpipe far cheaper to read
-// than a texture): per node its scalar (four to a vec4) and its RGB and extinction; two nodes at
-// one scalar make a jump.  NNS_NODES, the arrays' size, is a power of two.
-const char* PreIntegratedFragmentShader = R"glsl(//VTK::System::Dec
-//VTK::Output::Dec
-in vec4 fFront;
-in vec4 fBack;
-in vec3 fFrontEye;
-in vec3 fBackEye;
-in vec2 fInverseW;
-// Front and back scalar over their w; 2 + the piece holding the tetrahedron's lowest scalar.
-in vec3 fScalars;
-uniform vec4 nodeValues[NNS_NODES];
-uniform vec4 nodeScalars[NNS_NODES / 4];
-uniform int nodeCount;
-// The parameter where f(x) = a x + b x^2 reaches the depth p (f increasing on [0, 1]).
-float depthToParameter(float a, float b, float p)
-{
-  return 2.0 * p / max(a + sqrt(max(0.0, a * a + 4.0 * b * p)), 1e-30);
-}
-// The Williams-Max weights of the entry and exit values of a piece whose optical depth from
-// the entry is f(x) = a x + b x^2, b = (d - a) / 2: 1 - zeta and zeta - T with zeta the mean
-// transmittance, as in vtkNNSRayIntegral.h.  Straight-line code (llvmpipe runs every branch and
-// loop of a shader for all fragments, so fewer operations beat branches for special cases):
-// zeta by Simpson's rule on 8 intervals up to the depth 8 (the rest, below e^-8, left out),
-// the integrand at equally spaced points from two exponentials by the recurrence
-// e^-f(x + h) = e^-f(x) e^-(a h + b h^2) e^-(2 b h^2 x / h); relative error below 6e-3 on
-// the thickest pieces, 2e-6 on pieces of optical depth 1 or less.
-vec2 pieceWeights(float a, float d)
-{
-  float depth = 0.5 * (a + d);
-  float b = 0.5 * (d - a);
-  float xEnd = depth > 8.0 ? depthToParameter(a, b, 8.0) : 1.0;
-  float h = 0.125 * xEnd;
-  float step = exp(-(a * h + b * h * h));
-  float bend = exp(-2.0 * b * h * h);
-  float value = 1.0;
-  float sum = 1.0;
-  for (int i = 1; i <= 8; ++i)
-  {
-    value *= step;
-    step *= bend;
-    sum += (i == 8 ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * value;
-  }
-  float zeta = sum * h / 3.0;
-  float transmittance = exp(-depth);
-  vec2 thick = vec2(max(0.0, 1.0 - zeta), max(0.0, zeta - transmittance));
-  return depth < 1e-3 ? vec2(2.0 * a + d, a + 2.0 * d) / 6.0 : thick;
-}
-float nodeScalar(int k)
-{
-  int i = clamp(k, 0, nodeCount - 1);
-  return nodeScalars[i / 4][i % 4];
-}
-vec4 nodeValue(int k)
-{
-  return nodeValues[clamp(k, 0, nodeCount - 1)];
-}
-// Piece k runs from node k to node k + 1; piece -1 and piece nodeCount - 1 extend the end
-// values to all scalars beyond the table.
-float pieceLow(int k) { return k < 0 ? -3.0e38 : nodeScalar(k); }
-float pieceHigh(int k) { return k + 1 >= nodeCount ? 3.0e38 : nodeScalar(k + 1); }
-// k: the piece holding the tetrahedron's lowest scalar (found on the CPU).
-vec4 walkSegment(int k)
-{
-  float sFront = fScalars.x / fInverseW.x;
-  float sBack = fScalars.y / fInverseW.y;
-  float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
-  bool up = sBack >= sFront;
-  // The piece holding the entry, on the side the scalar moves to (at a jump: past it).
-  // Up: the last node at or below sFront; down: the last one below it (k starts at or below
-  // both, but for down where sFront is k's own scalar).
-  if (!up && k >= 0 && nodeScalar(k) >= sFront)
-  {
-    k = -1;
-  }
-  while (k + 1 < nodeCount && (up ? nodeScalar(k + 1) <= sFront : nodeScalar(k + 1) < sFront))
-  {
-    ++k;
-  }
-  float span = sBack - sFront;
-  vec3 colour = vec3(0.0);
-  float transmittance = 1.0;
-  float x0 = 0.0;
-  float s0 = sFront;
-  // Each piece shares a node with the one before: one scalar and one value fetched per piece.
-  float low = pieceLow(k);
-  float high = pieceHigh(k);
-  vec4 lowValue = nodeValue(k);
-  vec4 highValue = nodeValue(k + 1);
-  for (int step = 0; step <= nodeCount; ++step)
-  {
-    float edge = up ? high : low;
-    bool last = up ? edge >= sBack : edge <= sBack;
-    float x1 = last ? 1.0 : clamp((edge - sFront) / span, x0, 1.0);
-    float s1 = last ? sBack : edge;
-    if (x1 > x0)
-    {
-      float width = high - low;
-      bool inner = k >= 0 && k + 1 < nodeCount && width > 0.0;
-      vec4 v0 = inner ? mix(lowValue, highValue, clamp((s0 - low) / width, 0.0, 1.0)) : lowValue;
-      vec4 v1 = inner ? mix(lowValue, highValue, clamp((s1 - low) / width, 0.0, 1.0)) : lowValue;
-      float length = (x1 - x0) * l;
-      float a = max(v0.a, 0.0) * length;
-      float d = max(v1.a, 0.0) * length;
-      vec2 w = pieceWeights(a, d);
-      colour += transmittance * (w.x * v0.rgb + w.y * v1.rgb);
-      transmittance *= exp(-0.5 * (a + d));
-    }
-    if (last)
-    {
-      break;
-    }
-    x0 = x1;
-    s0 = edge;
-    // The next node along: its scalar and value (two fetches).
-    k += up ? 1 : -1;
-    int next = up ? k + 1 : k;
-    float nextScalar = next < 0 ? -3.0e38 : (next >= nodeCount ? 3.0e38 : nodeScalar(next));
-    vec4 nextValue = nodeValue(next);
-    float oldLow = low;
-    vec4 oldLowValue = lowValue;
-    low = up ? high : nextScalar;
-    high = up ? nextScalar : oldLow;
-    lowValue = up ? highValue : nextValue;
-    highValue = up ? nextValue : oldLowValue;
-  }
-  float alpha = 1.0 - transmittance;
-  return alpha > 0.0 ? vec4(colour / alpha, alpha) : vec4(0.0);
-}
-void main()
-{
-  vec4 segment = walkSegment(int(floor(fScalars.z + 0.5)) - 2);
-  if (segment.a <= 0.0)
-  {
-    discard;
-  }
-  gl_FragData[0] = segment;
-}
-)glsl";
-
 // Both transfer functions' control points merged into one sorted table of scalars with the
 // colour and extinction there (see vtkNNSProjectedTetrahedraMapper.h); 5 doubles per node:
 // scalar, R, G, B, extinction per world unit.
-std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
+std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* color,
   vtkPiecewiseFunction* opacity, double unitDistance, const double dataRange[2])
 {
   constexpr int maximumNodes = 4096;
-  std::vector<double> colourX, opacityX;
-  bool linear = colour->GetColorSpace() == VTK_CTF_RGB && colour->GetScale() == VTK_CTF_LINEAR;
-  for (int i = 0; i < colour->GetSize(); ++i)
+  std::vector<double> colorX, opacityX;
+  bool linear = color->GetColorSpace() == VTK_CTF_RGB && color->GetScale() == VTK_CTF_LINEAR;
+  for (int i = 0; i < color->GetSize(); ++i)
   {
     double node[6];
-    colour->GetNodeValue(i, node);
-    colourX.push_back(node[0]);
+    color->GetNodeValue(i, node);
+    colorX.push_back(node[0]);
     linear = linear && node[4] == 0.5 && node[5] == 0.0;
   }
   for (int i = 0; i < opacity->GetSize(); ++i)
@@ -429,7 +101,7 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
     opacityX.push_back(node[0]);
     linear = linear && node[2] == 0.5 && node[3] == 0.0;
   }
-  std::vector<double> xs = colourX;
+  std::vector<double> xs = colorX;
   xs.insert(xs.end(), opacityX.begin(), opacityX.end());
   for (int k = 0; k < 2; ++k)
   {
@@ -458,22 +130,22 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
   }
   // A function's values just below and just above x: its own nodes at x where it has them
   // (the first and the last of two at one scalar), else its value there.
-  auto colourAt = [&](double x, bool above, double rgb[3]) {
+  auto colorAt = [&](double x, bool above, double rgb[3]) {
     int found = -1;
-    for (int i = 0; i < colour->GetSize(); ++i)
+    for (int i = 0; i < color->GetSize(); ++i)
     {
-      if (colourX[i] == x && (found < 0 || above))
+      if (colorX[i] == x && (found < 0 || above))
       {
         found = i;
       }
     }
     if (found < 0)
     {
-      colour->GetColor(x, rgb);
+      color->GetColor(x, rgb);
       return;
     }
     double node[6];
-    colour->GetNodeValue(found, node);
+    color->GetNodeValue(found, node);
     std::copy(node + 1, node + 4, rgb);
   };
   auto opacityAt = [&](double x, bool above) {
@@ -501,8 +173,8 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
       break;
     }
     double below[5] = { x, 0, 0, 0, 0 }, above[5] = { x, 0, 0, 0, 0 };
-    colourAt(x, false, below + 1);
-    colourAt(x, true, above + 1);
+    colorAt(x, false, below + 1);
+    colorAt(x, true, above + 1);
     below[4] = std::max(0.0, opacityAt(x, false)) / unitDistance;
     above[4] = std::max(0.0, opacityAt(x, true)) / unitDistance;
     nodes.insert(nodes.end(), below, below + 5);
@@ -521,7 +193,7 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 {
   nnsvolume::CellTetrahedra Tetrahedra;
   std::vector<double> ModelPoints; // the input's points, 3 doubles each
-  vtkNew<vtkFloatArray> Colours;   // RGBA per point or cell; A = scalar opacity
+  vtkNew<vtkFloatArray> Colors;   // RGBA per point or cell; A = scalar opacity
   std::vector<double> Tau;         // extinction per point or cell
   double TauScale = 1;
 
@@ -581,23 +253,23 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
       range[1] = std::max(range[1], value);
     }
   }
-  vtkSmartPointer<vtkColorTransferFunction> colour = property->GetRGBTransferFunction(0);
+  vtkSmartPointer<vtkColorTransferFunction> color = property->GetRGBTransferFunction(0);
   if (property->GetColorChannels(0) == 1)
   {
     // A grey transfer function, as an RGB one.
     vtkPiecewiseFunction* grey = property->GetGrayTransferFunction(0);
-    colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-    colour->AllowDuplicateScalarsOn();
-    colour->SetClamping(grey->GetClamping());
+    color = vtkSmartPointer<vtkColorTransferFunction>::New();
+    color->AllowDuplicateScalarsOn();
+    color->SetClamping(grey->GetClamping());
     for (int i = 0; i < grey->GetSize(); ++i)
     {
       double node[4];
       grey->GetNodeValue(i, node);
-      colour->AddRGBPoint(node[0], node[1], node[1], node[1], node[2], node[3]);
+      color->AddRGBPoint(node[0], node[1], node[1], node[1], node[2], node[3]);
     }
   }
   std::vector<double> nodes =
-    MergeTransferFunctions(colour, property->GetScalarOpacity(0), unit, range);
+    MergeTransferFunctions(color, property->GetScalarOpacity(0), unit, range);
   // Warned once per table: the same table again (the data or the mapper changed, not the
   // functions) keeps the warning given.
   const bool changed = nodes != this->Nodes;
@@ -833,12 +505,12 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
       }
       mapped = single;
     }
-    vtkProjectedTetrahedraMapper::MapScalarsToColors(internals.Colours, property, mapped);
+    vtkProjectedTetrahedraMapper::MapScalarsToColors(internals.Colors, property, mapped);
     // Four dependent unsigned char components are colours in 0..255.
     const bool bytes = !property->GetIndependentComponents() &&
       scalars->GetNumberOfComponents() == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR;
-    const vtkIdType count = internals.Colours->GetNumberOfTuples();
-    float* c = internals.Colours->GetPointer(0);
+    const vtkIdType count = internals.Colors->GetNumberOfTuples();
+    float* c = internals.Colors->GetPointer(0);
     const double unit = property->GetScalarOpacityUnitDistance() > 0
       ? property->GetScalarOpacityUnitDistance()
       : 1.0;
@@ -953,11 +625,11 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   }
 
   // The shader program of the methods.
-  int colourMethod = internals.ColorMethod;
+  int colorMethod = internals.ColorMethod;
   // PRE_INTEGRATED: the node table's uniform arrays, a power of two of nodes (a program for
   // each), within the fragment shader's uniforms (at least 1024 components by OpenGL 3.2).
   int nodeCapacity = 16;
-  if (colourMethod == PRE_INTEGRATED_COLOR)
+  if (colorMethod == PRE_INTEGRATED_COLOR)
   {
     while (nodeCapacity < static_cast<int>(internals.Nodes.size() / 5))
     {
@@ -974,33 +646,33 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
                            "shader holds; drawing with PER_FRAGMENT_COLOR.");
         internals.WarnedTooManyNodes = true;
       }
-      colourMethod = PER_FRAGMENT_COLOR;
+      colorMethod = PER_FRAGMENT_COLOR;
     }
   }
-  const bool perFragment = colourMethod >= PER_FRAGMENT_COLOR;
-  const bool preIntegrated = colourMethod == PRE_INTEGRATED_COLOR;
+  const bool perFragment = colorMethod >= PER_FRAGMENT_COLOR;
+  const bool preIntegrated = colorMethod == PRE_INTEGRATED_COLOR;
   int capacityIndex = 0;
   while ((16 << capacityIndex) < nodeCapacity)
   {
     ++capacityIndex;
   }
-  const int key = 4 * (3 * capacityIndex + this->OpacityMethod) + colourMethod;
+  const int key = 4 * (3 * capacityIndex + this->OpacityMethod) + colorMethod;
   if (!this->Tris.Program || internals.ProgramKey != key)
   {
-    std::string vs = perFragment ? FragmentVertexShader : PaperVertexShader;
-    std::string fs = preIntegrated ? PreIntegratedFragmentShader
-                                   : (perFragment ? FragmentFragmentShader : PaperFragmentShader);
-    vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", AverageTransparencySource);
-    vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", LinearSegmentSource);
+    std::string vs = perFragment ? vtkNNSFragmentVS : vtkNNSPaperVS;
+    std::string fs =
+      preIntegrated ? vtkNNSPreIntegratedFS : (perFragment ? vtkNNSFragmentFS : vtkNNSPaperFS);
+    vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", vtkNNSAverageTransparency);
+    vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", vtkNNSLinearSegment);
     if (preIntegrated)
     {
       vtkShaderProgram::Substitute(
         vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
       vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
     }
-    const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) +
-      "\n#define NNS_NODES " + std::to_string(nodeCapacity) + "\n";
-    fs.insert(fs.find('\n'), defines);
+    vtkShaderProgram::Substitute(fs, "//VTK::Defines::Dec",
+      "#define NNS_OPACITY " + std::to_string(this->OpacityMethod) + "\n#define NNS_NODES " +
+        std::to_string(nodeCapacity));
     vtkShaderProgram* program =
       window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
     if (program != this->Tris.Program)
@@ -1030,17 +702,15 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // The tables are bound for every method: without textures bound while drawing into the
   // floating-point framebuffer, Mesa's llvmpipe draws nothing (seen with VTK 9.2 / Mesa
   // 22.3); binding them costs nothing.
-  const bool textures = true;
   const bool sampled = this->OpacityMethod == TEXTURE_OPACITY && !perFragment;
   const double tauScale = internals.TauScale > 0 ? internals.TauScale : 1.0;
   const double lengthScale = internals.Tetrahedra.GetMaximumEdgeLength() > 0
     ? internals.Tetrahedra.GetMaximumEdgeLength()
     : 1.0;
   const int size2 = std::max(16, std::min(1024, this->OpacityTableSize));
-  if (textures &&
-    (internals.TableSize != this->OpacityTableSize ||
-      internals.TableRange != this->OpacityTableRange || internals.TableTau != tauScale ||
-      internals.TableLength != lengthScale))
+  if (internals.TableSize != this->OpacityTableSize ||
+    internals.TableRange != this->OpacityTableRange || internals.TableTau != tauScale ||
+    internals.TableLength != lengthScale)
   {
     const int size = this->OpacityTableSize;
     std::vector<float> table(size);
@@ -1080,11 +750,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     internals.TableTau = tauScale;
     internals.TableLength = lengthScale;
   }
-  if (textures)
-  {
-    internals.Table1D->Activate();
-    internals.Table2D->Activate();
-  }
+  internals.Table1D->Activate();
+  internals.Table2D->Activate();
   if (preIntegrated)
   {
     const int count = static_cast<int>(internals.Nodes.size() / 5);
@@ -1185,8 +852,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
 
   const int stride = internals.Stride();
   const int opacityMethod = this->OpacityMethod;
-  const float* colours = internals.Colours->GetPointer(0);
-  const bool cellColours = this->UsingCellColors != 0;
+  const float* colors = internals.Colors->GetPointer(0);
+  const bool cellColors = this->UsingCellColors != 0;
   internals.Rendered = internals.Clipped = 0;
 
   // One tetrahedron's triangles (Shirley-Tuckman), appended to the vertex and index lists.
@@ -1195,7 +862,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // PRE_INTEGRATED: 2 + the piece of the table holding the lowest scalar of the tetrahedron
   // being drawn (the shader walks the table from there).
   int walk = 0;
-  auto emitVertex = [&](const Corner& front, const Corner& back, const double colour[3],
+  auto emitVertex = [&](const Corner& front, const Corner& back, const double color[3],
                       const double opacity[3]) {
     const size_t base = vertices.size();
     vertices.resize(base + stride);
@@ -1213,7 +880,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     {
       for (int k = 0; k < 3; ++k)
       {
-        v[4 + k] = static_cast<float>(colour[k]);
+        v[4 + k] = static_cast<float>(color[k]);
         v[7 + k] = static_cast<float>(opacity[k]);
       }
       return;
@@ -1239,8 +906,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     }
     for (int k = 0; k < 3; ++k)
     {
-      v[4 + k] = static_cast<float>(front.Colour[k] * wf);
-      v[8 + k] = static_cast<float>(back.Colour[k] * wb);
+      v[4 + k] = static_cast<float>(front.Color[k] * wf);
+      v[8 + k] = static_cast<float>(back.Color[k] * wb);
       v[12 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
       v[15 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
     }
@@ -1376,18 +1043,18 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       (front.Eye[1] - back.Eye[1]) * (front.Eye[1] - back.Eye[1]) +
       (front.Eye[2] - back.Eye[2]) * (front.Eye[2] - back.Eye[2]));
     const double meanTau = 0.5 * (front.Tau + back.Tau);
-    double thickColour[3], thickOpacity[3] = { 0, 0, 0 };
-    if (colourMethod == AVERAGE_COLOR)
+    double thickColor[3], thickOpacity[3] = { 0, 0, 0 };
+    if (colorMethod == AVERAGE_COLOR)
     {
       for (int k = 0; k < 3; ++k)
       {
-        thickColour[k] = 0.5 * (front.Colour[k] + back.Colour[k]);
+        thickColor[k] = 0.5 * (front.Color[k] + back.Color[k]);
       }
     }
-    else if (colourMethod == WILLIAMS_MAX_COLOR)
+    else if (colorMethod == WILLIAMS_MAX_COLOR)
     {
       double alpha;
-      nnsvolume::SegmentColour(front.Colour, front.Tau, back.Colour, back.Tau, l, thickColour, alpha);
+      nnsvolume::SegmentColor(front.Color, front.Tau, back.Color, back.Tau, l, thickColor, alpha);
     }
     if (opacityMethod == LINEAR_OPACITY)
     {
@@ -1400,7 +1067,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       thickOpacity[2] = constantTau ? 1 : 0;
     }
     const unsigned int base = static_cast<unsigned int>(vertices.size() / stride);
-    emitVertex(front, back, thickColour, thickOpacity);
+    emitVertex(front, back, thickColor, thickOpacity);
     for (int i = 0; i < thinCount; ++i)
     {
       const Corner& v = *c[thin[i]];
@@ -1410,7 +1077,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         opacity[0] = v.Tau;
         opacity[2] = constantTau ? 1 : 0;
       }
-      emitVertex(v, v, v.Colour, opacity);
+      emitVertex(v, v, v.Color, opacity);
     }
     for (int i = 0; i < thinCount; ++i)
     {
@@ -1568,7 +1235,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
             { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
             { "vertexInverseW", 18, 2 } }
-        : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColour", 4, 3 },
+        : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColor", 4, 3 },
             { "vertexOpacity", 7, 3 } };
       for (const Attribute& a : attributes)
       {
@@ -1627,14 +1294,14 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
         {
           Corner& k = corners[i];
           const vtkIdType p = tet[i];
-          const vtkIdType colourIndex = cellColours ? cell : p;
+          const vtkIdType colorIndex = cellColors ? cell : p;
           std::copy_n(internals.EyePoints.data() + 3 * p, 3, k.Eye);
           std::copy_n(internals.ClipPoints.data() + 4 * p, 4, k.Clip);
           for (int j = 0; j < 3; ++j)
           {
-            k.Colour[j] = colours[4 * colourIndex + j];
+            k.Color[j] = colors[4 * colorIndex + j];
           }
-          k.Tau = internals.Tau[colourIndex];
+          k.Tau = internals.Tau[colorIndex];
           k.Scalar = preIntegrated ? internals.Scalars[p] : 0.0;
           c[i] = &k;
         }
@@ -1646,11 +1313,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   }
   flush();
 
-  if (textures)
-  {
-    internals.Table1D->Deactivate();
-    internals.Table2D->Deactivate();
-  }
+  internals.Table1D->Deactivate();
+  internals.Table2D->Deactivate();
 
   if (framebuffer)
   {

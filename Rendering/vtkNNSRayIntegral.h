@@ -77,8 +77,8 @@ inline double AverageTransparency(double a, double d)
  * The colour (I / alpha, per channel) and opacity of a segment of length l with front
  * colour c0 and extinction tau0, back colour c1 and extinction tau1 (per unit length).
  */
-inline void SegmentColour(const double c0[3], double tau0, const double c1[3], double tau1,
-  double l, double colour[3], double& alpha)
+inline void SegmentColor(const double c0[3], double tau0, const double c1[3], double tau1,
+  double l, double color[3], double& alpha)
 {
   const double a = std::max(tau0, 0.0) * l, d = std::max(tau1, 0.0) * l;
   const double depth = 0.5 * (a + d);
@@ -90,7 +90,7 @@ inline void SegmentColour(const double c0[3], double tau0, const double c1[3], d
     const double w0 = 2 * a + d, w1 = a + 2 * d, w = w0 + w1;
     for (int k = 0; k < 3; ++k)
     {
-      colour[k] = w > 0 ? (w0 * c0[k] + w1 * c1[k]) / w : 0.5 * (c0[k] + c1[k]);
+      color[k] = w > 0 ? (w0 * c0[k] + w1 * c1[k]) / w : 0.5 * (c0[k] + c1[k]);
     }
     return;
   }
@@ -101,7 +101,7 @@ inline void SegmentColour(const double c0[3], double tau0, const double c1[3], d
   const double w = w0 + w1;
   for (int k = 0; k < 3; ++k)
   {
-    colour[k] = w > 0 ? (w0 * c0[k] + w1 * c1[k]) / w : c0[k];
+    color[k] = w > 0 ? (w0 * c0[k] + w1 * c1[k]) / w : c0[k];
   }
 }
 

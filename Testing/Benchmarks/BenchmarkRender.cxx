@@ -66,10 +66,10 @@ double Now()
 double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, int frames,
   int size)
 {
-  vtkNew<vtkColorTransferFunction> colour;
-  colour->AddRGBPoint(37, 0.1, 0.2, 0.8);
-  colour->AddRGBPoint(160, 0.9, 0.4, 0.1);
-  colour->AddRGBPoint(277, 1.0, 1.0, 0.6);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(37, 0.1, 0.2, 0.8);
+  color->AddRGBPoint(160, 0.9, 0.4, 0.1);
+  color->AddRGBPoint(277, 1.0, 1.0, 0.6);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(37, 0.0);
   opacity->AddPoint(150, 0.15);
@@ -77,7 +77,7 @@ double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid*
   opacity->AddPoint(170, 0.17);
   opacity->AddPoint(277, 0.4);
   vtkNew<vtkVolumeProperty> property;
-  property->SetColor(colour);
+  property->SetColor(color);
   property->SetScalarOpacity(opacity);
   property->SetScalarOpacityUnitDistance(2.0);
   mapper->SetInputData(grid);

@@ -12,7 +12,7 @@ namespace
 {
 // I / alpha and alpha by the midpoint rule on 200,000 steps.
 void BruteForce(const double c0[3], double tau0, const double c1[3], double tau1, double l,
-  double colour[3], double& alpha)
+  double color[3], double& alpha)
 {
   const int steps = 200000;
   double intensity[3] = { 0, 0, 0 }, depth = 0;
@@ -31,7 +31,7 @@ void BruteForce(const double c0[3], double tau0, const double c1[3], double tau1
   alpha = -std::expm1(-depth);
   for (int k = 0; k < 3; ++k)
   {
-    colour[k] = alpha > 0 ? intensity[k] / alpha : 0;
+    color[k] = alpha > 0 ? intensity[k] / alpha : 0;
   }
 }
 }
@@ -48,13 +48,13 @@ TEST(RayIntegral, MatchesBruteForceQuadrature)
     const double l = std::pow(10.0, -2 + 3 * unit(random));
     const double tau0 = std::pow(10.0, -3 + 4 * unit(random)) / l * 0.03;
     const double tau1 = tau0 * std::pow(10.0, -3 + 6 * unit(random));
-    double expected[3], expectedAlpha, colour[3], alpha;
+    double expected[3], expectedAlpha, color[3], alpha;
     BruteForce(c0, tau0, c1, tau1, l, expected, expectedAlpha);
-    nnsvolume::SegmentColour(c0, tau0, c1, tau1, l, colour, alpha);
+    nnsvolume::SegmentColor(c0, tau0, c1, tau1, l, color, alpha);
     EXPECT_NEAR(alpha, expectedAlpha, 1e-6 * (1 + expectedAlpha));
     for (int k = 0; k < 3; ++k)
     {
-      EXPECT_NEAR(colour[k], expected[k], 2e-4) << "tau0 " << tau0 << " tau1 " << tau1 << " l " << l;
+      EXPECT_NEAR(color[k], expected[k], 2e-4) << "tau0 " << tau0 << " tau1 " << tau1 << " l " << l;
     }
   }
 }
@@ -64,19 +64,19 @@ TEST(RayIntegral, MatchesBruteForceQuadrature)
 TEST(RayIntegral, Limits)
 {
   const double front[3] = { 1, 0, 0 }, back[3] = { 0, 0, 1 };
-  double colour[3], alpha;
-  nnsvolume::SegmentColour(front, 20, back, 20, 1, colour, alpha);
-  EXPECT_GT(colour[0], 0.94);
+  double color[3], alpha;
+  nnsvolume::SegmentColor(front, 20, back, 20, 1, color, alpha);
+  EXPECT_GT(color[0], 0.94);
   EXPECT_NEAR(alpha, 1, 1e-8);
-  nnsvolume::SegmentColour(front, 1e-9, back, 1e-9, 1, colour, alpha);
-  EXPECT_NEAR(colour[0], 0.5, 1e-6);
-  EXPECT_NEAR(colour[2], 0.5, 1e-6);
-  nnsvolume::SegmentColour(front, 0, back, 0, 1, colour, alpha);
+  nnsvolume::SegmentColor(front, 1e-9, back, 1e-9, 1, color, alpha);
+  EXPECT_NEAR(color[0], 0.5, 1e-6);
+  EXPECT_NEAR(color[2], 0.5, 1e-6);
+  nnsvolume::SegmentColor(front, 0, back, 0, 1, color, alpha);
   EXPECT_EQ(alpha, 0);
   const double grey[3] = { 0.3, 0.3, 0.3 };
-  nnsvolume::SegmentColour(grey, 0.1, grey, 7, 2, colour, alpha);
-  EXPECT_NEAR(colour[1], 0.3, 1e-12);
+  nnsvolume::SegmentColor(grey, 0.1, grey, 7, 2, color, alpha);
+  EXPECT_NEAR(color[1], 0.3, 1e-12);
   // Seen from the other end the back colour dominates instead.
-  nnsvolume::SegmentColour(back, 20, front, 20, 1, colour, alpha);
-  EXPECT_GT(colour[2], 0.94);
+  nnsvolume::SegmentColor(back, 20, front, 20, 1, color, alpha);
+  EXPECT_GT(color[2], 0.94);
 }

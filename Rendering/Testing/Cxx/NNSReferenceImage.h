@@ -321,7 +321,7 @@ struct TileRenderer
   const std::vector<Tetrahedron>* Tets = nullptr;
   const std::vector<std::vector<int>>* Bins = nullptr;
   const double* Points = nullptr;
-  const double* Colours = nullptr;
+  const double* Colors = nullptr;
   const double* Taus = nullptr;
   // alongRays: point scalars, and the functions sampled over [Low, High].
   const double* Scalars = nullptr;
@@ -442,8 +442,8 @@ struct TileRenderer
       tau1 += atExit[k] * this->Taus[id];
       for (int c = 0; c < 3; ++c)
       {
-        c0[c] += atEntry[k] * this->Colours[3 * id + c];
-        c1[c] += atExit[k] * this->Colours[3 * id + c];
+        c0[c] += atEntry[k] * this->Colors[3 * id + c];
+        c1[c] += atExit[k] * this->Colors[3 * id + c];
       }
     }
     const SegmentWeights w = IntegrateSegment(tau0, tau1, (exit - entry) * ray.Length);
@@ -551,7 +551,7 @@ struct TileRenderer
  * at the vertices.
  */
 inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalarArrayName,
-  vtkColorTransferFunction* colour, vtkPiecewiseFunction* opacity, double unitDistance,
+  vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity, double unitDistance,
   vtkCamera* camera, vtkMatrix4x4* model, int width, int height, const double background[3],
   int samplesPerAxis = 1, bool alongRays = false)
 {
@@ -568,7 +568,7 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
       image.RGB[3 * p + c] = background[c];
     }
   }
-  if (!tetrahedra || !colour || !opacity || !camera || pixels == 0 || !tetrahedra->GetPoints() ||
+  if (!tetrahedra || !color || !opacity || !camera || pixels == 0 || !tetrahedra->GetPoints() ||
     !(unitDistance > 0.0))
   {
     return image;
@@ -586,7 +586,7 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
   // Per point: world position, colour and extinction.
   const vtkIdType numberOfPoints = tetrahedra->GetNumberOfPoints();
   std::vector<double> world(3 * numberOfPoints);
-  std::vector<double> colours(3 * numberOfPoints);
+  std::vector<double> colors(3 * numberOfPoints);
   std::vector<double> taus(numberOfPoints);
   std::vector<double> pointScalars(numberOfPoints);
   for (vtkIdType id = 0; id < numberOfPoints; ++id)
@@ -605,7 +605,7 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
     std::copy(p, p + 3, world.begin() + 3 * id);
     const double s = scalars->GetComponent(id, 0);
     pointScalars[id] = s;
-    colour->GetColor(s, colours.data() + 3 * id);
+    color->GetColor(s, colors.data() + 3 * id);
     taus[id] = std::max(0.0, opacity->GetValue(s)) / unitDistance;
   }
 
@@ -716,7 +716,7 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
   tiles.Tets = &tets;
   tiles.Bins = &bins;
   tiles.Points = world.data();
-  tiles.Colours = colours.data();
+  tiles.Colors = colors.data();
   tiles.Taus = taus.data();
   std::vector<double> tableRGB, tableTau;
   if (alongRays && numberOfPoints > 0)
@@ -726,7 +726,7 @@ inline ReferenceImage Render(vtkUnstructuredGrid* tetrahedra, const char* scalar
     tiles.High = *std::max_element(pointScalars.begin(), pointScalars.end());
     tableRGB.resize(3 * tableSize);
     tableTau.resize(tableSize);
-    colour->GetTable(tiles.Low, tiles.High, tableSize, tableRGB.data());
+    color->GetTable(tiles.Low, tiles.High, tableSize, tableRGB.data());
     opacity->GetTable(tiles.Low, tiles.High, tableSize, tableTau.data());
     for (double& tau : tableTau)
     {

@@ -144,16 +144,16 @@ inline vtkSmartPointer<vtkUnstructuredGrid> TriangularPrism()
  * Six distinct colours for the prism's scalars 0..5 (linear in RGB between them): 0
  * yellow-orange, 1 blue, 2 green, 3 red, 4 violet, 5 cyan.
  */
-inline vtkSmartPointer<vtkColorTransferFunction> TriangularPrismColours()
+inline vtkSmartPointer<vtkColorTransferFunction> TriangularPrismColors()
 {
-  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-  colour->AddRGBPoint(0.0, 1.0, 0.65, 0.05);
-  colour->AddRGBPoint(1.0, 0.1, 0.25, 1.0);
-  colour->AddRGBPoint(2.0, 0.1, 0.8, 0.2);
-  colour->AddRGBPoint(3.0, 0.9, 0.1, 0.1);
-  colour->AddRGBPoint(4.0, 0.65, 0.2, 0.9);
-  colour->AddRGBPoint(5.0, 0.1, 0.85, 0.9);
-  return colour;
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  color->AddRGBPoint(0.0, 1.0, 0.65, 0.05);
+  color->AddRGBPoint(1.0, 0.1, 0.25, 1.0);
+  color->AddRGBPoint(2.0, 0.1, 0.8, 0.2);
+  color->AddRGBPoint(3.0, 0.9, 0.1, 0.1);
+  color->AddRGBPoint(4.0, 0.65, 0.2, 0.9);
+  color->AddRGBPoint(5.0, 0.1, 0.85, 0.9);
+  return color;
 }
 
 /**
@@ -324,23 +324,23 @@ inline vtkSmartPointer<vtkUnstructuredGrid> SplitAtCentroids(vtkUnstructuredGrid
 /**
  * A smooth colour map over [0, 1]: dark blue, cyan, yellow, red.
  */
-inline vtkSmartPointer<vtkColorTransferFunction> SmoothColours()
+inline vtkSmartPointer<vtkColorTransferFunction> SmoothColors()
 {
-  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-  colour->AddRGBPoint(0.0, 0.1, 0.15, 0.6);
-  colour->AddRGBPoint(0.35, 0.1, 0.75, 0.85);
-  colour->AddRGBPoint(0.65, 0.95, 0.85, 0.2);
-  colour->AddRGBPoint(1.0, 0.85, 0.1, 0.1);
-  return colour;
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  color->AddRGBPoint(0.0, 0.1, 0.15, 0.6);
+  color->AddRGBPoint(0.35, 0.1, 0.75, 0.85);
+  color->AddRGBPoint(0.65, 0.95, 0.85, 0.2);
+  color->AddRGBPoint(1.0, 0.85, 0.1, 0.1);
+  return color;
 }
 
 /**
  * For the optically thick scene with strongly varying vertex colours: `points` colours,
  * uniformly random in RGB (from `seed`), at evenly spaced scalars over [0, 1].
  */
-inline vtkSmartPointer<vtkColorTransferFunction> RandomColourTF(unsigned seed, int points)
+inline vtkSmartPointer<vtkColorTransferFunction> RandomColorTF(unsigned seed, int points)
 {
-  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
   std::mt19937 random(seed);
   points = std::max(2, points);
   for (int k = 0; k < points; ++k)
@@ -348,9 +348,9 @@ inline vtkSmartPointer<vtkColorTransferFunction> RandomColourTF(unsigned seed, i
     const double r = detail::Uniform(random);
     const double g = detail::Uniform(random);
     const double b = detail::Uniform(random);
-    colour->AddRGBPoint(static_cast<double>(k) / (points - 1), r, g, b);
+    color->AddRGBPoint(static_cast<double>(k) / (points - 1), r, g, b);
   }
-  return colour;
+  return color;
 }
 
 /**
@@ -368,10 +368,10 @@ inline vtkSmartPointer<vtkPiecewiseFunction> LinearOpacity(double at0, double at
  * A volume property for a mapper, holding what nnsreference::Render takes separately.
  */
 inline vtkSmartPointer<vtkVolumeProperty> MakeProperty(
-  vtkColorTransferFunction* colour, vtkPiecewiseFunction* opacity, double unitDistance)
+  vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity, double unitDistance)
 {
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(colour);
+  property->SetColor(color);
   property->SetScalarOpacity(opacity);
   property->SetScalarOpacityUnitDistance(unitDistance);
   property->SetInterpolationTypeToLinear();

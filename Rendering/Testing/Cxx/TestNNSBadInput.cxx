@@ -50,14 +50,14 @@ const double Inf = std::numeric_limits<double>::infinity();
 // Scalar 0 is black and transparent, so a point drawn "transparent" looks like scalar 0.
 vtkSmartPointer<vtkVolumeProperty> Property(double unitDistance = 0.6)
 {
-  vtkNew<vtkColorTransferFunction> colour;
-  colour->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
-  colour->AddRGBPoint(0.3, 0.1, 0.5, 0.9);
-  colour->AddRGBPoint(1.0, 1.0, 0.7, 0.1);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+  color->AddRGBPoint(0.3, 0.1, 0.5, 0.9);
+  color->AddRGBPoint(1.0, 1.0, 0.7, 0.1);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(0.0, 0.0);
   opacity->AddPoint(1.0, 1.0);
-  return nnsrenderscenes::MakeProperty(colour, opacity, unitDistance);
+  return nnsrenderscenes::MakeProperty(color, opacity, unitDistance);
 }
 
 // Messages from the mapper and its sort.
@@ -151,7 +151,7 @@ vtkSmartPointer<vtkUnstructuredGrid> WithPoints(
 }
 
 // A mapper set-up choosing the colour method.
-std::function<void(vtkNNSProjectedTetrahedraMapper*)> WithColourMethod(int method)
+std::function<void(vtkNNSProjectedTetrahedraMapper*)> WithColorMethod(int method)
 {
   return [method](vtkNNSProjectedTetrahedraMapper* mapper) { mapper->SetColorMethod(method); };
 }
@@ -390,7 +390,7 @@ int TestNNSBadInput(int, char*[])
     zero->GetPointData()->GetScalars()->SetTuple1(10, 0.0);
     for (int method = 0; method < 3; ++method)
     {
-      const auto setUp = WithColourMethod(method);
+      const auto setUp = WithColorMethod(method);
       const Result r = Render(nan, camera, property, setUp);
       const Result expected = Render(zero, camera, property, setUp);
       const double rms = RMS(r.Picture, expected.Picture);
@@ -413,7 +413,7 @@ int TestNNSBadInput(int, char*[])
     auto scaledProperty = Property(0.6 * scale);
     for (int method = 0; method < 3; ++method)
     {
-      const auto setUp = WithColourMethod(method);
+      const auto setUp = WithColorMethod(method);
       const Result expected = Render(grid, camera, property, setUp);
       const Result r = Render(scaled, far, scaledProperty, setUp);
       const double rms = RMS(r.Picture, expected.Picture);

@@ -119,14 +119,14 @@ vtkSmartPointer<vtkVolumeProperty> PropertyFor(vtkUnstructuredGrid* grid)
   grid->GetPointData()->GetScalars()->GetRange(range);
   double bounds[6];
   grid->GetBounds(bounds);
-  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-  colour->AddRGBPoint(range[0], 0.1, 0.2, 0.8);
-  colour->AddRGBPoint(0.5 * (range[0] + range[1]), 0.9, 0.9, 0.3);
-  colour->AddRGBPoint(range[1], 0.9, 0.2, 0.1);
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  color->AddRGBPoint(range[0], 0.1, 0.2, 0.8);
+  color->AddRGBPoint(0.5 * (range[0] + range[1]), 0.9, 0.9, 0.3);
+  color->AddRGBPoint(range[1], 0.9, 0.2, 0.1);
   auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
   opacity->AddPoint(range[0], 0.3);
   opacity->AddPoint(range[1], 1.0);
-  return nnsrenderscenes::MakeProperty(colour, opacity, 0.25 * (bounds[1] - bounds[0]));
+  return nnsrenderscenes::MakeProperty(color, opacity, 0.25 * (bounds[1] - bounds[0]));
 }
 
 // A camera looking along `direction` at the grid's centre, seeing its bounding sphere.

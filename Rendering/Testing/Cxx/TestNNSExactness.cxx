@@ -76,19 +76,19 @@ void SplitCells(const std::string& name, vtkUnstructuredGrid* grid, const double
   tetrahedral->GetPointData()->SetScalars(grid->GetPointData()->GetScalars());
   double range[2];
   grid->GetPointData()->GetScalars()->GetRange(range);
-  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-  colour->AddRGBPoint(range[0], 0.1, 0.2, 0.7);
-  colour->AddRGBPoint(range[1], 0.9, 0.5, 0.1);
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  color->AddRGBPoint(range[0], 0.1, 0.2, 0.7);
+  color->AddRGBPoint(range[1], 0.9, 0.5, 0.1);
   auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
   opacity->AddPoint(range[0], 0.6);
   opacity->AddPoint(range[1], 0.2);
   double bounds[6];
   grid->GetBounds(bounds);
-  auto property = nnsrenderscenes::MakeProperty(colour, opacity, 0.05 * (bounds[1] - bounds[0]));
+  auto property = nnsrenderscenes::MakeProperty(color, opacity, 0.05 * (bounds[1] - bounds[0]));
   for (int parallel = 0; parallel < 2; ++parallel)
   {
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 40, parallel != 0);
-    const auto reference = nnsreference::Render(tetrahedral, nullptr, colour, opacity,
+    const auto reference = nnsreference::Render(tetrahedral, nullptr, color, opacity,
       property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
     const double error = Error(mapper, grid, property, camera, reference);
@@ -114,11 +114,11 @@ int TestNNSExactness(int, char*[])
   std::vector<SceneCase> scenes;
   scenes.push_back({ "smooth", nnsrenderscenes::CubeArray(4),
     nnsrenderscenes::MakeProperty(
-      nnsrenderscenes::SmoothColours(), nnsrenderscenes::LinearOpacity(0.2, 0.6), 1.0) });
+      nnsrenderscenes::SmoothColors(), nnsrenderscenes::LinearOpacity(0.2, 0.6), 1.0) });
   // Optically thick, strongly varying vertex colours.
   scenes.push_back({ "thick", nnsrenderscenes::CubeArray(2, true, 3),
     nnsrenderscenes::MakeProperty(
-      nnsrenderscenes::RandomColourTF(4, 40), nnsrenderscenes::LinearOpacity(0.6, 1.0), 0.15) });
+      nnsrenderscenes::RandomColorTF(4, 40), nnsrenderscenes::LinearOpacity(0.6, 1.0), 0.15) });
 
   const double background[3] = { 0, 0, 0 };
   const char* methods[3][3] = { { "linear+average", "linear+WM", "linear+per-fragment" },
@@ -136,7 +136,7 @@ int TestNNSExactness(int, char*[])
 
   for (const SceneCase& scene : scenes)
   {
-    vtkColorTransferFunction* colour = scene.Property->GetRGBTransferFunction();
+    vtkColorTransferFunction* color = scene.Property->GetRGBTransferFunction();
     vtkPiecewiseFunction* opacity = scene.Property->GetScalarOpacity();
     for (int parallel = 0; parallel < 2; ++parallel)
     {
@@ -157,7 +157,7 @@ int TestNNSExactness(int, char*[])
           camera->SetViewAngle(70);
           camera->SetClippingRange(0.01 * size, 3 * size);
         }
-        const auto reference = nnsreference::Render(scene.Grid, nullptr, colour, opacity,
+        const auto reference = nnsreference::Render(scene.Grid, nullptr, color, opacity,
           scene.Property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
         vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
         const double stockError = Error(stock, scene.Grid, scene.Property, camera, reference);

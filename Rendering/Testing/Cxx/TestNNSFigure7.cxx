@@ -48,7 +48,7 @@ int TestNNSFigure7(int argc, char* argv[])
   if (which == "a" || which == "b")
   {
     grid = nnsrenderscenes::TriangularPrism();
-    property = nnsrenderscenes::MakeProperty(nnsrenderscenes::TriangularPrismColours(),
+    property = nnsrenderscenes::MakeProperty(nnsrenderscenes::TriangularPrismColors(),
       nnsrenderscenes::TriangularPrismOpacity(1.0), 0.15);
     camera = nnsrenderscenes::TriangularPrismCamera(false);
     mapper->SetColorMethod(which == "a" ? vtkNNSProjectedTetrahedraMapper::AVERAGE_COLOR
@@ -58,7 +58,7 @@ int TestNNSFigure7(int argc, char* argv[])
   {
     grid = nnsrenderscenes::CubeArray(2);
     property = nnsrenderscenes::MakeProperty(
-      nnsrenderscenes::SmoothColours(), nnsrenderscenes::LinearOpacity(0.5, 1.0), 0.6);
+      nnsrenderscenes::SmoothColors(), nnsrenderscenes::LinearOpacity(0.5, 1.0), 0.6);
     camera = nnsrenderscenes::SceneCamera(grid, 35, 25, which == "parallel");
     mapper->SetOpacityMethod(which == "c" ? vtkNNSProjectedTetrahedraMapper::LINEAR_OPACITY
                                           : vtkNNSProjectedTetrahedraMapper::TEXTURE_OPACITY);
@@ -71,23 +71,23 @@ int TestNNSFigure7(int argc, char* argv[])
     grid = reader->GetOutput();
     double range[2];
     grid->GetPointData()->GetScalars()->GetRange(range);
-    auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-    colour->AddRGBPoint(range[0], 0.1, 0.2, 0.7);
-    colour->AddRGBPoint(0.5 * (range[0] + range[1]), 0.9, 0.9, 0.3);
-    colour->AddRGBPoint(range[1], 0.8, 0.1, 0.1);
+    auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+    color->AddRGBPoint(range[0], 0.1, 0.2, 0.7);
+    color->AddRGBPoint(0.5 * (range[0] + range[1]), 0.9, 0.9, 0.3);
+    color->AddRGBPoint(range[1], 0.8, 0.1, 0.1);
     auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
     opacity->AddPoint(range[0], 0.6);
     opacity->AddPoint(range[1], 0.2);
     double bounds[6];
     grid->GetBounds(bounds);
-    property = nnsrenderscenes::MakeProperty(colour, opacity, 0.05 * (bounds[1] - bounds[0]));
+    property = nnsrenderscenes::MakeProperty(color, opacity, 0.05 * (bounds[1] - bounds[0]));
     camera = nnsrenderscenes::SceneCamera(grid, 30, 40, false);
   }
   else if (which == "inside")
   {
     grid = nnsrenderscenes::CubeArray(4);
     property = nnsrenderscenes::MakeProperty(
-      nnsrenderscenes::SmoothColours(), nnsrenderscenes::LinearOpacity(0.3, 0.6), 1.0);
+      nnsrenderscenes::SmoothColors(), nnsrenderscenes::LinearOpacity(0.3, 0.6), 1.0);
     camera = vtkSmartPointer<vtkCamera>::New();
     camera->SetPosition(1.3, 0.7, 2.1); // inside the grid, in the middle of a cube
     camera->SetFocalPoint(3.5, 3.2, 2.4);

@@ -128,13 +128,13 @@ vtkSmartPointer<vtkPiecewiseFunction> Opacity(
   return opacity;
 }
 
-vtkSmartPointer<vtkColorTransferFunction> ThreePointColours(double low, double high)
+vtkSmartPointer<vtkColorTransferFunction> ThreePointColors(double low, double high)
 {
-  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-  colour->AddRGBPoint(low, 0.1, 0.2, 0.85);
-  colour->AddRGBPoint(0.5 * (low + high), 0.95, 0.95, 0.4);
-  colour->AddRGBPoint(high, 0.85, 0.1, 0.1);
-  return colour;
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  color->AddRGBPoint(low, 0.1, 0.2, 0.85);
+  color->AddRGBPoint(0.5 * (low + high), 0.95, 0.95, 0.4);
+  color->AddRGBPoint(high, 0.85, 0.1, 0.1);
+  return color;
 }
 
 vtkSmartPointer<vtkImageData> Draw(vtkUnstructuredGridVolumeMapper* mapper,
@@ -218,7 +218,7 @@ int TestNNSPreIntegrated(int, char*[])
   double range[2];
   grid->GetPointData()->GetScalars()->GetRange(range);
   const double low = range[0], high = range[1];
-  auto colour = ThreePointColours(low, high);
+  auto color = ThreePointColors(low, high);
   const double unit = 1.5;
 
   struct Case
@@ -249,10 +249,10 @@ int TestNNSPreIntegrated(int, char*[])
 
   // The along-ray reference is the exact model where the functions are linear.
   {
-    auto linearColour = vtkSmartPointer<vtkColorTransferFunction>::New();
-    linearColour->AddRGBPoint(low, 0.1, 0.2, 0.85);
-    linearColour->AddRGBPoint(high, 0.95, 0.6, 0.1);
-    auto property = nnsrenderscenes::MakeProperty(linearColour, cases[2].Opacity, unit);
+    auto linearColor = vtkSmartPointer<vtkColorTransferFunction>::New();
+    linearColor->AddRGBPoint(low, 0.1, 0.2, 0.85);
+    linearColor->AddRGBPoint(high, 0.95, 0.6, 0.1);
+    auto property = nnsrenderscenes::MakeProperty(linearColor, cases[2].Opacity, unit);
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
     const auto exact =
       nnsreference::Render(grid, nullptr, property, camera, nullptr, Size, Size, Background);
@@ -268,7 +268,7 @@ int TestNNSPreIntegrated(int, char*[])
               "per-fragment | pre-integrated |\n|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases)
   {
-    auto property = nnsrenderscenes::MakeProperty(colour, c.Opacity, c.Unit);
+    auto property = nnsrenderscenes::MakeProperty(color, c.Opacity, c.Unit);
     for (int view = 0; view < 2; ++view)
     {
       auto camera = nnsrenderscenes::SceneCamera(grid, view ? -55 : 30, view ? 35 : 20, view == 1);
@@ -294,7 +294,7 @@ int TestNNSPreIntegrated(int, char*[])
   }
 
   // Everything else the mapper does, on the tent.
-  auto tent = nnsrenderscenes::MakeProperty(colour, cases[0].Opacity, unit);
+  auto tent = nnsrenderscenes::MakeProperty(color, cases[0].Opacity, unit);
   {
     auto camera = InsideCamera(grid);
     const auto reference = nnsreference::Render(
@@ -328,7 +328,7 @@ int TestNNSPreIntegrated(int, char*[])
     {
       points.push_back({ k / 39.0, nnsrenderscenes::detail::Uniform(random) });
     }
-    auto property = nnsrenderscenes::MakeProperty(colour, Opacity(low, high, points), unit);
+    auto property = nnsrenderscenes::MakeProperty(color, Opacity(low, high, points), unit);
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
     const auto reference = nnsreference::Render(
       grid, nullptr, property, camera, nullptr, Size, Size, Background, 1, true);
@@ -424,7 +424,7 @@ int TestNNSPreIntegrated(int, char*[])
     {
       points.push_back({ k / 3999.0, 0.5 + 0.4 * std::sin(0.37 * k) });
     }
-    auto property = nnsrenderscenes::MakeProperty(colour, Opacity(low, high, points), unit);
+    auto property = nnsrenderscenes::MakeProperty(color, Opacity(low, high, points), unit);
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
     int warnings = 0;
     vtkNew<vtkCallbackCommand> counter;

@@ -55,13 +55,13 @@ const double Background[3] = { 0, 0, 0 };
 vtkSmartPointer<vtkVolumeProperty> Property(double low, double high)
 {
   auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  vtkNew<vtkColorTransferFunction> colour;
-  colour->AddRGBPoint(low, 0.2, 0.3, 1.0);
-  colour->AddRGBPoint(high, 1.0, 0.6, 0.1);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(low, 0.2, 0.3, 1.0);
+  color->AddRGBPoint(high, 1.0, 0.6, 0.1);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(low, 0.2);
   opacity->AddPoint(high, 0.8);
-  property->SetColor(colour);
+  property->SetColor(color);
   property->SetScalarOpacity(opacity);
   property->SetScalarOpacityUnitDistance(0.5);
   return property;
@@ -100,12 +100,12 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   // Every method combination draws, and they differ from each other only modestly.
   for (int opacity = 0; opacity < 3; ++opacity)
   {
-    for (int colour = 0; colour < 3; ++colour)
+    for (int color = 0; color < 3; ++color)
     {
       PictureScene scene(Size, Background);
       vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
       mapper->SetOpacityMethod(opacity);
-      mapper->SetColorMethod(colour);
+      mapper->SetColorMethod(color);
       scene.Add(hexahedra, property, mapper.Get());
       const auto picture = scene.Picture();
       const double rms = RMS(picture, reference);

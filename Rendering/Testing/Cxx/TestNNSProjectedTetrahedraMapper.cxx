@@ -31,16 +31,16 @@ int TestNNSProjectedTetrahedraMapper(int argc, char* argv[])
     return EXIT_FAILURE;
   }
 
-  vtkNew<vtkColorTransferFunction> colour;
-  colour->AddRGBPoint(350, 0.15, 0.35, 0.85);
-  colour->AddRGBPoint(650, 0.55, 0.15, 0.55);
-  colour->AddRGBPoint(900, 0.95, 0.35, 0.05);
-  colour->AddRGBPoint(1200, 1.0, 1.0, 0.85);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(350, 0.15, 0.35, 0.85);
+  color->AddRGBPoint(650, 0.55, 0.15, 0.55);
+  color->AddRGBPoint(900, 0.95, 0.35, 0.05);
+  color->AddRGBPoint(1200, 1.0, 1.0, 0.85);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(350, 0.08);
   opacity->AddPoint(1200, 0.6);
   vtkNew<vtkVolumeProperty> property;
-  property->SetColor(colour);
+  property->SetColor(color);
   property->SetScalarOpacity(opacity);
   property->SetScalarOpacityUnitDistance(0.3);
 

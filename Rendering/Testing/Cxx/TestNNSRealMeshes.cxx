@@ -121,9 +121,9 @@ void Mesh(const char* file)
 
   double range[2];
   grid->GetPointData()->GetScalars()->GetRange(range);
-  auto colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-  colour->AddRGBPoint(range[0], 0.9, 0.5, 0.1);
-  colour->AddRGBPoint(range[1], 0.1, 0.3, 0.9);
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  color->AddRGBPoint(range[0], 0.9, 0.5, 0.1);
+  color->AddRGBPoint(range[1], 0.1, 0.3, 0.9);
   auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
   opacity->AddPoint(range[0], 0.8);
   opacity->AddPoint(range[1], 0.3);
@@ -131,7 +131,7 @@ void Mesh(const char* file)
   grid->GetBounds(bounds);
   // Dense enough that a wrong order shows: with the face relations of folded cell pairs
   // kept, the decomposed mesh gave RMS 1.28 and 5 pixels off by >16/255 (stock: 0.47, 0).
-  auto property = nnsrenderscenes::MakeProperty(colour, opacity, 0.01 * (bounds[1] - bounds[0]));
+  auto property = nnsrenderscenes::MakeProperty(color, opacity, 0.01 * (bounds[1] - bounds[0]));
   const double background[3] = { 0, 0, 0 };
 
   std::printf("| mesh | view | cells | split | skipped | cycles | EXACT violations | centre "
@@ -139,9 +139,9 @@ void Mesh(const char* file)
   for (int view = 0; view < 2; ++view)
   {
     auto camera = nnsrenderscenes::SceneCamera(grid, view ? -55 : 30, view ? 35 : 20, false);
-    const auto stockReference = nnsreference::Render(tetrahedra, nullptr, colour, opacity,
+    const auto stockReference = nnsreference::Render(tetrahedra, nullptr, color, opacity,
       property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
-    const auto ourReference = nnsreference::Render(ours, nullptr, colour, opacity,
+    const auto ourReference = nnsreference::Render(ours, nullptr, color, opacity,
       property->GetScalarOpacityUnitDistance(), camera, nullptr, Size, Size, background);
     vtkNew<vtkOpenGLProjectedTetrahedraMapper> stockMapper;
     const PictureError stock = Draw(stockMapper, tetrahedra, property, camera, stockReference);
