@@ -15,6 +15,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -601,6 +602,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   vtkInternals& internals = *this->Internals;
   vtkUnstructuredGridBase* input = this->GetInput();
   vtkOpenGLState* state = window->GetState();
+  vtkOpenGLClearErrorMacro();
 
   // Draw into the floating-point framebuffer when it can, over a copy of the scene so far.
   // Not in a multisampled window: there the multisampled float framebuffer came out about
@@ -619,6 +621,14 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     state->PushFramebufferBindings();
     framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
     framebuffer->ActivateDrawBuffer(0);
+    const char* problem = nullptr;
+    if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, problem))
+    {
+      vtkErrorMacro(<< "The floating-point framebuffer is not complete (" << problem
+                    << "): nothing drawn.");
+      state->PopFramebufferBindings();
+      return;
+    }
     state->vtkglBlitFramebuffer(0, 0, this->CurrentFBOWidth, this->CurrentFBOHeight, 0, 0,
       this->CurrentFBOWidth, this->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     window->TextureDepthBlit(window->GetRenderFramebuffer()->GetDepthAttachmentAsTextureObject());
@@ -844,10 +854,17 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     }
   }
 
+  // Depth tested against the opaque geometry, not written; both faces; blended.  Whatever
+  // the caller had is put back when this function returns.
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullFaceSaver(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendSaver(state);
+  state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
   const int stride = internals.Stride();
@@ -1324,8 +1341,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
       this->CurrentFBOWidth, this->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     state->PopReadFramebufferBinding();
   }
-  state->vtkglDepthMask(GL_TRUE);
   this->ReportProgress(1.0, window);
+  vtkOpenGLCheckErrorMacro("failed after drawing the projected tetrahedra");
 }
 
 //------------------------------------------------------------------------------

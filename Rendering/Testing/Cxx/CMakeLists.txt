@@ -12,6 +12,7 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
   TestNNSBadInput.cxx,NO_VALID
   TestNNSEdgeOn.cxx,NO_VALID
   TestNNSPreIntegrated.cxx,NO_VALID
+  TestNNSGLState.cxx,NO_VALID
   TestNNSFigure7_a,TestNNSFigure7.cxx
   TestNNSFigure7_b,TestNNSFigure7.cxx
   TestNNSFigure7_c,TestNNSFigure7.cxx
@@ -22,6 +23,8 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
 vtk_test_cxx_executable(NNSVolumeRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(NNSVolumeRenderingCxxTests
   PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common" "${PROJECT_SOURCE_DIR}/Testing/Unit")
+# TestNNSGLState reads the state back from OpenGL itself.
+target_link_libraries(NNSVolumeRenderingCxxTests PRIVATE VTK::opengl)
 target_compile_definitions(NNSVolumeRenderingCxxTests
   PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 
