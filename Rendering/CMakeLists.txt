@@ -26,8 +26,10 @@ vtk_module_add_module(NNSVolume::Rendering
     vtkNNSProjectedTetrahedraMapper
   SOURCES
     vtkNNSCellTetrahedra.cxx
+    vtkNNSTetrahedronProjection.cxx
     ${shader_sources}
   PRIVATE_HEADERS
     vtkNNSCellTetrahedra.h
     vtkNNSRayIntegral.h
+    vtkNNSTetrahedronProjection.h
     ${shader_headers})

@@ -3,6 +3,7 @@
 
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSRayIntegral.h"
+#include "vtkNNSTetrahedronProjection.h"
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkCamera.h"
@@ -52,32 +53,7 @@
 
 namespace
 {
-// A corner of a tetrahedron (or of a piece of one cut by the near plane).
-struct Corner
-{
-  double Eye[3];  // eye coordinates
-  double Clip[4]; // clip coordinates
-  double Color[3];
-  double Tau;    // extinction per world unit
-  double Scalar; // for PRE_INTEGRATED_COLOR: (s - offset) / scale of the node table
-};
-
-Corner Lerp(const Corner& a, const Corner& b, double t)
-{
-  Corner c;
-  for (int k = 0; k < 3; ++k)
-  {
-    c.Eye[k] = a.Eye[k] + t * (b.Eye[k] - a.Eye[k]);
-    c.Color[k] = a.Color[k] + t * (b.Color[k] - a.Color[k]);
-  }
-  for (int k = 0; k < 4; ++k)
-  {
-    c.Clip[k] = a.Clip[k] + t * (b.Clip[k] - a.Clip[k]);
-  }
-  c.Tau = a.Tau + t * (b.Tau - a.Tau);
-  c.Scalar = a.Scalar + t * (b.Scalar - a.Scalar);
-  return c;
-}
+using Corner = nnsvolume::ProjectedCorner;
 
 // Both transfer functions' control points merged into one sorted table of scalars with the
 // colour and extinction there (see vtkNNSProjectedTetrahedraMapper.h); 5 doubles per node:
@@ -933,181 +909,44 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     v[18] = static_cast<float>(wf);
     v[19] = static_cast<float>(wb);
   };
-  auto emitTetrahedron = [&](const Corner* c[4], bool constantTau) {
-    double x[4], y[4];
-    for (int i = 0; i < 4; ++i)
-    {
-      x[i] = c[i]->Clip[0] / c[i]->Clip[3];
-      y[i] = c[i]->Clip[1] / c[i]->Clip[3];
-    }
-    // Class 1 of Shirley and Tuckman: one vertex projects inside the triangle of the
-    // others; it is the thick vertex, and A1 lies on the opposite face.  Class 2: two
-    // opposite edges cross; the thick vertex is the crossing.  A face seen edge-on puts a
-    // vertex on an edge of the others' triangle (or two edges' crossing at a vertex), where
-    // round-off decides the tests' signs: each test is scored by how far inside it is
-    // (barycentric coordinates, edge parameters), the best of class 1 is taken when it is
-    // inside up to a relative tolerance, else the best of class 2, and the parameters are
-    // clamped to the triangle or the edges.  Otherwise such a tetrahedron was dropped as if
-    // it had no area, leaving dark wedges in axis-aligned views.
-    constexpr double inside = -1e-7; // relative: barycentric coordinates, edge parameters
-    Corner front, back;
-    int thin[4];
-    int thinCount = 0;
-    {
-      double extent = 0;
-      for (int i = 1; i < 4; ++i)
-      {
-        extent = std::max(extent, std::max(std::abs(x[i] - x[0]), std::abs(y[i] - y[0])));
-      }
-      // Areas and cross products below this are those of points that coincide on screen.
-      const double degenerate = 1e-14 * extent * extent;
-      int best = -1;
-      double bestScore = -VTK_DOUBLE_MAX, bestWeights[3] = { 0, 0, 0 };
-      for (int i = 0; i < 4; ++i)
-      {
-        const int j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
-        const double area = (x[k] - x[j]) * (y[m] - y[j]) - (x[m] - x[j]) * (y[k] - y[j]);
-        if (!(std::abs(area) > degenerate))
-        {
-          continue;
-        }
-        const double bj = ((x[k] - x[i]) * (y[m] - y[i]) - (x[m] - x[i]) * (y[k] - y[i])) / area;
-        const double bk = ((x[m] - x[i]) * (y[j] - y[i]) - (x[j] - x[i]) * (y[m] - y[i])) / area;
-        const double bm = 1 - bj - bk;
-        const double score = std::min(bj, std::min(bk, bm));
-        if (score > bestScore)
-        {
-          best = i;
-          bestScore = score;
-          bestWeights[0] = bj;
-          bestWeights[1] = bk;
-          bestWeights[2] = bm;
-        }
-      }
-      if (best >= 0 && bestScore >= inside)
-      {
-        const int i = best, j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
-        const double bj = std::max(0.0, bestWeights[0]), bk = std::max(0.0, bestWeights[1]),
-                     bm = std::max(0.0, bestWeights[2]);
-        // Perspective-correct: screen weights over w are the weights in space.
-        double lj = bj / c[j]->Clip[3], lk = bk / c[k]->Clip[3], lm = bm / c[m]->Clip[3];
-        const double sum = lj + lk + lm;
-        lj /= sum;
-        lk /= sum;
-        lm /= sum;
-        Corner face = Lerp(*c[j], *c[k], lj + lk > 0 ? lk / (lj + lk) : 0.0);
-        face = Lerp(face, *c[m], lm);
-        const bool vertexInFront = c[i]->Eye[2] >= face.Eye[2];
-        front = vertexInFront ? *c[i] : face;
-        back = vertexInFront ? face : *c[i];
-        thin[0] = j;
-        thin[1] = k;
-        thin[2] = m;
-        thinCount = 3;
-      }
-    }
-    if (thinCount == 0)
-    {
-      static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
-      int best = -1;
-      double bestScore = -VTK_DOUBLE_MAX, bestS = 0, bestT = 0;
-      for (int p = 0; p < 3; ++p)
-      {
-        const int a = pairs[p][0], b = pairs[p][1], cc = pairs[p][2], d = pairs[p][3];
-        const double rx = x[b] - x[a], ry = y[b] - y[a], sx = x[d] - x[cc], sy = y[d] - y[cc];
-        const double denominator = rx * sy - ry * sx;
-        // Parallel on screen (relative to the edges' lengths): they do not cross.
-        if (!(std::abs(denominator) > 1e-14 * (rx * rx + ry * ry + sx * sx + sy * sy)))
-        {
-          continue;
-        }
-        const double qx = x[cc] - x[a], qy = y[cc] - y[a];
-        const double s = (qx * sy - qy * sx) / denominator;
-        const double t = (qx * ry - qy * rx) / denominator;
-        const double score = std::min(std::min(s, 1 - s), std::min(t, 1 - t));
-        if (score > bestScore)
-        {
-          best = p;
-          bestScore = score;
-          bestS = s;
-          bestT = t;
-        }
-      }
-      if (best >= 0 && bestScore >= inside)
-      {
-        const int a = pairs[best][0], b = pairs[best][1], cc = pairs[best][2], d = pairs[best][3];
-        const double s = std::min(1.0, std::max(0.0, bestS));
-        const double t = std::min(1.0, std::max(0.0, bestT));
-        // Screen parameters to parameters in space: s w_a / ((1 - s) w_b + s w_a).
-        const double wa = c[a]->Clip[3], wb = c[b]->Clip[3], wc = c[cc]->Clip[3], wd = c[d]->Clip[3];
-        const Corner first = Lerp(*c[a], *c[b], s * wa / ((1 - s) * wb + s * wa));
-        const Corner second = Lerp(*c[cc], *c[d], t * wc / ((1 - t) * wd + t * wc));
-        const bool firstInFront = first.Eye[2] >= second.Eye[2];
-        front = firstInFront ? first : second;
-        back = firstInFront ? second : first;
-        thin[0] = a;
-        thin[1] = cc;
-        thin[2] = b;
-        thin[3] = d;
-        thinCount = 4;
-      }
-    }
-    if (thinCount == 0)
+  const nnsvolume::ThickColor thickMode = colorMethod == AVERAGE_COLOR
+    ? nnsvolume::ThickColor::Average
+    : (colorMethod == WILLIAMS_MAX_COLOR ? nnsvolume::ThickColor::WilliamsMax
+                                         : nnsvolume::ThickColor::None);
+  const bool linearOpacity = opacityMethod == LINEAR_OPACITY;
+  // One tetrahedron in front of the near plane: the fan of Shirley and Tuckman's triangles
+  // around the thick vertex.
+  auto emitTetrahedron = [&](const Corner* const c[4], bool constantTau) {
+    const nnsvolume::TetrahedronProjection projection = nnsvolume::ProjectTetrahedron(c);
+    if (projection.Class == 0)
     {
       return; // seen edge-on: no area
     }
-    const double l = std::sqrt((front.Eye[0] - back.Eye[0]) * (front.Eye[0] - back.Eye[0]) +
-      (front.Eye[1] - back.Eye[1]) * (front.Eye[1] - back.Eye[1]) +
-      (front.Eye[2] - back.Eye[2]) * (front.Eye[2] - back.Eye[2]));
-    const double meanTau = 0.5 * (front.Tau + back.Tau);
-    double thickColor[3], thickOpacity[3] = { 0, 0, 0 };
-    if (colorMethod == AVERAGE_COLOR)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        thickColor[k] = 0.5 * (front.Color[k] + back.Color[k]);
-      }
-    }
-    else if (colorMethod == WILLIAMS_MAX_COLOR)
-    {
-      double alpha;
-      nnsvolume::SegmentColor(front.Color, front.Tau, back.Color, back.Tau, l, thickColor, alpha);
-    }
-    if (opacityMethod == LINEAR_OPACITY)
-    {
-      thickOpacity[0] = -std::expm1(-meanTau * l);
-    }
-    else
-    {
-      thickOpacity[0] = meanTau;
-      thickOpacity[1] = l;
-      thickOpacity[2] = constantTau ? 1 : 0;
-    }
+    double thickColor[3] = { 0, 0, 0 }, thickOpacity[3];
+    nnsvolume::ThickVertexValues(
+      projection, thickMode, linearOpacity, constantTau, thickColor, thickOpacity);
     const unsigned int base = static_cast<unsigned int>(vertices.size() / stride);
-    emitVertex(front, back, thickColor, thickOpacity);
-    for (int i = 0; i < thinCount; ++i)
+    emitVertex(projection.Front, projection.Back, thickColor, thickOpacity);
+    for (int i = 0; i < projection.ThinCount; ++i)
     {
-      const Corner& v = *c[thin[i]];
-      double opacity[3] = { 0, 0, 0 };
-      if (opacityMethod != LINEAR_OPACITY)
-      {
-        opacity[0] = v.Tau;
-        opacity[2] = constantTau ? 1 : 0;
-      }
+      const Corner& v = *c[projection.Thin[i]];
+      const double opacity[3] = { linearOpacity ? 0.0 : v.Tau, 0.0,
+        !linearOpacity && constantTau ? 1.0 : 0.0 };
       emitVertex(v, v, v.Color, opacity);
     }
-    for (int i = 0; i < thinCount; ++i)
+    for (int i = 0; i < projection.ThinCount; ++i)
     {
       indices.push_back(base);
       indices.push_back(base + 1 + i);
-      indices.push_back(base + 1 + (i + 1) % thinCount);
+      indices.push_back(base + 1 + (i + 1) % projection.ThinCount);
     }
     ++internals.Rendered;
   };
 
-  // The near plane: clip z + w >= 0 is in front of it.  A tetrahedron crossing it is cut
-  // there and its part beyond the plane drawn as up to three tetrahedra.
-  auto drawTetrahedron = [&](const Corner* c[4]) {
+  // A tetrahedron crossing the near plane is drawn as its pieces in front of it.
+  std::vector<Corner> cutCorners;
+  std::vector<std::array<int, 4>> cutPieces;
+  auto drawTetrahedron = [&](const Corner* const c[4]) {
     if (preIntegrated)
     {
       if (!(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
@@ -1122,108 +961,17 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     }
     const bool constantTau =
       c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
-    double h[4];
-    int inside = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      h[i] = c[i]->Clip[2] + c[i]->Clip[3];
-      inside += h[i] >= 0 ? 1 : 0;
-    }
+    const int inside = nnsvolume::ClipToNearPlane(c, parallel, cutCorners, cutPieces);
     if (inside == 4)
     {
       emitTetrahedron(c, constantTau);
       return;
     }
-    if (inside == 0)
+    internals.Clipped += inside > 0 ? 1 : 0;
+    for (const auto& p : cutPieces)
     {
-      return;
-    }
-    ++internals.Clipped;
-    int in[4], out[4], ni = 0, no = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      (h[i] >= 0 ? in[ni++] : out[no++]) = i;
-    }
-    auto cut = [&](int a, int b) { return Lerp(*c[a], *c[b], h[a] / (h[a] - h[b])); };
-    std::vector<Corner> corners;
-    std::vector<std::array<int, 4>> pieces;
-    if (ni == 1)
-    {
-      corners = { *c[in[0]], cut(in[0], out[0]), cut(in[0], out[1]), cut(in[0], out[2]) };
-      pieces = { { 0, 1, 2, 3 } };
-    }
-    else if (ni == 3)
-    {
-      // A wedge: the three inside corners and the cuts towards the outside one.
-      corners = { *c[in[0]], *c[in[1]], *c[in[2]], cut(in[0], out[0]), cut(in[1], out[0]),
-        cut(in[2], out[0]) };
-      pieces = { { 0, 1, 2, 5 }, { 0, 1, 5, 4 }, { 0, 4, 5, 3 } };
-    }
-    else
-    {
-      // Two inside: a wedge with triangles (in0, cut00, cut01) and (in1, cut10, cut11).
-      corners = { *c[in[0]], cut(in[0], out[0]), cut(in[0], out[1]), *c[in[1]],
-        cut(in[1], out[0]), cut(in[1], out[1]) };
-      pieces = { { 0, 1, 2, 5 }, { 0, 1, 5, 4 }, { 0, 4, 5, 3 } };
-    }
-    // The pieces meet face to face: draw them back to front by their shared faces.
-    std::vector<int> order(pieces.size());
-    for (size_t i = 0; i < order.size(); ++i)
-    {
-      order[i] = static_cast<int>(i);
-    }
-    const double origin[3] = { 0, 0, 0 };
-    auto behind = [&](int p, int q) {
-      // Is piece p behind piece q (across their shared face)?
-      int shared[3], apex = -1, count = 0;
-      for (int a : pieces[p])
-      {
-        if (std::find(pieces[q].begin(), pieces[q].end(), a) != pieces[q].end())
-        {
-          if (count < 3)
-          {
-            shared[count] = a;
-          }
-          ++count;
-        }
-        else
-        {
-          apex = a;
-        }
-      }
-      if (count != 3 || apex < 0)
-      {
-        return false;
-      }
-      const double* a = corners[shared[0]].Eye;
-      const double* b = corners[shared[1]].Eye;
-      const double* d = corners[shared[2]].Eye;
-      const double towardsEye[3] = { a[0], a[1], a[2] + 1 };
-      const double eyeSide = nnsvolume::Orientation(a, b, d, parallel ? towardsEye : origin);
-      const double pSide = nnsvolume::Orientation(a, b, d, corners[apex].Eye);
-      return (eyeSide > 0) != (pSide > 0);
-    };
-    // At most three pieces: take the first permutation that puts no piece after one it
-    // is behind.
-    do
-    {
-      bool consistent = true;
-      for (size_t i = 0; consistent && i < order.size(); ++i)
-      {
-        for (size_t j = i + 1; consistent && j < order.size(); ++j)
-        {
-          consistent = !behind(order[j], order[i]);
-        }
-      }
-      if (consistent)
-      {
-        break;
-      }
-    } while (std::next_permutation(order.begin(), order.end()));
-    for (int p : order)
-    {
-      const Corner* piece[4] = { &corners[pieces[p][0]], &corners[pieces[p][1]],
-        &corners[pieces[p][2]], &corners[pieces[p][3]] };
+      const Corner* piece[4] = { &cutCorners[p[0]], &cutCorners[p[1]], &cutCorners[p[2]],
+        &cutCorners[p[3]] };
       emitTetrahedron(piece, constantTau);
     }
   };

@@ -9,7 +9,10 @@ add_executable(NNSVolumeUnitTests
   Unit/TestOracle.cxx
   Unit/TestPairTests.cxx
   Unit/TestRayIntegral.cxx
-  Unit/TestRoughSort.cxx)
+  Unit/TestRoughSort.cxx
+  Unit/TestTetrahedronProjection.cxx
+  # The renderer's private geometry, compiled in rather than exported for the tests.
+  "${PROJECT_SOURCE_DIR}/Rendering/vtkNNSTetrahedronProjection.cxx")
 target_link_libraries(NNSVolumeUnitTests
   PRIVATE
     NNSVolume::Sorting
