@@ -55,6 +55,173 @@ namespace
 {
 using Corner = nnsvolume::ProjectedCorner;
 
+// Where and how the vertices go: `Stride` floats each (vtkInternals::Stride), the method's
+// attributes, `LengthScale` the grid's longest edge and, for PRE_INTEGRATED, `Walk` 2 + the
+// piece of the node table holding the tetrahedron's lowest scalar (the shader walks from there).
+struct VertexLayout
+{
+  int Stride;
+  bool PerFragment, PreIntegrated;
+  double LengthScale;
+  int Walk;
+};
+
+// How the tetrahedra become triangles: the vertices, the thick vertex's values, the camera's
+// projection (for the near plane's pieces) and whether colors are per cell.
+struct FanSettings
+{
+  VertexLayout Layout;
+  nnsvolume::ThickColor Thick;
+  bool LinearOpacity, Parallel, CellColors;
+};
+
+// One vertex of a tetrahedron's fan: a thin vertex (front = back) or the thick one.
+void AppendVertex(std::vector<float>& vertices, const VertexLayout& layout, const Corner& front,
+  const Corner& back, const double color[3], const double opacity[3])
+{
+  const size_t base = vertices.size();
+  vertices.resize(base + layout.Stride);
+  float* v = vertices.data() + base;
+  // Normalised device coordinates with w = 1: every varying is then interpolated linearly
+  // in screen space, also where OpenGL clips a triangle to the viewport (Mesa's clipper
+  // gets noperspective varyings wrong there); the per-fragment method divides by the
+  // interpolated 1 / w itself.
+  const double inverse = 1.0 / front.Clip[3];
+  v[0] = static_cast<float>(front.Clip[0] * inverse);
+  v[1] = static_cast<float>(front.Clip[1] * inverse);
+  v[2] = static_cast<float>(front.Clip[2] * inverse);
+  v[3] = 1.0f;
+  if (!layout.PerFragment)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      v[4 + k] = static_cast<float>(color[k]);
+      v[7 + k] = static_cast<float>(opacity[k]);
+    }
+    return;
+  }
+  // In units of the longest edge (LengthScale): eye coordinates over it, extinctions times
+  // it, and the 1 / w times it, so that every attribute is of order one in float whatever
+  // the scale of the grid (1e30 as well as 1e-30); the shader divides by 1 / w.
+  const double wf = layout.LengthScale / front.Clip[3], wb = layout.LengthScale / back.Clip[3];
+  if (layout.PreIntegrated)
+  {
+    // No colours: the front and back points, 1 / w, the scalars and the start piece.
+    for (int k = 0; k < 3; ++k)
+    {
+      v[4 + k] = static_cast<float>(front.Eye[k] / layout.LengthScale * wf);
+      v[7 + k] = static_cast<float>(back.Eye[k] / layout.LengthScale * wb);
+    }
+    v[10] = static_cast<float>(wf);
+    v[11] = static_cast<float>(wb);
+    v[12] = static_cast<float>(front.Scalar * wf);
+    v[13] = static_cast<float>(back.Scalar * wb);
+    v[14] = static_cast<float>(layout.Walk);
+    return;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    v[4 + k] = static_cast<float>(front.Color[k] * wf);
+    v[8 + k] = static_cast<float>(back.Color[k] * wb);
+    v[12 + k] = static_cast<float>(front.Eye[k] / layout.LengthScale * wf);
+    v[15 + k] = static_cast<float>(back.Eye[k] / layout.LengthScale * wb);
+  }
+  v[7] = static_cast<float>(front.Tau * layout.LengthScale * wf);
+  v[11] = static_cast<float>(back.Tau * layout.LengthScale * wb);
+  v[18] = static_cast<float>(wf);
+  v[19] = static_cast<float>(wb);
+}
+
+// The vector's magnitude or one of its components, as a scalar.
+vtkSmartPointer<vtkDataArray> SingleComponent(
+  vtkDataArray* scalars, bool magnitude, int component)
+{
+  const int components = scalars->GetNumberOfComponents();
+  const int which = std::max(0, std::min(component, components - 1));
+  vtkNew<vtkDoubleArray> single;
+  single->SetNumberOfTuples(scalars->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    double value = 0;
+    if (magnitude)
+    {
+      for (int k = 0; k < components; ++k)
+      {
+        const double x = scalars->GetComponent(i, k);
+        value += x * x;
+      }
+      value = std::sqrt(value);
+    }
+    else
+    {
+      value = scalars->GetComponent(i, which);
+    }
+    single->SetValue(i, value);
+  }
+  return single;
+}
+
+// A function's values just below and just above x: its own nodes at x where it has them
+// (the first and the last of two at one scalar), else its value there.
+void ColorAt(vtkColorTransferFunction* color, const std::vector<double>& colorX, double x,
+  bool above, double rgb[3])
+{
+  int found = -1;
+  for (int i = 0; i < color->GetSize(); ++i)
+  {
+    if (colorX[i] == x && (found < 0 || above))
+    {
+      found = i;
+    }
+  }
+  if (found < 0)
+  {
+    color->GetColor(x, rgb);
+    return;
+  }
+  double node[6];
+  color->GetNodeValue(found, node);
+  std::copy(node + 1, node + 4, rgb);
+}
+
+double OpacityAt(
+  vtkPiecewiseFunction* opacity, const std::vector<double>& opacityX, double x, bool above)
+{
+  int found = -1;
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    if (opacityX[i] == x && (found < 0 || above))
+    {
+      found = i;
+    }
+  }
+  if (found < 0)
+  {
+    return opacity->GetValue(x);
+  }
+  double node[4];
+  opacity->GetNodeValue(found, node);
+  return node[1];
+}
+
+// Equally spaced scalars in each interval of the sorted xs, as many as maximumNodes allow
+// (at most 32 to an interval).
+void SampleIntervals(std::vector<double>& xs, int maximumNodes)
+{
+  const int parts = static_cast<int>(
+    std::max<size_t>(1, std::min<size_t>(32, maximumNodes / (2 * xs.size()))));
+  std::vector<double> sampled;
+  for (size_t i = 0; i + 1 < xs.size(); ++i)
+  {
+    for (int p = 0; p < parts; ++p)
+    {
+      sampled.push_back(xs[i] + (xs[i + 1] - xs[i]) * p / parts);
+    }
+  }
+  sampled.push_back(xs.back());
+  xs.swap(sampled);
+}
+
 // Both transfer functions' control points merged into one sorted table of scalars with the
 // colour and extinction there (see vtkNNSProjectedTetrahedraMapper.h); 5 doubles per node:
 // scalar, R, G, B, extinction per world unit.
@@ -92,56 +259,8 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* color,
   if (!linear && xs.size() > 1)
   {
     // Not linear between the points: sample each interval.
-    const int parts = static_cast<int>(std::max<size_t>(1,
-      std::min<size_t>(32, maximumNodes / (2 * xs.size()))));
-    std::vector<double> sampled;
-    for (size_t i = 0; i + 1 < xs.size(); ++i)
-    {
-      for (int p = 0; p < parts; ++p)
-      {
-        sampled.push_back(xs[i] + (xs[i + 1] - xs[i]) * p / parts);
-      }
-    }
-    sampled.push_back(xs.back());
-    xs.swap(sampled);
+    SampleIntervals(xs, maximumNodes);
   }
-  // A function's values just below and just above x: its own nodes at x where it has them
-  // (the first and the last of two at one scalar), else its value there.
-  auto colorAt = [&](double x, bool above, double rgb[3]) {
-    int found = -1;
-    for (int i = 0; i < color->GetSize(); ++i)
-    {
-      if (colorX[i] == x && (found < 0 || above))
-      {
-        found = i;
-      }
-    }
-    if (found < 0)
-    {
-      color->GetColor(x, rgb);
-      return;
-    }
-    double node[6];
-    color->GetNodeValue(found, node);
-    std::copy(node + 1, node + 4, rgb);
-  };
-  auto opacityAt = [&](double x, bool above) {
-    int found = -1;
-    for (int i = 0; i < opacity->GetSize(); ++i)
-    {
-      if (opacityX[i] == x && (found < 0 || above))
-      {
-        found = i;
-      }
-    }
-    if (found < 0)
-    {
-      return opacity->GetValue(x);
-    }
-    double node[4];
-    opacity->GetNodeValue(found, node);
-    return node[1];
-  };
   std::vector<double> nodes;
   for (double x : xs)
   {
@@ -150,10 +269,10 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* color,
       break;
     }
     double below[5] = { x, 0, 0, 0, 0 }, above[5] = { x, 0, 0, 0, 0 };
-    colorAt(x, false, below + 1);
-    colorAt(x, true, above + 1);
-    below[4] = std::max(0.0, opacityAt(x, false)) / unitDistance;
-    above[4] = std::max(0.0, opacityAt(x, true)) / unitDistance;
+    ColorAt(color, colorX, x, false, below + 1);
+    ColorAt(color, colorX, x, true, above + 1);
+    below[4] = std::max(0.0, OpacityAt(opacity, opacityX, x, false)) / unitDistance;
+    above[4] = std::max(0.0, OpacityAt(opacity, opacityX, x, true)) / unitDistance;
     nodes.insert(nodes.end(), below, below + 5);
     if (!std::equal(below, below + 5, above))
     {
@@ -201,6 +320,35 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   bool WarnedTooManyNodes = false;
   bool WarnedFallback = false; // cell scalars or direct colours with PRE_INTEGRATED_COLOR
   void PrepareNodes(vtkDataArray* scalars, vtkVolumeProperty* property, double unit);
+  int NodeCapacity(vtkNNSProjectedTetrahedraMapper* self, int& colorMethod);
+  void UploadNodes(vtkShaderProgram* program, int nodeCapacity, double lengthScale);
+
+  vtkShaderProgram* ReadyProgram(vtkNNSProjectedTetrahedraMapper* self,
+    vtkOpenGLRenderWindow* window, int colorMethod, int nodeCapacity);
+  void UpdateOpacityTables(vtkOpenGLRenderWindow* window, int size, double range,
+    double tauScale, double lengthScale, int size2);
+  void Draw(vtkNNSProjectedTetrahedraMapper* self, vtkShaderProgram* program,
+    const VertexLayout& layout);
+  void TransformPoints(
+    vtkRenderer* renderer, vtkMatrix4x4* model, double eye[3], double direction[3]);
+  void AppendTetrahedron(vtkIdType cell, const std::array<vtkIdType, 4>& tet, FanSettings& fan);
+  void AppendFan(const Corner* const c[4], bool constantTau, const FanSettings& fan);
+  void DrawSortedCells(vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
+    vtkShaderProgram* program, FanSettings& fan, const double eye[3], const double direction[3]);
+  bool BeginFramebuffer(vtkNNSProjectedTetrahedraMapper* self, vtkRenderer* renderer,
+    vtkOpenGLRenderWindow* window, vtkOpenGLFramebufferObject*& framebuffer);
+  void EndFramebuffer(vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
+    vtkOpenGLFramebufferObject* framebuffer);
+  void SetTableUniforms(
+    vtkShaderProgram* program, double range, double tauScale, double lengthScale, int size2);
+  std::vector<Corner> CutCorners; // a tetrahedron's pieces in front of the near plane
+  std::vector<std::array<int, 4>> CutPieces;
+  vtkDataArray* FindScalars(vtkNNSProjectedTetrahedraMapper* self,
+    vtkUnstructuredGridBase* input, vtkVolumeProperty* property);
+  void MapColors(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* scalars,
+    vtkDataArray* mapped, vtkVolumeProperty* property, double unit);
+  void ChooseColorMethod(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* mapped,
+    vtkVolumeProperty* property, double unit);
 
   int ColorMethod = WILLIAMS_MAX_COLOR; // the one drawn: PRE_INTEGRATED may fall back
   int ProgramKey = -1;
@@ -269,6 +417,591 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
   }
   ++this->NodesVersion;
   this->WarnedTooManyNodes = this->WarnedTooManyNodes && !changed;
+}
+
+//------------------------------------------------------------------------------
+// PRE_INTEGRATED: the node table's uniform arrays, a power of two of nodes (a program for
+// each), within the fragment shader's uniforms (at least 1024 components by OpenGL 3.2).
+// A table too large for them falls back to PER_FRAGMENT_COLOR (colorMethod is changed).
+int vtkNNSProjectedTetrahedraMapper::vtkInternals::NodeCapacity(
+  vtkNNSProjectedTetrahedraMapper* self, int& colorMethod)
+{
+  int nodeCapacity = 16;
+  if (colorMethod != PRE_INTEGRATED_COLOR)
+  {
+    return nodeCapacity;
+  }
+  while (nodeCapacity < static_cast<int>(this->Nodes.size() / 5))
+  {
+    nodeCapacity *= 2;
+  }
+  GLint components = 0;
+  glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &components);
+  if (4 * (nodeCapacity + nodeCapacity / 4 + 32) > components)
+  {
+    if (!this->WarnedTooManyNodes)
+    {
+      vtkWarningWithObjectMacro(self, << "PRE_INTEGRATED_COLOR: " << this->Nodes.size() / 5
+                      << " transfer function nodes are more than this OpenGL's fragment "
+                         "shader holds; drawing with PER_FRAGMENT_COLOR.");
+      this->WarnedTooManyNodes = true;
+    }
+    colorMethod = PER_FRAGMENT_COLOR;
+  }
+  return nodeCapacity;
+}
+
+//------------------------------------------------------------------------------
+// The node table in the uniform arrays, extinctions per unit of lengthScale (the shader's
+// lengths are in those units); recomputed when the table or the scale changes.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::UploadNodes(
+  vtkShaderProgram* program, int nodeCapacity, double lengthScale)
+{
+  const int count = static_cast<int>(this->Nodes.size() / 5);
+  if (this->NodesUploaded != this->NodesVersion || this->NodesLength != lengthScale)
+  {
+    this->NodeValues.assign(4 * static_cast<size_t>(nodeCapacity), 0.0f);
+    this->NodeScalars4.assign(static_cast<size_t>(nodeCapacity), 0.0f);
+    for (int k = 0; k < count; ++k)
+    {
+      const double* node = this->Nodes.data() + 5 * k;
+      this->NodeScalars4[k] = static_cast<float>((node[0] - this->NodeOffset) / this->NodeScale);
+      for (int c = 0; c < 3; ++c)
+      {
+        this->NodeValues[4 * k + c] = static_cast<float>(node[1 + c]);
+      }
+      this->NodeValues[4 * k + 3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
+    }
+    this->NodesUploaded = this->NodesVersion;
+    this->NodesLength = lengthScale;
+  }
+  program->SetUniform4fv("nodeValues", nodeCapacity, this->NodeValues.data());
+  program->SetUniform4fv("nodeScalars", nodeCapacity / 4, this->NodeScalars4.data());
+  program->SetUniformi("nodeCount", count);
+}
+
+//------------------------------------------------------------------------------
+// The program of the methods (shaders from Rendering/glsl/), built when they change.
+vtkShaderProgram* vtkNNSProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
+  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, int colorMethod,
+  int nodeCapacity)
+{
+  const bool perFragment = colorMethod >= PER_FRAGMENT_COLOR;
+  const bool preIntegrated = colorMethod == PRE_INTEGRATED_COLOR;
+  int capacityIndex = 0;
+  while ((16 << capacityIndex) < nodeCapacity)
+  {
+    ++capacityIndex;
+  }
+  const int key = 4 * (3 * capacityIndex + self->OpacityMethod) + colorMethod;
+  if (self->Tris.Program && this->ProgramKey == key)
+  {
+    window->GetShaderCache()->ReadyShaderProgram(self->Tris.Program);
+    return self->Tris.Program;
+  }
+  std::string vs = perFragment ? vtkNNSFragmentVS : vtkNNSPaperVS;
+  std::string fs =
+    preIntegrated ? vtkNNSPreIntegratedFS : (perFragment ? vtkNNSFragmentFS : vtkNNSPaperFS);
+  vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", vtkNNSAverageTransparency);
+  vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", vtkNNSLinearSegment);
+  if (preIntegrated)
+  {
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
+    vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
+  }
+  vtkShaderProgram::Substitute(fs, "//VTK::Defines::Dec",
+    "#define NNS_OPACITY " + std::to_string(self->OpacityMethod) + "\n#define NNS_NODES " +
+      std::to_string(nodeCapacity));
+  vtkShaderProgram* program =
+    window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  if (program != self->Tris.Program)
+  {
+    self->Tris.Program = program;
+    self->Tris.VAO->ShaderProgramChanged();
+  }
+  self->Tris.ShaderSourceTime.Modified();
+  this->ProgramKey = key;
+  return program;
+}
+
+//------------------------------------------------------------------------------
+// The opacity tables, covering every optical depth (entry t at u = R t / (1 - t)): the 1-D
+// table of 1 - exp(-u) and the 2-D one of 1 - exp(-tau l); rebuilt when their scales change.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::UpdateOpacityTables(
+  vtkOpenGLRenderWindow* window, int size, double range, double tauScale, double lengthScale,
+  int size2)
+{
+  if (this->TableSize == size && this->TableRange == range && this->TableTau == tauScale &&
+    this->TableLength == lengthScale)
+  {
+    return;
+  }
+  std::vector<float> table(size);
+  for (int i = 0; i < size; ++i)
+  {
+    const double t = static_cast<double>(i) / (size - 1);
+    table[i] = t >= 1 ? 1.0f : static_cast<float>(-std::expm1(-range * t / (1 - t)));
+  }
+  std::vector<float> table2(static_cast<size_t>(size2) * size2);
+  for (int j = 0; j < size2; ++j)
+  {
+    const double tl = static_cast<double>(j) / (size2 - 1);
+    for (int i = 0; i < size2; ++i)
+    {
+      const double tt = static_cast<double>(i) / (size2 - 1);
+      const double tau = tt >= 1 ? VTK_DOUBLE_MAX : tauScale * tt / (1 - tt);
+      const double l = tl >= 1 ? VTK_DOUBLE_MAX : lengthScale * tl / (1 - tl);
+      const double u = (tt <= 0 || tl <= 0) ? 0.0 : tau * l;
+      table2[static_cast<size_t>(j) * size2 + i] =
+        std::isfinite(u) ? static_cast<float>(-std::expm1(-u)) : 1.0f;
+    }
+  }
+  for (vtkTextureObject* texture : { this->Table1D.Get(), this->Table2D.Get() })
+  {
+    texture->SetContext(window);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    // Nearest entries: bilinear filtering costs llvmpipe more than the whole exponential.
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  }
+  this->Table1D->Create2DFromRaw(size, 1, 1, VTK_FLOAT, table.data());
+  this->Table2D->Create2DFromRaw(size2, size2, 1, VTK_FLOAT, table2.data());
+  this->TableSize = size;
+  this->TableRange = range;
+  this->TableTau = tauScale;
+  this->TableLength = lengthScale;
+}
+
+//------------------------------------------------------------------------------
+// The triangles gathered so far, drawn and emptied.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::Draw(
+  vtkNNSProjectedTetrahedraMapper* self, vtkShaderProgram* program, const VertexLayout& layout)
+{
+  if (this->Indices.empty())
+  {
+    this->Vertices.clear();
+    return;
+  }
+  self->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  self->VBO->Bind();
+  self->Tris.VAO->Bind();
+  if (self->Tris.ShaderSourceTime > self->Tris.AttributeUpdateTime)
+  {
+    const int bytes = static_cast<int>(layout.Stride * sizeof(float));
+    struct Attribute
+    {
+      const char* Name;
+      int Offset, Components;
+    };
+    const std::vector<Attribute> attributes = layout.PreIntegrated
+      ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 4, 3 },
+          { "vertexBackEye", 7, 3 }, { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 3 } }
+      : layout.PerFragment
+      ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
+          { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
+          { "vertexInverseW", 18, 2 } }
+      : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColor", 4, 3 },
+          { "vertexOpacity", 7, 3 } };
+    for (const Attribute& a : attributes)
+    {
+      if (!self->Tris.VAO->AddAttributeArray(program, self->VBO, a.Name,
+            static_cast<int>(a.Offset * sizeof(float)), bytes, VTK_FLOAT, a.Components, false))
+      {
+        vtkErrorWithObjectMacro(
+          self, << "Error setting '" << a.Name << "' in the shader's vertex array.");
+      }
+    }
+    self->Tris.AttributeUpdateTime.Modified();
+  }
+  self->Tris.IBO->Upload(this->Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+  self->Tris.IBO->IndexCount = this->Indices.size();
+  self->Tris.IBO->Bind();
+  const auto last = static_cast<GLuint>(this->Vertices.size() / layout.Stride - 1);
+  glDrawRangeElements(GL_TRIANGLES, 0, last, static_cast<GLsizei>(this->Indices.size()),
+    GL_UNSIGNED_INT, nullptr);
+  self->Tris.IBO->Release();
+  self->Tris.VAO->Release();
+  self->VBO->Release();
+  this->Vertices.clear();
+  this->Indices.clear();
+}
+
+//------------------------------------------------------------------------------
+// Eye and clip coordinates of every point (EyePoints, ClipPoints); the eye and the view
+// direction in model coordinates (for the order of a cell's tetrahedra).
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::TransformPoints(
+  vtkRenderer* renderer, vtkMatrix4x4* model, double eye[3], double direction[3])
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> toEye, toClip, fromEye;
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), model, toEye);
+  int width, height, left, bottom;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &left, &bottom);
+  const double aspect = height > 0 ? static_cast<double>(width) / height : 1.0;
+  vtkMatrix4x4::Multiply4x4(
+    camera->GetProjectionTransformMatrix(aspect, -1, 1), toEye, toClip);
+  vtkMatrix4x4::Invert(toEye, fromEye);
+  {
+    const double origin[4] = { 0, 0, 0, 1 }, forward[4] = { 0, 0, -1, 0 };
+    double e[4], d[4];
+    fromEye->MultiplyPoint(origin, e);
+    fromEye->MultiplyPoint(forward, d);
+    for (int k = 0; k < 3; ++k)
+    {
+      eye[k] = e[3] != 0 ? e[k] / e[3] : e[k];
+      direction[k] = d[k];
+    }
+  }
+  const vtkIdType numberOfPoints = static_cast<vtkIdType>(this->ModelPoints.size() / 3);
+  this->EyePoints.resize(3 * static_cast<size_t>(numberOfPoints));
+  this->ClipPoints.resize(4 * static_cast<size_t>(numberOfPoints));
+  {
+    const double* e = toEye->GetData();
+    const double* m = toClip->GetData();
+    for (vtkIdType i = 0; i < numberOfPoints; ++i)
+    {
+      const double* p = this->ModelPoints.data() + 3 * i;
+      double* eo = this->EyePoints.data() + 3 * i;
+      double* co = this->ClipPoints.data() + 4 * i;
+      for (int r = 0; r < 3; ++r)
+      {
+        eo[r] = e[4 * r] * p[0] + e[4 * r + 1] * p[1] + e[4 * r + 2] * p[2] + e[4 * r + 3];
+      }
+      for (int r = 0; r < 4; ++r)
+      {
+        co[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// The scalars to render, or null (reported once until the input, the mapper or the property
+// changes, not every frame).
+vtkDataArray* vtkNNSProjectedTetrahedraMapper::vtkInternals::FindScalars(
+  vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
+  vtkVolumeProperty* property)
+{
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, self->ScalarMode,
+    self->ArrayAccessMode, self->ArrayId, self->ArrayName, self->UsingCellColors);
+  if (scalars)
+  {
+    return scalars;
+  }
+  // Reported once until the input, the mapper or the property changes, not every frame.
+  const bool report = this->NoScalarsReported < self->MTime ||
+    this->NoScalarsReported < input->GetMTime() ||
+    this->NoScalarsReported < property->GetMTime();
+  if (!report)
+  {
+    return nullptr;
+  }
+  this->NoScalarsReported.Modified();
+  const bool byName = self->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME &&
+    (self->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA ||
+      self->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
+  if (byName)
+  {
+    const bool cells = self->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+    vtkErrorWithObjectMacro(self, << "No " << (cells ? "cell" : "point") << " array named '"
+                                  << (self->ArrayName ? self->ArrayName : "") << "' to render.");
+  }
+  else
+  {
+    vtkErrorWithObjectMacro(self, << "Can't use projected tetrahedra without scalars!");
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+// Colors and extinctions per point or cell, in floating point.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::MapColors(
+  vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* scalars, vtkDataArray* mapped,
+  vtkVolumeProperty* property, double unit)
+{
+  vtkProjectedTetrahedraMapper::MapScalarsToColors(this->Colors, property, mapped);
+  // Four dependent unsigned char components are colours in 0..255.
+  const bool bytes = !property->GetIndependentComponents() &&
+    scalars->GetNumberOfComponents() == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR;
+  const vtkIdType count = this->Colors->GetNumberOfTuples();
+  float* c = this->Colors->GetPointer(0);
+  this->Tau.resize(count);
+  this->TauScale = 0;
+  // A NaN or infinite scalar has no colour or opacity: the point is drawn transparent
+  // (black, no extinction) rather than with whatever the transfer functions make of it.
+  vtkIdType nonFinite = 0;
+  const int components = scalars->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < count && i < scalars->GetNumberOfTuples(); ++i)
+  {
+    bool finite = true;
+    for (int k = 0; k < components; ++k)
+    {
+      finite = finite && std::isfinite(scalars->GetComponent(i, k));
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      finite = finite && std::isfinite(c[4 * i + k]);
+    }
+    if (!finite)
+    {
+      c[4 * i] = c[4 * i + 1] = c[4 * i + 2] = c[4 * i + 3] = 0.0f;
+      ++nonFinite;
+    }
+  }
+  if (nonFinite > 0)
+  {
+    vtkWarningWithObjectMacro(self, << nonFinite << " of " << count
+                    << (self->UsingCellColors ? " cells" : " points")
+                    << " have NaN or infinite scalars: drawn transparent there.");
+  }
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    if (bytes)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        c[4 * i + k] /= 255.0f;
+      }
+    }
+    const double tau = std::max(0.0, static_cast<double>(c[4 * i + 3])) / unit;
+    this->Tau[i] = std::isfinite(tau) ? tau : 0.0;
+    this->TauScale = std::max(this->TauScale, this->Tau[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The color method drawn: PRE_INTEGRATED_COLOR falls back where there is nothing to
+// pre-integrate.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::ChooseColorMethod(
+  vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* mapped, vtkVolumeProperty* property,
+  double unit)
+{
+  this->ColorMethod = self->ColorMethod;
+  if (self->ColorMethod == PRE_INTEGRATED_COLOR)
+  {
+    if (self->UsingCellColors || !property->GetIndependentComponents())
+    {
+      if (!this->WarnedFallback)
+      {
+        vtkWarningWithObjectMacro(self, << "PRE_INTEGRATED_COLOR: with "
+                        << (self->UsingCellColors
+                               ? "cell scalars (constant in each cell)"
+                               : "colours given directly (dependent components)")
+                        << " there is nothing to pre-integrate; drawing with "
+                           "PER_FRAGMENT_COLOR.");
+        this->WarnedFallback = true; // once, until pre-integration is possible again
+      }
+      this->ColorMethod = PER_FRAGMENT_COLOR;
+    }
+    else
+    {
+      this->WarnedFallback = false;
+      this->PrepareNodes(mapped, property, unit);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// One tetrahedron in front of the near plane: the fan of Shirley and Tuckman's triangles
+// around the thick vertex, appended to the vertex and index lists.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::AppendFan(
+  const Corner* const c[4], bool constantTau, const FanSettings& fan)
+{
+  const nnsvolume::TetrahedronProjection projection = nnsvolume::ProjectTetrahedron(c);
+  if (projection.Class == 0)
+  {
+    return; // seen edge-on: no area
+  }
+  double thickColor[3] = { 0, 0, 0 }, thickOpacity[3];
+  nnsvolume::ThickVertexValues(
+    projection, fan.Thick, fan.LinearOpacity, constantTau, thickColor, thickOpacity);
+  const auto base = static_cast<unsigned int>(this->Vertices.size() / fan.Layout.Stride);
+  AppendVertex(
+    this->Vertices, fan.Layout, projection.Front, projection.Back, thickColor, thickOpacity);
+  for (int i = 0; i < projection.ThinCount; ++i)
+  {
+    const Corner& v = *c[projection.Thin[i]];
+    const double opacity[3] = { fan.LinearOpacity ? 0.0 : v.Tau, 0.0,
+      !fan.LinearOpacity && constantTau ? 1.0 : 0.0 };
+    AppendVertex(this->Vertices, fan.Layout, v, v, v.Color, opacity);
+  }
+  for (int i = 0; i < projection.ThinCount; ++i)
+  {
+    this->Indices.push_back(base);
+    this->Indices.push_back(base + 1 + i);
+    this->Indices.push_back(base + 1 + (i + 1) % projection.ThinCount);
+  }
+  ++this->Rendered;
+}
+
+//------------------------------------------------------------------------------
+// Tetrahedron `tet` of `cell`: its corners' coordinates and values, and its fan, or the fans
+// of its pieces in front of the near plane when it crosses that.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::AppendTetrahedron(
+  vtkIdType cell, const std::array<vtkIdType, 4>& tet, FanSettings& fan)
+{
+  const float* colors = this->Colors->GetPointer(0);
+  Corner corners[4];
+  const Corner* c[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    Corner& k = corners[i];
+    const vtkIdType p = tet[i];
+    const vtkIdType colorIndex = fan.CellColors ? cell : p;
+    std::copy_n(this->EyePoints.data() + 3 * p, 3, k.Eye);
+    std::copy_n(this->ClipPoints.data() + 4 * p, 4, k.Clip);
+    for (int j = 0; j < 3; ++j)
+    {
+      k.Color[j] = colors[4 * colorIndex + j];
+    }
+    k.Tau = this->Tau[colorIndex];
+    k.Scalar = fan.Layout.PreIntegrated ? this->Scalars[p] : 0.0;
+    c[i] = &k;
+  }
+  if (fan.Layout.PreIntegrated)
+  {
+    if (!(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
+          std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
+    {
+      return; // no scalar to integrate through
+    }
+    const double low =
+      std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
+    fan.Layout.Walk = 2 + static_cast<int>(std::upper_bound(this->NodeScalars.begin(),
+                            this->NodeScalars.end(), low) - this->NodeScalars.begin()) - 1;
+  }
+  const bool constantTau =
+    c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
+  const int inside = nnsvolume::ClipToNearPlane(c, fan.Parallel, this->CutCorners, this->CutPieces);
+  if (inside == 4)
+  {
+    this->AppendFan(c, constantTau, fan);
+    return;
+  }
+  this->Clipped += inside > 0 ? 1 : 0;
+  for (const auto& p : this->CutPieces)
+  {
+    const Corner* piece[4] = { &this->CutCorners[p[0]], &this->CutCorners[p[1]],
+      &this->CutCorners[p[2]], &this->CutCorners[p[3]] };
+    this->AppendFan(piece, constantTau, fan);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Draw into the floating-point framebuffer when it can, over a copy of the scene so far.
+// Not in a multisampled window: there the multisampled float framebuffer came out about
+// 10% too dark on llvmpipe (VTK 9.2, Mesa 22.3) while the window's own buffer is right.
+// framebuffer: the one drawn into, or null for the current one; false: nothing can be drawn.
+bool vtkNNSProjectedTetrahedraMapper::vtkInternals::BeginFramebuffer(
+  vtkNNSProjectedTetrahedraMapper* self, vtkRenderer* renderer, vtkOpenGLRenderWindow* window,
+  vtkOpenGLFramebufferObject*& framebuffer)
+{
+  framebuffer = nullptr;
+  GLint sampleBuffers = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
+  const bool floatBuffer = self->UseFloatingPointFrameBuffer && sampleBuffers == 0;
+  if (floatBuffer)
+  {
+    self->AllocateFOResources(renderer);
+  }
+  if (!floatBuffer || !self->CanDoFloatingPointFrameBuffer)
+  {
+    return true;
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  self->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
+  self->Framebuffer->ActivateDrawBuffer(0);
+  const char* problem = nullptr;
+  if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, problem))
+  {
+    vtkErrorWithObjectMacro(self, << "The floating-point framebuffer is not complete ("
+                                  << problem << "): nothing drawn.");
+    state->PopFramebufferBindings();
+    return false;
+  }
+  framebuffer = self->Framebuffer;
+  state->vtkglBlitFramebuffer(0, 0, self->CurrentFBOWidth, self->CurrentFBOHeight, 0, 0,
+    self->CurrentFBOWidth, self->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  window->TextureDepthBlit(window->GetRenderFramebuffer()->GetDepthAttachmentAsTextureObject());
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The floating-point framebuffer's picture copied into the one drawn to before.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::EndFramebuffer(
+  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
+  vtkOpenGLFramebufferObject* framebuffer)
+{
+  if (!framebuffer)
+  {
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
+  state->PopDrawFramebufferBinding();
+  state->vtkglBlitFramebuffer(0, 0, self->CurrentFBOWidth, self->CurrentFBOHeight, 0, 0,
+    self->CurrentFBOWidth, self->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  state->PopReadFramebufferBinding();
+}
+
+//------------------------------------------------------------------------------
+// TEXTURE_OPACITY's tables and their scales, for the paper's fragment shader.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::SetTableUniforms(
+  vtkShaderProgram* program, double range, double tauScale, double lengthScale, int size2)
+{
+  program->SetUniformi("table1D", this->Table1D->GetTextureUnit());
+  program->SetUniformi("table2D", this->Table2D->GetTextureUnit());
+  const float scales[4] = { static_cast<float>(range), static_cast<float>(tauScale),
+    static_cast<float>(lengthScale), 0.0f };
+  program->SetUniform4f("tableScales", scales);
+  const float sizes[2] = { static_cast<float>(this->TableSize), static_cast<float>(size2) };
+  program->SetUniform2f("tableSizes", sizes);
+}
+
+//------------------------------------------------------------------------------
+// The cells in the visibility sort's order, back to front, drawn a batch at a time.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::DrawSortedCells(
+  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
+  vtkShaderProgram* program, FanSettings& fan, const double eye[3], const double direction[3])
+{
+  std::vector<vtkIdType> pieces;
+  auto nnsSort = vtkNNSVisibilitySort::SafeDownCast(self->VisibilitySort);
+  const vtkIdType totalCells = self->GetInput()->GetNumberOfCells();
+  vtkIdType cellsDone = 0;
+  double nextProgress = 0;
+  for (vtkIdTypeArray* ids = self->VisibilitySort->GetNextCells(); ids;
+       ids = self->VisibilitySort->GetNextCells())
+  {
+    if (window->CheckAbortStatus())
+    {
+      break;
+    }
+    const double progress = static_cast<double>(cellsDone) / std::max<vtkIdType>(totalCells, 1);
+    if (progress >= nextProgress)
+    {
+      self->ReportProgress(progress, window);
+      nextProgress += 0.1;
+    }
+    const vtkIdType count = ids->GetNumberOfTuples();
+    // The NNS sort orders cells it cannot take whole by their tetrahedra, one at a time.
+    vtkIdTypeArray* cellPieces = nnsSort ? nnsSort->GetLastCellPieces() : nullptr;
+    for (vtkIdType n = 0; n < count; ++n)
+    {
+      const vtkIdType cell = ids->GetValue(n);
+      this->Tetrahedra.OrderPiece(cell, cellPieces ? cellPieces->GetValue(n) : -1,
+        this->ModelPoints.data(), fan.Parallel, eye, direction, pieces);
+      for (vtkIdType t : pieces)
+      {
+        this->AppendTetrahedron(cell, this->Tetrahedra.Tetrahedron(t), fan);
+      }
+    }
+    cellsDone += count;
+    this->Draw(self, program, fan.Layout);
+  }
+  this->Draw(self, program, fan.Layout);
 }
 
 //------------------------------------------------------------------------------
@@ -425,137 +1158,22 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
   if (this->ColorsMappedTime < this->MTime || this->ColorsMappedTime < input->GetMTime() ||
     this->LastProperty != property || this->ColorsMappedTime < property->GetMTime())
   {
-    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-      this->ArrayAccessMode, this->ArrayId, this->ArrayName, this->UsingCellColors);
-    // Reported once until the input, the mapper or the property changes, not every frame.
-    const bool report = internals.NoScalarsReported < this->MTime ||
-      internals.NoScalarsReported < input->GetMTime() ||
-      internals.NoScalarsReported < property->GetMTime();
-    if (!scalars && !report)
-    {
-      return;
-    }
+    vtkDataArray* scalars = internals.FindScalars(this, input, property);
     if (!scalars)
     {
-      internals.NoScalarsReported.Modified();
-      const bool byName = this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME &&
-        (this->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA ||
-          this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
-      if (byName)
-      {
-        const bool cells = this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
-        vtkErrorMacro(<< "No " << (cells ? "cell" : "point") << " array named '"
-                      << (this->ArrayName ? this->ArrayName : "") << "' to render.");
-      }
-      else
-      {
-        vtkErrorMacro(<< "Can't use projected tetrahedra without scalars!");
-      }
       return;
     }
     vtkSmartPointer<vtkDataArray> mapped = scalars;
     if (this->VectorMode != FIRST_COMPONENT && scalars->GetNumberOfComponents() > 1 &&
       property->GetIndependentComponents())
     {
-      // The vector's magnitude or one component, as a scalar.
-      const int components = scalars->GetNumberOfComponents();
-      const int component = std::min(this->VectorComponent, components - 1);
-      vtkNew<vtkDoubleArray> single;
-      single->SetNumberOfTuples(scalars->GetNumberOfTuples());
-      for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
-      {
-        double value = 0;
-        if (this->VectorMode == MAGNITUDE)
-        {
-          for (int k = 0; k < components; ++k)
-          {
-            const double x = scalars->GetComponent(i, k);
-            value += x * x;
-          }
-          value = std::sqrt(value);
-        }
-        else
-        {
-          value = scalars->GetComponent(i, component);
-        }
-        single->SetValue(i, value);
-      }
-      mapped = single;
+      mapped = SingleComponent(scalars, this->VectorMode == MAGNITUDE, this->VectorComponent);
     }
-    vtkProjectedTetrahedraMapper::MapScalarsToColors(internals.Colors, property, mapped);
-    // Four dependent unsigned char components are colours in 0..255.
-    const bool bytes = !property->GetIndependentComponents() &&
-      scalars->GetNumberOfComponents() == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR;
-    const vtkIdType count = internals.Colors->GetNumberOfTuples();
-    float* c = internals.Colors->GetPointer(0);
     const double unit = property->GetScalarOpacityUnitDistance() > 0
       ? property->GetScalarOpacityUnitDistance()
       : 1.0;
-    internals.Tau.resize(count);
-    internals.TauScale = 0;
-    // A NaN or infinite scalar has no colour or opacity: the point is drawn transparent
-    // (black, no extinction) rather than with whatever the transfer functions make of it.
-    vtkIdType nonFinite = 0;
-    const int components = scalars->GetNumberOfComponents();
-    for (vtkIdType i = 0; i < count && i < scalars->GetNumberOfTuples(); ++i)
-    {
-      bool finite = true;
-      for (int k = 0; k < components; ++k)
-      {
-        finite = finite && std::isfinite(scalars->GetComponent(i, k));
-      }
-      for (int k = 0; k < 4; ++k)
-      {
-        finite = finite && std::isfinite(c[4 * i + k]);
-      }
-      if (!finite)
-      {
-        c[4 * i] = c[4 * i + 1] = c[4 * i + 2] = c[4 * i + 3] = 0.0f;
-        ++nonFinite;
-      }
-    }
-    if (nonFinite > 0)
-    {
-      vtkWarningMacro(<< nonFinite << " of " << count
-                      << (this->UsingCellColors ? " cells" : " points")
-                      << " have NaN or infinite scalars: drawn transparent there.");
-    }
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      if (bytes)
-      {
-        for (int k = 0; k < 4; ++k)
-        {
-          c[4 * i + k] /= 255.0f;
-        }
-      }
-      const double tau = std::max(0.0, static_cast<double>(c[4 * i + 3])) / unit;
-      internals.Tau[i] = std::isfinite(tau) ? tau : 0.0;
-      internals.TauScale = std::max(internals.TauScale, internals.Tau[i]);
-    }
-    internals.ColorMethod = this->ColorMethod;
-    if (this->ColorMethod == PRE_INTEGRATED_COLOR)
-    {
-      if (this->UsingCellColors || !property->GetIndependentComponents())
-      {
-        if (!internals.WarnedFallback)
-        {
-          vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: with "
-                          << (this->UsingCellColors
-                                 ? "cell scalars (constant in each cell)"
-                                 : "colours given directly (dependent components)")
-                          << " there is nothing to pre-integrate; drawing with "
-                             "PER_FRAGMENT_COLOR.");
-          internals.WarnedFallback = true; // once, until pre-integration is possible again
-        }
-        internals.ColorMethod = PER_FRAGMENT_COLOR;
-      }
-      else
-      {
-        internals.WarnedFallback = false;
-        internals.PrepareNodes(mapped, property, unit);
-      }
-    }
+    internals.MapColors(this, scalars, mapped, property, unit);
+    internals.ChooseColorMethod(this, mapped, property, unit);
     this->ColorsMappedTime.Modified();
     this->LastProperty = property;
   }
@@ -580,100 +1198,18 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLClearErrorMacro();
 
-  // Draw into the floating-point framebuffer when it can, over a copy of the scene so far.
-  // Not in a multisampled window: there the multisampled float framebuffer came out about
-  // 10% too dark on llvmpipe (VTK 9.2, Mesa 22.3) while the window's own buffer is right.
-  GLint sampleBuffers = 0;
-  glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
-  const bool floatBuffer = this->UseFloatingPointFrameBuffer && sampleBuffers == 0;
-  if (floatBuffer)
-  {
-    this->AllocateFOResources(renderer);
-  }
   vtkOpenGLFramebufferObject* framebuffer = nullptr;
-  if (floatBuffer && this->CanDoFloatingPointFrameBuffer)
+  if (!internals.BeginFramebuffer(this, renderer, window, framebuffer))
   {
-    framebuffer = this->Framebuffer;
-    state->PushFramebufferBindings();
-    framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
-    framebuffer->ActivateDrawBuffer(0);
-    const char* problem = nullptr;
-    if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, problem))
-    {
-      vtkErrorMacro(<< "The floating-point framebuffer is not complete (" << problem
-                    << "): nothing drawn.");
-      state->PopFramebufferBindings();
-      return;
-    }
-    state->vtkglBlitFramebuffer(0, 0, this->CurrentFBOWidth, this->CurrentFBOHeight, 0, 0,
-      this->CurrentFBOWidth, this->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    window->TextureDepthBlit(window->GetRenderFramebuffer()->GetDepthAttachmentAsTextureObject());
+    return;
   }
 
   // The shader program of the methods.
   int colorMethod = internals.ColorMethod;
-  // PRE_INTEGRATED: the node table's uniform arrays, a power of two of nodes (a program for
-  // each), within the fragment shader's uniforms (at least 1024 components by OpenGL 3.2).
-  int nodeCapacity = 16;
-  if (colorMethod == PRE_INTEGRATED_COLOR)
-  {
-    while (nodeCapacity < static_cast<int>(internals.Nodes.size() / 5))
-    {
-      nodeCapacity *= 2;
-    }
-    GLint components = 0;
-    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &components);
-    if (4 * (nodeCapacity + nodeCapacity / 4 + 32) > components)
-    {
-      if (!internals.WarnedTooManyNodes)
-      {
-        vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: " << internals.Nodes.size() / 5
-                        << " transfer function nodes are more than this OpenGL's fragment "
-                           "shader holds; drawing with PER_FRAGMENT_COLOR.");
-        internals.WarnedTooManyNodes = true;
-      }
-      colorMethod = PER_FRAGMENT_COLOR;
-    }
-  }
+  const int nodeCapacity = internals.NodeCapacity(this, colorMethod);
   const bool perFragment = colorMethod >= PER_FRAGMENT_COLOR;
   const bool preIntegrated = colorMethod == PRE_INTEGRATED_COLOR;
-  int capacityIndex = 0;
-  while ((16 << capacityIndex) < nodeCapacity)
-  {
-    ++capacityIndex;
-  }
-  const int key = 4 * (3 * capacityIndex + this->OpacityMethod) + colorMethod;
-  if (!this->Tris.Program || internals.ProgramKey != key)
-  {
-    std::string vs = perFragment ? vtkNNSFragmentVS : vtkNNSPaperVS;
-    std::string fs =
-      preIntegrated ? vtkNNSPreIntegratedFS : (perFragment ? vtkNNSFragmentFS : vtkNNSPaperFS);
-    vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", vtkNNSAverageTransparency);
-    vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", vtkNNSLinearSegment);
-    if (preIntegrated)
-    {
-      vtkShaderProgram::Substitute(
-        vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
-      vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
-    }
-    vtkShaderProgram::Substitute(fs, "//VTK::Defines::Dec",
-      "#define NNS_OPACITY " + std::to_string(this->OpacityMethod) + "\n#define NNS_NODES " +
-        std::to_string(nodeCapacity));
-    vtkShaderProgram* program =
-      window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
-    if (program != this->Tris.Program)
-    {
-      this->Tris.Program = program;
-      this->Tris.VAO->ShaderProgramChanged();
-    }
-    this->Tris.ShaderSourceTime.Modified();
-    internals.ProgramKey = key;
-  }
-  else
-  {
-    window->GetShaderCache()->ReadyShaderProgram(this->Tris.Program);
-  }
-  vtkShaderProgram* program = this->Tris.Program;
+  vtkShaderProgram* program = internals.ReadyProgram(this, window, colorMethod, nodeCapacity);
   if (!program)
   {
     vtkErrorMacro(<< "The projected-tetrahedra shaders did not compile.");
@@ -694,86 +1230,17 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     ? internals.Tetrahedra.GetMaximumEdgeLength()
     : 1.0;
   const int size2 = std::max(16, std::min(1024, this->OpacityTableSize));
-  if (internals.TableSize != this->OpacityTableSize ||
-    internals.TableRange != this->OpacityTableRange || internals.TableTau != tauScale ||
-    internals.TableLength != lengthScale)
-  {
-    const int size = this->OpacityTableSize;
-    std::vector<float> table(size);
-    for (int i = 0; i < size; ++i)
-    {
-      const double t = static_cast<double>(i) / (size - 1);
-      table[i] = t >= 1 ? 1.0f
-                        : static_cast<float>(-std::expm1(-this->OpacityTableRange * t / (1 - t)));
-    }
-    std::vector<float> table2(static_cast<size_t>(size2) * size2);
-    for (int j = 0; j < size2; ++j)
-    {
-      const double tl = static_cast<double>(j) / (size2 - 1);
-      for (int i = 0; i < size2; ++i)
-      {
-        const double tt = static_cast<double>(i) / (size2 - 1);
-        const double tau = tt >= 1 ? VTK_DOUBLE_MAX : tauScale * tt / (1 - tt);
-        const double l = tl >= 1 ? VTK_DOUBLE_MAX : lengthScale * tl / (1 - tl);
-        const double u = (tt <= 0 || tl <= 0) ? 0.0 : tau * l;
-        table2[static_cast<size_t>(j) * size2 + i] =
-          std::isfinite(u) ? static_cast<float>(-std::expm1(-u)) : 1.0f;
-      }
-    }
-    for (vtkTextureObject* texture : { internals.Table1D.Get(), internals.Table2D.Get() })
-    {
-      texture->SetContext(window);
-      texture->SetWrapS(vtkTextureObject::ClampToEdge);
-      texture->SetWrapT(vtkTextureObject::ClampToEdge);
-      // Nearest entries: bilinear filtering costs llvmpipe more than the whole exponential.
-      texture->SetMinificationFilter(vtkTextureObject::Nearest);
-      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    }
-    internals.Table1D->Create2DFromRaw(size, 1, 1, VTK_FLOAT, table.data());
-    internals.Table2D->Create2DFromRaw(size2, size2, 1, VTK_FLOAT, table2.data());
-    internals.TableSize = size;
-    internals.TableRange = this->OpacityTableRange;
-    internals.TableTau = tauScale;
-    internals.TableLength = lengthScale;
-  }
+  internals.UpdateOpacityTables(
+    window, this->OpacityTableSize, this->OpacityTableRange, tauScale, lengthScale, size2);
   internals.Table1D->Activate();
   internals.Table2D->Activate();
   if (preIntegrated)
   {
-    const int count = static_cast<int>(internals.Nodes.size() / 5);
-    if (internals.NodesUploaded != internals.NodesVersion || internals.NodesLength != lengthScale)
-    {
-      // Extinctions per unit of lengthScale: the shader's lengths are in those units.
-      internals.NodeValues.assign(4 * static_cast<size_t>(nodeCapacity), 0.0f);
-      internals.NodeScalars4.assign(static_cast<size_t>(nodeCapacity), 0.0f);
-      for (int k = 0; k < count; ++k)
-      {
-        const double* node = internals.Nodes.data() + 5 * k;
-        internals.NodeScalars4[k] =
-          static_cast<float>((node[0] - internals.NodeOffset) / internals.NodeScale);
-        for (int c = 0; c < 3; ++c)
-        {
-          internals.NodeValues[4 * k + c] = static_cast<float>(node[1 + c]);
-        }
-        internals.NodeValues[4 * k + 3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
-      }
-      internals.NodesUploaded = internals.NodesVersion;
-      internals.NodesLength = lengthScale;
-    }
-    program->SetUniform4fv("nodeValues", nodeCapacity, internals.NodeValues.data());
-    program->SetUniform4fv("nodeScalars", nodeCapacity / 4, internals.NodeScalars4.data());
-    program->SetUniformi("nodeCount", count);
+    internals.UploadNodes(program, nodeCapacity, lengthScale);
   }
   if (sampled)
   {
-    program->SetUniformi("table1D", internals.Table1D->GetTextureUnit());
-    program->SetUniformi("table2D", internals.Table2D->GetTextureUnit());
-    const float scales[4] = { static_cast<float>(this->OpacityTableRange),
-      static_cast<float>(tauScale), static_cast<float>(lengthScale), 0.0f };
-    program->SetUniform4f("tableScales", scales);
-    const float sizes[2] = { static_cast<float>(this->OpacityTableSize),
-      static_cast<float>(size2) };
-    program->SetUniform2f("tableSizes", sizes);
+    internals.SetTableUniforms(program, this->OpacityTableRange, tauScale, lengthScale, size2);
   }
 
   // The cells back to front.
@@ -785,50 +1252,10 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   this->VisibilitySort->SetMaxCellsReturned(1000);
   this->VisibilitySort->InitTraversal();
 
-  // Eye and clip coordinates of every point.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> toEye, toClip, fromEye;
-  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), model, toEye);
-  int width, height, left, bottom;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &left, &bottom);
-  const double aspect = height > 0 ? static_cast<double>(width) / height : 1.0;
-  vtkMatrix4x4::Multiply4x4(
-    camera->GetProjectionTransformMatrix(aspect, -1, 1), toEye, toClip);
-  vtkMatrix4x4::Invert(toEye, fromEye);
-  const bool parallel = camera->GetParallelProjection() != 0;
+  // Eye and clip coordinates of every point; the eye and view direction in model coordinates.
+  const bool parallel = renderer->GetActiveCamera()->GetParallelProjection() != 0;
   double eye[3], direction[3];
-  {
-    const double origin[4] = { 0, 0, 0, 1 }, forward[4] = { 0, 0, -1, 0 };
-    double e[4], d[4];
-    fromEye->MultiplyPoint(origin, e);
-    fromEye->MultiplyPoint(forward, d);
-    for (int k = 0; k < 3; ++k)
-    {
-      eye[k] = e[3] != 0 ? e[k] / e[3] : e[k];
-      direction[k] = d[k];
-    }
-  }
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  internals.EyePoints.resize(3 * static_cast<size_t>(numberOfPoints));
-  internals.ClipPoints.resize(4 * static_cast<size_t>(numberOfPoints));
-  {
-    const double* e = toEye->GetData();
-    const double* m = toClip->GetData();
-    for (vtkIdType i = 0; i < numberOfPoints; ++i)
-    {
-      const double* p = internals.ModelPoints.data() + 3 * i;
-      double* eo = internals.EyePoints.data() + 3 * i;
-      double* co = internals.ClipPoints.data() + 4 * i;
-      for (int r = 0; r < 3; ++r)
-      {
-        eo[r] = e[4 * r] * p[0] + e[4 * r + 1] * p[1] + e[4 * r + 2] * p[2] + e[4 * r + 3];
-      }
-      for (int r = 0; r < 4; ++r)
-      {
-        co[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
-      }
-    }
-  }
+  internals.TransformPoints(renderer, model, eye, direction);
 
   // Depth tested against the opaque geometry, not written; both faces; blended.  Whatever
   // the caller had is put back when this function returns.
@@ -841,254 +1268,26 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
   state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglBlendFuncSeparate(
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
-  const int stride = internals.Stride();
-  const int opacityMethod = this->OpacityMethod;
-  const float* colors = internals.Colors->GetPointer(0);
-  const bool cellColors = this->UsingCellColors != 0;
-  internals.Rendered = internals.Clipped = 0;
-
-  // One tetrahedron's triangles (Shirley-Tuckman), appended to the vertex and index lists.
-  std::vector<float>& vertices = internals.Vertices;
-  std::vector<unsigned int>& indices = internals.Indices;
-  // PRE_INTEGRATED: 2 + the piece of the table holding the lowest scalar of the tetrahedron
-  // being drawn (the shader walks the table from there).
-  int walk = 0;
-  auto emitVertex = [&](const Corner& front, const Corner& back, const double color[3],
-                      const double opacity[3]) {
-    const size_t base = vertices.size();
-    vertices.resize(base + stride);
-    float* v = vertices.data() + base;
-    // Normalised device coordinates with w = 1: every varying is then interpolated linearly
-    // in screen space, also where OpenGL clips a triangle to the viewport (Mesa's clipper
-    // gets noperspective varyings wrong there); the per-fragment method divides by the
-    // interpolated 1 / w itself.
-    const double inverse = 1.0 / front.Clip[3];
-    v[0] = static_cast<float>(front.Clip[0] * inverse);
-    v[1] = static_cast<float>(front.Clip[1] * inverse);
-    v[2] = static_cast<float>(front.Clip[2] * inverse);
-    v[3] = 1.0f;
-    if (!perFragment)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        v[4 + k] = static_cast<float>(color[k]);
-        v[7 + k] = static_cast<float>(opacity[k]);
-      }
-      return;
-    }
-    // In units of the longest edge (lengthScale): eye coordinates over it, extinctions times
-    // it, and the 1 / w times it, so that every attribute is of order one in float whatever
-    // the scale of the grid (1e30 as well as 1e-30); the shader divides by 1 / w.
-    const double wf = lengthScale / front.Clip[3], wb = lengthScale / back.Clip[3];
-    if (preIntegrated)
-    {
-      // No colours: the front and back points, 1 / w, the scalars and the start piece.
-      for (int k = 0; k < 3; ++k)
-      {
-        v[4 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
-        v[7 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
-      }
-      v[10] = static_cast<float>(wf);
-      v[11] = static_cast<float>(wb);
-      v[12] = static_cast<float>(front.Scalar * wf);
-      v[13] = static_cast<float>(back.Scalar * wb);
-      v[14] = static_cast<float>(walk);
-      return;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      v[4 + k] = static_cast<float>(front.Color[k] * wf);
-      v[8 + k] = static_cast<float>(back.Color[k] * wb);
-      v[12 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
-      v[15 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
-    }
-    v[7] = static_cast<float>(front.Tau * lengthScale * wf);
-    v[11] = static_cast<float>(back.Tau * lengthScale * wb);
-    v[18] = static_cast<float>(wf);
-    v[19] = static_cast<float>(wb);
-  };
-  const nnsvolume::ThickColor thickMode = colorMethod == AVERAGE_COLOR
+  FanSettings fan;
+  fan.Layout = VertexLayout{ internals.Stride(), perFragment, preIntegrated, lengthScale, 0 };
+  fan.Thick = colorMethod == AVERAGE_COLOR
     ? nnsvolume::ThickColor::Average
     : (colorMethod == WILLIAMS_MAX_COLOR ? nnsvolume::ThickColor::WilliamsMax
                                          : nnsvolume::ThickColor::None);
-  const bool linearOpacity = opacityMethod == LINEAR_OPACITY;
-  // One tetrahedron in front of the near plane: the fan of Shirley and Tuckman's triangles
-  // around the thick vertex.
-  auto emitTetrahedron = [&](const Corner* const c[4], bool constantTau) {
-    const nnsvolume::TetrahedronProjection projection = nnsvolume::ProjectTetrahedron(c);
-    if (projection.Class == 0)
-    {
-      return; // seen edge-on: no area
-    }
-    double thickColor[3] = { 0, 0, 0 }, thickOpacity[3];
-    nnsvolume::ThickVertexValues(
-      projection, thickMode, linearOpacity, constantTau, thickColor, thickOpacity);
-    const unsigned int base = static_cast<unsigned int>(vertices.size() / stride);
-    emitVertex(projection.Front, projection.Back, thickColor, thickOpacity);
-    for (int i = 0; i < projection.ThinCount; ++i)
-    {
-      const Corner& v = *c[projection.Thin[i]];
-      const double opacity[3] = { linearOpacity ? 0.0 : v.Tau, 0.0,
-        !linearOpacity && constantTau ? 1.0 : 0.0 };
-      emitVertex(v, v, v.Color, opacity);
-    }
-    for (int i = 0; i < projection.ThinCount; ++i)
-    {
-      indices.push_back(base);
-      indices.push_back(base + 1 + i);
-      indices.push_back(base + 1 + (i + 1) % projection.ThinCount);
-    }
-    ++internals.Rendered;
-  };
+  fan.LinearOpacity = this->OpacityMethod == LINEAR_OPACITY;
+  fan.Parallel = parallel;
+  fan.CellColors = this->UsingCellColors != 0;
+  internals.Rendered = internals.Clipped = 0;
 
-  // A tetrahedron crossing the near plane is drawn as its pieces in front of it.
-  std::vector<Corner> cutCorners;
-  std::vector<std::array<int, 4>> cutPieces;
-  auto drawTetrahedron = [&](const Corner* const c[4]) {
-    if (preIntegrated)
-    {
-      if (!(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
-            std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
-      {
-        return; // no scalar to integrate through
-      }
-      const double low =
-        std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
-      walk = 2 + static_cast<int>(std::upper_bound(internals.NodeScalars.begin(),
-                   internals.NodeScalars.end(), low) - internals.NodeScalars.begin()) - 1;
-    }
-    const bool constantTau =
-      c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
-    const int inside = nnsvolume::ClipToNearPlane(c, parallel, cutCorners, cutPieces);
-    if (inside == 4)
-    {
-      emitTetrahedron(c, constantTau);
-      return;
-    }
-    internals.Clipped += inside > 0 ? 1 : 0;
-    for (const auto& p : cutPieces)
-    {
-      const Corner* piece[4] = { &cutCorners[p[0]], &cutCorners[p[1]], &cutCorners[p[2]],
-        &cutCorners[p[3]] };
-      emitTetrahedron(piece, constantTau);
-    }
-  };
-
-  auto flush = [&]() {
-    if (indices.empty())
-    {
-      vertices.clear();
-      return;
-    }
-    this->VBO->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer);
-    this->VBO->Bind();
-    this->Tris.VAO->Bind();
-    if (this->Tris.ShaderSourceTime > this->Tris.AttributeUpdateTime)
-    {
-      const int bytes = static_cast<int>(stride * sizeof(float));
-      struct Attribute
-      {
-        const char* Name;
-        int Offset, Components;
-      };
-      const std::vector<Attribute> attributes = preIntegrated
-        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 4, 3 },
-            { "vertexBackEye", 7, 3 }, { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 3 } }
-        : perFragment
-        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
-            { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
-            { "vertexInverseW", 18, 2 } }
-        : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColor", 4, 3 },
-            { "vertexOpacity", 7, 3 } };
-      for (const Attribute& a : attributes)
-      {
-        if (!this->Tris.VAO->AddAttributeArray(program, this->VBO, a.Name,
-              static_cast<int>(a.Offset * sizeof(float)), bytes, VTK_FLOAT, a.Components, false))
-        {
-          vtkErrorMacro(<< "Error setting '" << a.Name << "' in the shader's vertex array.");
-        }
-      }
-      this->Tris.AttributeUpdateTime.Modified();
-    }
-    this->Tris.IBO->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer);
-    this->Tris.IBO->IndexCount = indices.size();
-    this->Tris.IBO->Bind();
-    glDrawRangeElements(GL_TRIANGLES, 0, static_cast<GLuint>(vertices.size() / stride - 1),
-      static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
-    this->Tris.IBO->Release();
-    this->Tris.VAO->Release();
-    this->VBO->Release();
-    vertices.clear();
-    indices.clear();
-  };
-
-  std::vector<vtkIdType> pieces;
-  auto nnsSort = vtkNNSVisibilitySort::SafeDownCast(this->VisibilitySort);
-  Corner corners[4];
-  const vtkIdType totalCells = input->GetNumberOfCells();
-  vtkIdType cellsDone = 0;
-  double nextProgress = 0;
-  for (vtkIdTypeArray* ids = this->VisibilitySort->GetNextCells(); ids;
-       ids = this->VisibilitySort->GetNextCells())
-  {
-    if (window->CheckAbortStatus())
-    {
-      break;
-    }
-    const double progress = static_cast<double>(cellsDone) / std::max<vtkIdType>(totalCells, 1);
-    if (progress >= nextProgress)
-    {
-      this->ReportProgress(progress, window);
-      nextProgress += 0.1;
-    }
-    const vtkIdType count = ids->GetNumberOfTuples();
-    // The NNS sort orders cells it cannot take whole by their tetrahedra, one at a time.
-    vtkIdTypeArray* cellPieces = nnsSort ? nnsSort->GetLastCellPieces() : nullptr;
-    for (vtkIdType n = 0; n < count; ++n)
-    {
-      const vtkIdType cell = ids->GetValue(n);
-      internals.Tetrahedra.OrderPiece(cell, cellPieces ? cellPieces->GetValue(n) : -1,
-        internals.ModelPoints.data(), parallel, eye, direction, pieces);
-      for (vtkIdType t : pieces)
-      {
-        const auto& tet = internals.Tetrahedra.Tetrahedron(t);
-        const Corner* c[4];
-        for (int i = 0; i < 4; ++i)
-        {
-          Corner& k = corners[i];
-          const vtkIdType p = tet[i];
-          const vtkIdType colorIndex = cellColors ? cell : p;
-          std::copy_n(internals.EyePoints.data() + 3 * p, 3, k.Eye);
-          std::copy_n(internals.ClipPoints.data() + 4 * p, 4, k.Clip);
-          for (int j = 0; j < 3; ++j)
-          {
-            k.Color[j] = colors[4 * colorIndex + j];
-          }
-          k.Tau = internals.Tau[colorIndex];
-          k.Scalar = preIntegrated ? internals.Scalars[p] : 0.0;
-          c[i] = &k;
-        }
-        drawTetrahedron(c);
-      }
-    }
-    cellsDone += count;
-    flush();
-  }
-  flush();
+  internals.DrawSortedCells(this, window, program, fan, eye, direction);
 
   internals.Table1D->Deactivate();
   internals.Table2D->Deactivate();
 
-  if (framebuffer)
-  {
-    framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
-    state->PopDrawFramebufferBinding();
-    state->vtkglBlitFramebuffer(0, 0, this->CurrentFBOWidth, this->CurrentFBOHeight, 0, 0,
-      this->CurrentFBOWidth, this->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    state->PopReadFramebufferBinding();
-  }
+  internals.EndFramebuffer(this, window, framebuffer);
   this->ReportProgress(1.0, window);
   vtkOpenGLCheckErrorMacro("failed after drawing the projected tetrahedra");
 }
