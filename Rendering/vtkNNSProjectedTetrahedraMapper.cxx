@@ -3,6 +3,7 @@
 
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSRayIntegral.h"
+#include "vtkNNSTetrahedronProjection.h"
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkCamera.h"
@@ -15,6 +16,7 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -33,6 +35,15 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
+// The shaders, from Rendering/glsl/ (vtk_encode_string).
+#include "vtkNNSAverageTransparency.h"
+#include "vtkNNSFragmentFS.h"
+#include "vtkNNSFragmentVS.h"
+#include "vtkNNSLinearSegment.h"
+#include "vtkNNSPaperFS.h"
+#include "vtkNNSPaperVS.h"
+#include "vtkNNSPreIntegratedFS.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -42,384 +53,189 @@
 
 namespace
 {
-// A corner of a tetrahedron (or of a piece of one cut by the near plane).
-struct Corner
+using Corner = nnsvolume::ProjectedCorner;
+
+// Where and how the vertices go: `Stride` floats each (vtkInternals::Stride), the method's
+// attributes, `LengthScale` the grid's longest edge and, for PRE_INTEGRATED, `Walk` 2 + the
+// piece of the node table holding the tetrahedron's lowest scalar (the shader walks from there).
+struct VertexLayout
 {
-  double Eye[3];  // eye coordinates
-  double Clip[4]; // clip coordinates
-  double Colour[3];
-  double Tau;    // extinction per world unit
-  double Scalar; // for PRE_INTEGRATED_COLOR: (s - offset) / scale of the node table
+  int Stride;
+  bool PerFragment, PreIntegrated;
+  double LengthScale;
+  int Walk;
 };
 
-Corner Lerp(const Corner& a, const Corner& b, double t)
+// How the tetrahedra become triangles: the vertices, the thick vertex's values, the camera's
+// projection (for the near plane's pieces) and whether colors are per cell.
+struct FanSettings
 {
-  Corner c;
+  VertexLayout Layout;
+  nnsvolume::ThickColor Thick;
+  bool LinearOpacity, Parallel, CellColors;
+};
+
+// One vertex of a tetrahedron's fan: a thin vertex (front = back) or the thick one.
+void AppendVertex(std::vector<float>& vertices, const VertexLayout& layout, const Corner& front,
+  const Corner& back, const double color[3], const double opacity[3])
+{
+  const size_t base = vertices.size();
+  vertices.resize(base + layout.Stride);
+  float* v = vertices.data() + base;
+  // Normalised device coordinates with w = 1: every varying is then interpolated linearly
+  // in screen space, also where OpenGL clips a triangle to the viewport (Mesa's clipper
+  // gets noperspective varyings wrong there); the per-fragment method divides by the
+  // interpolated 1 / w itself.
+  const double inverse = 1.0 / front.Clip[3];
+  v[0] = static_cast<float>(front.Clip[0] * inverse);
+  v[1] = static_cast<float>(front.Clip[1] * inverse);
+  v[2] = static_cast<float>(front.Clip[2] * inverse);
+  v[3] = 1.0f;
+  if (!layout.PerFragment)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      v[4 + k] = static_cast<float>(color[k]);
+      v[7 + k] = static_cast<float>(opacity[k]);
+    }
+    return;
+  }
+  // In units of the longest edge (LengthScale): eye coordinates over it, extinctions times
+  // it, and the 1 / w times it, so that every attribute is of order one in float whatever
+  // the scale of the grid (1e30 as well as 1e-30); the shader divides by 1 / w.
+  const double wf = layout.LengthScale / front.Clip[3], wb = layout.LengthScale / back.Clip[3];
+  if (layout.PreIntegrated)
+  {
+    // No colours: the front and back points, 1 / w, the scalars and the start piece.
+    for (int k = 0; k < 3; ++k)
+    {
+      v[4 + k] = static_cast<float>(front.Eye[k] / layout.LengthScale * wf);
+      v[7 + k] = static_cast<float>(back.Eye[k] / layout.LengthScale * wb);
+    }
+    v[10] = static_cast<float>(wf);
+    v[11] = static_cast<float>(wb);
+    v[12] = static_cast<float>(front.Scalar * wf);
+    v[13] = static_cast<float>(back.Scalar * wb);
+    v[14] = static_cast<float>(layout.Walk);
+    return;
+  }
   for (int k = 0; k < 3; ++k)
   {
-    c.Eye[k] = a.Eye[k] + t * (b.Eye[k] - a.Eye[k]);
-    c.Colour[k] = a.Colour[k] + t * (b.Colour[k] - a.Colour[k]);
+    v[4 + k] = static_cast<float>(front.Color[k] * wf);
+    v[8 + k] = static_cast<float>(back.Color[k] * wb);
+    v[12 + k] = static_cast<float>(front.Eye[k] / layout.LengthScale * wf);
+    v[15 + k] = static_cast<float>(back.Eye[k] / layout.LengthScale * wb);
   }
-  for (int k = 0; k < 4; ++k)
-  {
-    c.Clip[k] = a.Clip[k] + t * (b.Clip[k] - a.Clip[k]);
-  }
-  c.Tau = a.Tau + t * (b.Tau - a.Tau);
-  c.Scalar = a.Scalar + t * (b.Scalar - a.Scalar);
-  return c;
+  v[7] = static_cast<float>(front.Tau * layout.LengthScale * wf);
+  v[11] = static_cast<float>(back.Tau * layout.LengthScale * wb);
+  v[18] = static_cast<float>(wf);
+  v[19] = static_cast<float>(wb);
 }
 
-// Shared by the per-fragment shaders (at //VTK::AverageTransparency::Impl).
-const char* AverageTransparencySource = R"glsl(
-// zeta = (1/l) int T over pieces of the segment where the optical depth from the front
-// rises by at most 2 (4-point Gauss-Legendre each), as in vtkNNSRayIntegral.h; past an
-// optical depth of 16 the rest is below float precision.
-float averageTransparency(float a, float d)
+// The vector's magnitude or one of its components, as a scalar.
+vtkSmartPointer<vtkDataArray> SingleComponent(
+  vtkDataArray* scalars, bool magnitude, int component)
 {
-  float b = 0.5 * (d - a);
-  float c = 0.5 * (a + d);
-  if (abs(b) <= 1e-6 * (1.0 + c))
+  const int components = scalars->GetNumberOfComponents();
+  const int which = std::max(0, std::min(component, components - 1));
+  vtkNew<vtkDoubleArray> single;
+  single->SetNumberOfTuples(scalars->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
   {
-    return (1.0 - exp(-c)) / c;
-  }
-  float nodes[2] = float[2](0.3399810436, 0.8611363116);
-  float weights[2] = float[2](0.6521451549, 0.3478548451);
-  float last = min(c, 16.0);
-  int pieces = max(1, int(ceil(last / 2.0)));
-  float sum = 0.0;
-  float x0 = 0.0;
-  for (int k = 1; k <= 8; ++k)
-  {
-    if (k > pieces)
+    double value = 0;
+    if (magnitude)
     {
-      break;
+      for (int k = 0; k < components; ++k)
+      {
+        const double x = scalars->GetComponent(i, k);
+        value += x * x;
+      }
+      value = std::sqrt(value);
     }
-    float p = last * float(k) / float(pieces);
-    float x1 = (k == pieces && last == c) ? 1.0 : 2.0 * p / (a + sqrt(max(0.0, a * a + 4.0 * b * p)));
-    float width = 0.5 * (x1 - x0);
-    float middle = 0.5 * (x1 + x0);
-    for (int i = 0; i < 2; ++i)
+    else
     {
-      float xm = middle - width * nodes[i];
-      float xp = middle + width * nodes[i];
-      sum += width * weights[i] * (exp(-(a * xm + b * xm * xm)) + exp(-(a * xp + b * xp * xp)));
+      value = scalars->GetComponent(i, which);
     }
-    x0 = x1;
+    single->SetValue(i, value);
   }
-  return sum;
+  return single;
 }
-)glsl";
 
-// Shaders.  The thick vertex's position is its front point A0, so fragments are depth
-// tested against opaque geometry at the front of the volume, as with VTK's mapper.  The
-// thick vertex's values are found in space (perspective-correct); across a triangle the
-// ray-segment quantities (thickness, mean extinction, segment colour) are interpolated in
-// screen space: they belong to the ray, not to a surface, and the exactness test measures
-// this closer to the exact integral than interpolating them over the front surface.
-const char* PaperVertexShader = R"glsl(//VTK::System::Dec
-in vec4 vertexClip;
-in vec3 vertexColour;
-in vec3 vertexOpacity;
-out vec3 fColour;
-out vec3 fOpacity;
-void main()
+// A function's values just below and just above x: its own nodes at x where it has them
+// (the first and the last of two at one scalar), else its value there.
+void ColorAt(vtkColorTransferFunction* color, const std::vector<double>& colorX, double x,
+  bool above, double rgb[3])
 {
-  fColour = vertexColour;
-  fOpacity = vertexOpacity;
-  gl_Position = vertexClip;
-}
-)glsl";
-
-// Section "Volume Rendering": LINEAR interpolates the opacity (Shirley-Tuckman); TEXTURE
-// looks 1 - exp(-u) up with u = tau l (1-D table, constant tau) or 1 - exp(-tau l) with
-// the interpolated tau and l (2-D table); EXACT takes the exponential per fragment.
-const char* PaperFragmentShader = R"glsl(//VTK::System::Dec
-//VTK::Output::Dec
-in vec3 fColour;
-in vec3 fOpacity; // LINEAR: (alpha, -, -); TEXTURE and EXACT: (tau, l, tau constant)
-#if NNS_OPACITY == 1
-// Declared only when used: an unused sampler left on a unit holding a depth texture
-// makes the draw invalid on some drivers.
-uniform sampler2D table1D;
-uniform sampler2D table2D;
-uniform vec4 tableScales; // range of u, of tau, of l; unused
-uniform vec2 tableSizes;  // entries of the 1-D table, of the 2-D table per axis
-// Table entry t holds the value at x = R t / (1 - t): the whole half-line is covered.
-float warp(float x, float range) { return x / (x + range); }
-float texel(float t, float size) { return (t * (size - 1.0) + 0.5) / size; }
-#endif
-void main()
-{
-  float alpha;
-#if NNS_OPACITY == 0
-  alpha = fOpacity.x;
-#elif NNS_OPACITY == 1
-  if (fOpacity.z > 0.5)
+  int found = -1;
+  for (int i = 0; i < color->GetSize(); ++i)
   {
-    float t = warp(max(fOpacity.x * fOpacity.y, 0.0), tableScales.x);
-    alpha = texture(table1D, vec2(texel(t, tableSizes.x), 0.5)).r;
-  }
-  else
-  {
-    float s = warp(max(fOpacity.x, 0.0), tableScales.y);
-    float t = warp(max(fOpacity.y, 0.0), tableScales.z);
-    alpha = texture(table2D, vec2(texel(s, tableSizes.y), texel(t, tableSizes.y))).r;
-  }
-#else
-  alpha = 1.0 - exp(-max(fOpacity.x * fOpacity.y, 0.0));
-#endif
-  if (alpha <= 0.0)
-  {
-    discard;
-  }
-  gl_FragData[0] = vec4(fColour, alpha);
-}
-)glsl";
-
-// Beyond the paper: the front and back colour and extinction and the front and back points
-// are interpolated perspective-correctly (attributes over w and 1 / w, linear in screen
-// space, divided per fragment) and the segment integral of vtkNNSRayIntegral.h is evaluated
-// per fragment.
-const char* FragmentVertexShader = R"glsl(//VTK::System::Dec
-in vec4 vertexClip;
-in vec4 vertexFront;    // colour, tau of the front point, over its w
-in vec4 vertexBack;     // the same at the back point
-in vec3 vertexFrontEye; // eye coordinates of the front point, over its w
-in vec3 vertexBackEye;
-in vec2 vertexInverseW; // 1 / w at the front and the back
-//VTK::Scalars::Dec
-out vec4 fFront;
-out vec4 fBack;
-out vec3 fFrontEye;
-out vec3 fBackEye;
-out vec2 fInverseW;
-void main()
-{
-  fFront = vertexFront;
-  fBack = vertexBack;
-  fFrontEye = vertexFrontEye;
-  fBackEye = vertexBackEye;
-  fInverseW = vertexInverseW;
-  //VTK::Scalars::Impl
-  gl_Position = vertexClip;
-}
-)glsl";
-
-// The segment's colour and opacity from the front and back colour and extinction (linear
-// along it), interpolated perspective-correctly.
-const char* LinearSegmentSource = R"glsl(vec4 linearSegment()
-{
-  vec4 front = fFront / fInverseW.x;
-  vec4 back = fBack / fInverseW.y;
-  float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
-  float a = max(front.w, 0.0) * l;
-  float d = max(back.w, 0.0) * l;
-  float depth = 0.5 * (a + d);
-  float alpha = 1.0 - exp(-depth);
-  if (alpha <= 0.0)
-  {
-    return vec4(0.0);
-  }
-  float w0;
-  float w1;
-  if (depth < 1e-3)
-  {
-    w0 = 2.0 * a + d;
-    w1 = a + 2.0 * d;
-  }
-  else
-  {
-    float zeta = averageTransparency(a, d);
-    w0 = max(0.0, 1.0 - zeta);
-    w1 = max(0.0, zeta - exp(-depth));
-  }
-  vec3 colour = (w0 + w1) > 0.0 ? (w0 * front.rgb + w1 * back.rgb) / (w0 + w1) : front.rgb;
-  return vec4(colour, alpha);
-}
-)glsl";
-
-const char* FragmentFragmentShader = R"glsl(//VTK::System::Dec
-//VTK::Output::Dec
-in vec4 fFront;
-in vec4 fBack;
-in vec3 fFrontEye;
-in vec3 fBackEye;
-in vec2 fInverseW;
-//VTK::AverageTransparency::Impl
-//VTK::LinearSegment::Impl
-void main()
-{
-  vec4 segment = linearSegment();
-  if (segment.a <= 0.0)
-  {
-    discard;
-  }
-  gl_FragData[0] = segment;
-}
-)glsl";
-
-// PRE_INTEGRATED_COLOR: the same vertex shader, with the front and back scalars (in the node
-// table's units) and the piece of the tetrahedron's lowest scalar.  The segment from the entry
-// scalar to the exit
-// scalar is cut at every node of the table that it crosses; in each piece colour and
-// extinction are linear in the ray parameter (both transfer functions are linear in the
-// scalar there, and the scalar is linear along the ray), so each piece's emission and
-// absorption is the exact Williams-Max integral of vtkNNSRayIntegral.h; pieces are
-// composited front to back.  The table is in uniform arrays (on llvmpipe far cheaper to read
-// than a texture): per node its scalar (four to a vec4) and its RGB and extinction; two nodes at
-// one scalar make a jump.  NNS_NODES, the arrays' size, is a power of two.
-const char* PreIntegratedFragmentShader = R"glsl(//VTK::System::Dec
-//VTK::Output::Dec
-in vec4 fFront;
-in vec4 fBack;
-in vec3 fFrontEye;
-in vec3 fBackEye;
-in vec2 fInverseW;
-// Front and back scalar over their w; 2 + the piece holding the tetrahedron's lowest scalar.
-in vec3 fScalars;
-uniform vec4 nodeValues[NNS_NODES];
-uniform vec4 nodeScalars[NNS_NODES / 4];
-uniform int nodeCount;
-// The parameter where f(x) = a x + b x^2 reaches the depth p (f increasing on [0, 1]).
-float depthToParameter(float a, float b, float p)
-{
-  return 2.0 * p / max(a + sqrt(max(0.0, a * a + 4.0 * b * p)), 1e-30);
-}
-// The Williams-Max weights of the entry and exit values of a piece whose optical depth from
-// the entry is f(x) = a x + b x^2, b = (d - a) / 2: 1 - zeta and zeta - T with zeta the mean
-// transmittance, as in vtkNNSRayIntegral.h.  Straight-line code (llvmpipe runs every branch and
-// loop of a shader for all fragments, so fewer operations beat branches for special cases):
-// zeta by Simpson's rule on 8 intervals up to the depth 8 (the rest, below e^-8, left out),
-// the integrand at equally spaced points from two exponentials by the recurrence
-// e^-f(x + h) = e^-f(x) e^-(a h + b h^2) e^-(2 b h^2 x / h); relative error below 6e-3 on
-// the thickest pieces, 2e-6 on pieces of optical depth 1 or less.
-vec2 pieceWeights(float a, float d)
-{
-  float depth = 0.5 * (a + d);
-  float b = 0.5 * (d - a);
-  float xEnd = depth > 8.0 ? depthToParameter(a, b, 8.0) : 1.0;
-  float h = 0.125 * xEnd;
-  float step = exp(-(a * h + b * h * h));
-  float bend = exp(-2.0 * b * h * h);
-  float value = 1.0;
-  float sum = 1.0;
-  for (int i = 1; i <= 8; ++i)
-  {
-    value *= step;
-    step *= bend;
-    sum += (i == 8 ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0)) * value;
-  }
-  float zeta = sum * h / 3.0;
-  float transmittance = exp(-depth);
-  vec2 thick = vec2(max(0.0, 1.0 - zeta), max(0.0, zeta - transmittance));
-  return depth < 1e-3 ? vec2(2.0 * a + d, a + 2.0 * d) / 6.0 : thick;
-}
-float nodeScalar(int k)
-{
-  int i = clamp(k, 0, nodeCount - 1);
-  return nodeScalars[i / 4][i % 4];
-}
-vec4 nodeValue(int k)
-{
-  return nodeValues[clamp(k, 0, nodeCount - 1)];
-}
-// Piece k runs from node k to node k + 1; piece -1 and piece nodeCount - 1 extend the end
-// values to all scalars beyond the table.
-float pieceLow(int k) { return k < 0 ? -3.0e38 : nodeScalar(k); }
-float pieceHigh(int k) { return k + 1 >= nodeCount ? 3.0e38 : nodeScalar(k + 1); }
-// k: the piece holding the tetrahedron's lowest scalar (found on the CPU).
-vec4 walkSegment(int k)
-{
-  float sFront = fScalars.x / fInverseW.x;
-  float sBack = fScalars.y / fInverseW.y;
-  float l = distance(fFrontEye / fInverseW.x, fBackEye / fInverseW.y);
-  bool up = sBack >= sFront;
-  // The piece holding the entry, on the side the scalar moves to (at a jump: past it).
-  // Up: the last node at or below sFront; down: the last one below it (k starts at or below
-  // both, but for down where sFront is k's own scalar).
-  if (!up && k >= 0 && nodeScalar(k) >= sFront)
-  {
-    k = -1;
-  }
-  while (k + 1 < nodeCount && (up ? nodeScalar(k + 1) <= sFront : nodeScalar(k + 1) < sFront))
-  {
-    ++k;
-  }
-  float span = sBack - sFront;
-  vec3 colour = vec3(0.0);
-  float transmittance = 1.0;
-  float x0 = 0.0;
-  float s0 = sFront;
-  // Each piece shares a node with the one before: one scalar and one value fetched per piece.
-  float low = pieceLow(k);
-  float high = pieceHigh(k);
-  vec4 lowValue = nodeValue(k);
-  vec4 highValue = nodeValue(k + 1);
-  for (int step = 0; step <= nodeCount; ++step)
-  {
-    float edge = up ? high : low;
-    bool last = up ? edge >= sBack : edge <= sBack;
-    float x1 = last ? 1.0 : clamp((edge - sFront) / span, x0, 1.0);
-    float s1 = last ? sBack : edge;
-    if (x1 > x0)
+    if (colorX[i] == x && (found < 0 || above))
     {
-      float width = high - low;
-      bool inner = k >= 0 && k + 1 < nodeCount && width > 0.0;
-      vec4 v0 = inner ? mix(lowValue, highValue, clamp((s0 - low) / width, 0.0, 1.0)) : lowValue;
-      vec4 v1 = inner ? mix(lowValue, highValue, clamp((s1 - low) / width, 0.0, 1.0)) : lowValue;
-      float length = (x1 - x0) * l;
-      float a = max(v0.a, 0.0) * length;
-      float d = max(v1.a, 0.0) * length;
-      vec2 w = pieceWeights(a, d);
-      colour += transmittance * (w.x * v0.rgb + w.y * v1.rgb);
-      transmittance *= exp(-0.5 * (a + d));
+      found = i;
     }
-    if (last)
-    {
-      break;
-    }
-    x0 = x1;
-    s0 = edge;
-    // The next node along: its scalar and value (two fetches).
-    k += up ? 1 : -1;
-    int next = up ? k + 1 : k;
-    float nextScalar = next < 0 ? -3.0e38 : (next >= nodeCount ? 3.0e38 : nodeScalar(next));
-    vec4 nextValue = nodeValue(next);
-    float oldLow = low;
-    vec4 oldLowValue = lowValue;
-    low = up ? high : nextScalar;
-    high = up ? nextScalar : oldLow;
-    lowValue = up ? highValue : nextValue;
-    highValue = up ? nextValue : oldLowValue;
   }
-  float alpha = 1.0 - transmittance;
-  return alpha > 0.0 ? vec4(colour / alpha, alpha) : vec4(0.0);
-}
-void main()
-{
-  vec4 segment = walkSegment(int(floor(fScalars.z + 0.5)) - 2);
-  if (segment.a <= 0.0)
+  if (found < 0)
   {
-    discard;
+    color->GetColor(x, rgb);
+    return;
   }
-  gl_FragData[0] = segment;
+  double node[6];
+  color->GetNodeValue(found, node);
+  std::copy(node + 1, node + 4, rgb);
 }
-)glsl";
+
+double OpacityAt(
+  vtkPiecewiseFunction* opacity, const std::vector<double>& opacityX, double x, bool above)
+{
+  int found = -1;
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    if (opacityX[i] == x && (found < 0 || above))
+    {
+      found = i;
+    }
+  }
+  if (found < 0)
+  {
+    return opacity->GetValue(x);
+  }
+  double node[4];
+  opacity->GetNodeValue(found, node);
+  return node[1];
+}
+
+// Equally spaced scalars in each interval of the sorted xs, as many as maximumNodes allow
+// (at most 32 to an interval).
+void SampleIntervals(std::vector<double>& xs, int maximumNodes)
+{
+  const int parts = static_cast<int>(
+    std::max<size_t>(1, std::min<size_t>(32, maximumNodes / (2 * xs.size()))));
+  std::vector<double> sampled;
+  for (size_t i = 0; i + 1 < xs.size(); ++i)
+  {
+    for (int p = 0; p < parts; ++p)
+    {
+      sampled.push_back(xs[i] + (xs[i + 1] - xs[i]) * p / parts);
+    }
+  }
+  sampled.push_back(xs.back());
+  xs.swap(sampled);
+}
 
 // Both transfer functions' control points merged into one sorted table of scalars with the
 // colour and extinction there (see vtkNNSProjectedTetrahedraMapper.h); 5 doubles per node:
 // scalar, R, G, B, extinction per world unit.
-std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
+std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* color,
   vtkPiecewiseFunction* opacity, double unitDistance, const double dataRange[2])
 {
   constexpr int maximumNodes = 4096;
-  std::vector<double> colourX, opacityX;
-  bool linear = colour->GetColorSpace() == VTK_CTF_RGB && colour->GetScale() == VTK_CTF_LINEAR;
-  for (int i = 0; i < colour->GetSize(); ++i)
+  std::vector<double> colorX, opacityX;
+  bool linear = color->GetColorSpace() == VTK_CTF_RGB && color->GetScale() == VTK_CTF_LINEAR;
+  for (int i = 0; i < color->GetSize(); ++i)
   {
     double node[6];
-    colour->GetNodeValue(i, node);
-    colourX.push_back(node[0]);
+    color->GetNodeValue(i, node);
+    colorX.push_back(node[0]);
     linear = linear && node[4] == 0.5 && node[5] == 0.0;
   }
   for (int i = 0; i < opacity->GetSize(); ++i)
@@ -429,7 +245,7 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
     opacityX.push_back(node[0]);
     linear = linear && node[2] == 0.5 && node[3] == 0.0;
   }
-  std::vector<double> xs = colourX;
+  std::vector<double> xs = colorX;
   xs.insert(xs.end(), opacityX.begin(), opacityX.end());
   for (int k = 0; k < 2; ++k)
   {
@@ -443,56 +259,8 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
   if (!linear && xs.size() > 1)
   {
     // Not linear between the points: sample each interval.
-    const int parts = static_cast<int>(std::max<size_t>(1,
-      std::min<size_t>(32, maximumNodes / (2 * xs.size()))));
-    std::vector<double> sampled;
-    for (size_t i = 0; i + 1 < xs.size(); ++i)
-    {
-      for (int p = 0; p < parts; ++p)
-      {
-        sampled.push_back(xs[i] + (xs[i + 1] - xs[i]) * p / parts);
-      }
-    }
-    sampled.push_back(xs.back());
-    xs.swap(sampled);
+    SampleIntervals(xs, maximumNodes);
   }
-  // A function's values just below and just above x: its own nodes at x where it has them
-  // (the first and the last of two at one scalar), else its value there.
-  auto colourAt = [&](double x, bool above, double rgb[3]) {
-    int found = -1;
-    for (int i = 0; i < colour->GetSize(); ++i)
-    {
-      if (colourX[i] == x && (found < 0 || above))
-      {
-        found = i;
-      }
-    }
-    if (found < 0)
-    {
-      colour->GetColor(x, rgb);
-      return;
-    }
-    double node[6];
-    colour->GetNodeValue(found, node);
-    std::copy(node + 1, node + 4, rgb);
-  };
-  auto opacityAt = [&](double x, bool above) {
-    int found = -1;
-    for (int i = 0; i < opacity->GetSize(); ++i)
-    {
-      if (opacityX[i] == x && (found < 0 || above))
-      {
-        found = i;
-      }
-    }
-    if (found < 0)
-    {
-      return opacity->GetValue(x);
-    }
-    double node[4];
-    opacity->GetNodeValue(found, node);
-    return node[1];
-  };
   std::vector<double> nodes;
   for (double x : xs)
   {
@@ -501,10 +269,10 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* colour,
       break;
     }
     double below[5] = { x, 0, 0, 0, 0 }, above[5] = { x, 0, 0, 0, 0 };
-    colourAt(x, false, below + 1);
-    colourAt(x, true, above + 1);
-    below[4] = std::max(0.0, opacityAt(x, false)) / unitDistance;
-    above[4] = std::max(0.0, opacityAt(x, true)) / unitDistance;
+    ColorAt(color, colorX, x, false, below + 1);
+    ColorAt(color, colorX, x, true, above + 1);
+    below[4] = std::max(0.0, OpacityAt(opacity, opacityX, x, false)) / unitDistance;
+    above[4] = std::max(0.0, OpacityAt(opacity, opacityX, x, true)) / unitDistance;
     nodes.insert(nodes.end(), below, below + 5);
     if (!std::equal(below, below + 5, above))
     {
@@ -521,7 +289,7 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 {
   nnsvolume::CellTetrahedra Tetrahedra;
   std::vector<double> ModelPoints; // the input's points, 3 doubles each
-  vtkNew<vtkFloatArray> Colours;   // RGBA per point or cell; A = scalar opacity
+  vtkNew<vtkFloatArray> Colors;   // RGBA per point or cell; A = scalar opacity
   std::vector<double> Tau;         // extinction per point or cell
   double TauScale = 1;
 
@@ -552,6 +320,35 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   bool WarnedTooManyNodes = false;
   bool WarnedFallback = false; // cell scalars or direct colours with PRE_INTEGRATED_COLOR
   void PrepareNodes(vtkDataArray* scalars, vtkVolumeProperty* property, double unit);
+  int NodeCapacity(vtkNNSProjectedTetrahedraMapper* self, int& colorMethod);
+  void UploadNodes(vtkShaderProgram* program, int nodeCapacity, double lengthScale);
+
+  vtkShaderProgram* ReadyProgram(vtkNNSProjectedTetrahedraMapper* self,
+    vtkOpenGLRenderWindow* window, int colorMethod, int nodeCapacity);
+  void UpdateOpacityTables(vtkOpenGLRenderWindow* window, int size, double range,
+    double tauScale, double lengthScale, int size2);
+  void Draw(vtkNNSProjectedTetrahedraMapper* self, vtkShaderProgram* program,
+    const VertexLayout& layout);
+  void TransformPoints(
+    vtkRenderer* renderer, vtkMatrix4x4* model, double eye[3], double direction[3]);
+  void AppendTetrahedron(vtkIdType cell, const std::array<vtkIdType, 4>& tet, FanSettings& fan);
+  void AppendFan(const Corner* const c[4], bool constantTau, const FanSettings& fan);
+  void DrawSortedCells(vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
+    vtkShaderProgram* program, FanSettings& fan, const double eye[3], const double direction[3]);
+  bool BeginFramebuffer(vtkNNSProjectedTetrahedraMapper* self, vtkRenderer* renderer,
+    vtkOpenGLRenderWindow* window, vtkOpenGLFramebufferObject*& framebuffer);
+  void EndFramebuffer(vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
+    vtkOpenGLFramebufferObject* framebuffer);
+  void SetTableUniforms(
+    vtkShaderProgram* program, double range, double tauScale, double lengthScale, int size2);
+  std::vector<Corner> CutCorners; // a tetrahedron's pieces in front of the near plane
+  std::vector<std::array<int, 4>> CutPieces;
+  vtkDataArray* FindScalars(vtkNNSProjectedTetrahedraMapper* self,
+    vtkUnstructuredGridBase* input, vtkVolumeProperty* property);
+  void MapColors(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* scalars,
+    vtkDataArray* mapped, vtkVolumeProperty* property, double unit);
+  void ChooseColorMethod(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* mapped,
+    vtkVolumeProperty* property, double unit);
 
   int ColorMethod = WILLIAMS_MAX_COLOR; // the one drawn: PRE_INTEGRATED may fall back
   int ProgramKey = -1;
@@ -581,23 +378,23 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
       range[1] = std::max(range[1], value);
     }
   }
-  vtkSmartPointer<vtkColorTransferFunction> colour = property->GetRGBTransferFunction(0);
+  vtkSmartPointer<vtkColorTransferFunction> color = property->GetRGBTransferFunction(0);
   if (property->GetColorChannels(0) == 1)
   {
     // A grey transfer function, as an RGB one.
     vtkPiecewiseFunction* grey = property->GetGrayTransferFunction(0);
-    colour = vtkSmartPointer<vtkColorTransferFunction>::New();
-    colour->AllowDuplicateScalarsOn();
-    colour->SetClamping(grey->GetClamping());
+    color = vtkSmartPointer<vtkColorTransferFunction>::New();
+    color->AllowDuplicateScalarsOn();
+    color->SetClamping(grey->GetClamping());
     for (int i = 0; i < grey->GetSize(); ++i)
     {
       double node[4];
       grey->GetNodeValue(i, node);
-      colour->AddRGBPoint(node[0], node[1], node[1], node[1], node[2], node[3]);
+      color->AddRGBPoint(node[0], node[1], node[1], node[1], node[2], node[3]);
     }
   }
   std::vector<double> nodes =
-    MergeTransferFunctions(colour, property->GetScalarOpacity(0), unit, range);
+    MergeTransferFunctions(color, property->GetScalarOpacity(0), unit, range);
   // Warned once per table: the same table again (the data or the mapper changed, not the
   // functions) keeps the warning given.
   const bool changed = nodes != this->Nodes;
@@ -620,6 +417,591 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::PrepareNodes(
   }
   ++this->NodesVersion;
   this->WarnedTooManyNodes = this->WarnedTooManyNodes && !changed;
+}
+
+//------------------------------------------------------------------------------
+// PRE_INTEGRATED: the node table's uniform arrays, a power of two of nodes (a program for
+// each), within the fragment shader's uniforms (at least 1024 components by OpenGL 3.2).
+// A table too large for them falls back to PER_FRAGMENT_COLOR (colorMethod is changed).
+int vtkNNSProjectedTetrahedraMapper::vtkInternals::NodeCapacity(
+  vtkNNSProjectedTetrahedraMapper* self, int& colorMethod)
+{
+  int nodeCapacity = 16;
+  if (colorMethod != PRE_INTEGRATED_COLOR)
+  {
+    return nodeCapacity;
+  }
+  while (nodeCapacity < static_cast<int>(this->Nodes.size() / 5))
+  {
+    nodeCapacity *= 2;
+  }
+  GLint components = 0;
+  glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &components);
+  if (4 * (nodeCapacity + nodeCapacity / 4 + 32) > components)
+  {
+    if (!this->WarnedTooManyNodes)
+    {
+      vtkWarningWithObjectMacro(self, << "PRE_INTEGRATED_COLOR: " << this->Nodes.size() / 5
+                      << " transfer function nodes are more than this OpenGL's fragment "
+                         "shader holds; drawing with PER_FRAGMENT_COLOR.");
+      this->WarnedTooManyNodes = true;
+    }
+    colorMethod = PER_FRAGMENT_COLOR;
+  }
+  return nodeCapacity;
+}
+
+//------------------------------------------------------------------------------
+// The node table in the uniform arrays, extinctions per unit of lengthScale (the shader's
+// lengths are in those units); recomputed when the table or the scale changes.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::UploadNodes(
+  vtkShaderProgram* program, int nodeCapacity, double lengthScale)
+{
+  const int count = static_cast<int>(this->Nodes.size() / 5);
+  if (this->NodesUploaded != this->NodesVersion || this->NodesLength != lengthScale)
+  {
+    this->NodeValues.assign(4 * static_cast<size_t>(nodeCapacity), 0.0f);
+    this->NodeScalars4.assign(static_cast<size_t>(nodeCapacity), 0.0f);
+    for (int k = 0; k < count; ++k)
+    {
+      const double* node = this->Nodes.data() + 5 * k;
+      this->NodeScalars4[k] = static_cast<float>((node[0] - this->NodeOffset) / this->NodeScale);
+      for (int c = 0; c < 3; ++c)
+      {
+        this->NodeValues[4 * k + c] = static_cast<float>(node[1 + c]);
+      }
+      this->NodeValues[4 * k + 3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
+    }
+    this->NodesUploaded = this->NodesVersion;
+    this->NodesLength = lengthScale;
+  }
+  program->SetUniform4fv("nodeValues", nodeCapacity, this->NodeValues.data());
+  program->SetUniform4fv("nodeScalars", nodeCapacity / 4, this->NodeScalars4.data());
+  program->SetUniformi("nodeCount", count);
+}
+
+//------------------------------------------------------------------------------
+// The program of the methods (shaders from Rendering/glsl/), built when they change.
+vtkShaderProgram* vtkNNSProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
+  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, int colorMethod,
+  int nodeCapacity)
+{
+  const bool perFragment = colorMethod >= PER_FRAGMENT_COLOR;
+  const bool preIntegrated = colorMethod == PRE_INTEGRATED_COLOR;
+  int capacityIndex = 0;
+  while ((16 << capacityIndex) < nodeCapacity)
+  {
+    ++capacityIndex;
+  }
+  const int key = 4 * (3 * capacityIndex + self->OpacityMethod) + colorMethod;
+  if (self->Tris.Program && this->ProgramKey == key)
+  {
+    window->GetShaderCache()->ReadyShaderProgram(self->Tris.Program);
+    return self->Tris.Program;
+  }
+  std::string vs = perFragment ? vtkNNSFragmentVS : vtkNNSPaperVS;
+  std::string fs =
+    preIntegrated ? vtkNNSPreIntegratedFS : (perFragment ? vtkNNSFragmentFS : vtkNNSPaperFS);
+  vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", vtkNNSAverageTransparency);
+  vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", vtkNNSLinearSegment);
+  if (preIntegrated)
+  {
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
+    vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
+  }
+  vtkShaderProgram::Substitute(fs, "//VTK::Defines::Dec",
+    "#define NNS_OPACITY " + std::to_string(self->OpacityMethod) + "\n#define NNS_NODES " +
+      std::to_string(nodeCapacity));
+  vtkShaderProgram* program =
+    window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+  if (program != self->Tris.Program)
+  {
+    self->Tris.Program = program;
+    self->Tris.VAO->ShaderProgramChanged();
+  }
+  self->Tris.ShaderSourceTime.Modified();
+  this->ProgramKey = key;
+  return program;
+}
+
+//------------------------------------------------------------------------------
+// The opacity tables, covering every optical depth (entry t at u = R t / (1 - t)): the 1-D
+// table of 1 - exp(-u) and the 2-D one of 1 - exp(-tau l); rebuilt when their scales change.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::UpdateOpacityTables(
+  vtkOpenGLRenderWindow* window, int size, double range, double tauScale, double lengthScale,
+  int size2)
+{
+  if (this->TableSize == size && this->TableRange == range && this->TableTau == tauScale &&
+    this->TableLength == lengthScale)
+  {
+    return;
+  }
+  std::vector<float> table(size);
+  for (int i = 0; i < size; ++i)
+  {
+    const double t = static_cast<double>(i) / (size - 1);
+    table[i] = t >= 1 ? 1.0f : static_cast<float>(-std::expm1(-range * t / (1 - t)));
+  }
+  std::vector<float> table2(static_cast<size_t>(size2) * size2);
+  for (int j = 0; j < size2; ++j)
+  {
+    const double tl = static_cast<double>(j) / (size2 - 1);
+    for (int i = 0; i < size2; ++i)
+    {
+      const double tt = static_cast<double>(i) / (size2 - 1);
+      const double tau = tt >= 1 ? VTK_DOUBLE_MAX : tauScale * tt / (1 - tt);
+      const double l = tl >= 1 ? VTK_DOUBLE_MAX : lengthScale * tl / (1 - tl);
+      const double u = (tt <= 0 || tl <= 0) ? 0.0 : tau * l;
+      table2[static_cast<size_t>(j) * size2 + i] =
+        std::isfinite(u) ? static_cast<float>(-std::expm1(-u)) : 1.0f;
+    }
+  }
+  for (vtkTextureObject* texture : { this->Table1D.Get(), this->Table2D.Get() })
+  {
+    texture->SetContext(window);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    // Nearest entries: bilinear filtering costs llvmpipe more than the whole exponential.
+    texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  }
+  this->Table1D->Create2DFromRaw(size, 1, 1, VTK_FLOAT, table.data());
+  this->Table2D->Create2DFromRaw(size2, size2, 1, VTK_FLOAT, table2.data());
+  this->TableSize = size;
+  this->TableRange = range;
+  this->TableTau = tauScale;
+  this->TableLength = lengthScale;
+}
+
+//------------------------------------------------------------------------------
+// The triangles gathered so far, drawn and emptied.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::Draw(
+  vtkNNSProjectedTetrahedraMapper* self, vtkShaderProgram* program, const VertexLayout& layout)
+{
+  if (this->Indices.empty())
+  {
+    this->Vertices.clear();
+    return;
+  }
+  self->VBO->Upload(this->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+  self->VBO->Bind();
+  self->Tris.VAO->Bind();
+  if (self->Tris.ShaderSourceTime > self->Tris.AttributeUpdateTime)
+  {
+    const int bytes = static_cast<int>(layout.Stride * sizeof(float));
+    struct Attribute
+    {
+      const char* Name;
+      int Offset, Components;
+    };
+    const std::vector<Attribute> attributes = layout.PreIntegrated
+      ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 4, 3 },
+          { "vertexBackEye", 7, 3 }, { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 3 } }
+      : layout.PerFragment
+      ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
+          { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
+          { "vertexInverseW", 18, 2 } }
+      : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColor", 4, 3 },
+          { "vertexOpacity", 7, 3 } };
+    for (const Attribute& a : attributes)
+    {
+      if (!self->Tris.VAO->AddAttributeArray(program, self->VBO, a.Name,
+            static_cast<int>(a.Offset * sizeof(float)), bytes, VTK_FLOAT, a.Components, false))
+      {
+        vtkErrorWithObjectMacro(
+          self, << "Error setting '" << a.Name << "' in the shader's vertex array.");
+      }
+    }
+    self->Tris.AttributeUpdateTime.Modified();
+  }
+  self->Tris.IBO->Upload(this->Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+  self->Tris.IBO->IndexCount = this->Indices.size();
+  self->Tris.IBO->Bind();
+  const auto last = static_cast<GLuint>(this->Vertices.size() / layout.Stride - 1);
+  glDrawRangeElements(GL_TRIANGLES, 0, last, static_cast<GLsizei>(this->Indices.size()),
+    GL_UNSIGNED_INT, nullptr);
+  self->Tris.IBO->Release();
+  self->Tris.VAO->Release();
+  self->VBO->Release();
+  this->Vertices.clear();
+  this->Indices.clear();
+}
+
+//------------------------------------------------------------------------------
+// Eye and clip coordinates of every point (EyePoints, ClipPoints); the eye and the view
+// direction in model coordinates (for the order of a cell's tetrahedra).
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::TransformPoints(
+  vtkRenderer* renderer, vtkMatrix4x4* model, double eye[3], double direction[3])
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> toEye, toClip, fromEye;
+  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), model, toEye);
+  int width, height, left, bottom;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &left, &bottom);
+  const double aspect = height > 0 ? static_cast<double>(width) / height : 1.0;
+  vtkMatrix4x4::Multiply4x4(
+    camera->GetProjectionTransformMatrix(aspect, -1, 1), toEye, toClip);
+  vtkMatrix4x4::Invert(toEye, fromEye);
+  {
+    const double origin[4] = { 0, 0, 0, 1 }, forward[4] = { 0, 0, -1, 0 };
+    double e[4], d[4];
+    fromEye->MultiplyPoint(origin, e);
+    fromEye->MultiplyPoint(forward, d);
+    for (int k = 0; k < 3; ++k)
+    {
+      eye[k] = e[3] != 0 ? e[k] / e[3] : e[k];
+      direction[k] = d[k];
+    }
+  }
+  const vtkIdType numberOfPoints = static_cast<vtkIdType>(this->ModelPoints.size() / 3);
+  this->EyePoints.resize(3 * static_cast<size_t>(numberOfPoints));
+  this->ClipPoints.resize(4 * static_cast<size_t>(numberOfPoints));
+  {
+    const double* e = toEye->GetData();
+    const double* m = toClip->GetData();
+    for (vtkIdType i = 0; i < numberOfPoints; ++i)
+    {
+      const double* p = this->ModelPoints.data() + 3 * i;
+      double* eo = this->EyePoints.data() + 3 * i;
+      double* co = this->ClipPoints.data() + 4 * i;
+      for (int r = 0; r < 3; ++r)
+      {
+        eo[r] = e[4 * r] * p[0] + e[4 * r + 1] * p[1] + e[4 * r + 2] * p[2] + e[4 * r + 3];
+      }
+      for (int r = 0; r < 4; ++r)
+      {
+        co[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// The scalars to render, or null (reported once until the input, the mapper or the property
+// changes, not every frame).
+vtkDataArray* vtkNNSProjectedTetrahedraMapper::vtkInternals::FindScalars(
+  vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
+  vtkVolumeProperty* property)
+{
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, self->ScalarMode,
+    self->ArrayAccessMode, self->ArrayId, self->ArrayName, self->UsingCellColors);
+  if (scalars)
+  {
+    return scalars;
+  }
+  // Reported once until the input, the mapper or the property changes, not every frame.
+  const bool report = this->NoScalarsReported < self->MTime ||
+    this->NoScalarsReported < input->GetMTime() ||
+    this->NoScalarsReported < property->GetMTime();
+  if (!report)
+  {
+    return nullptr;
+  }
+  this->NoScalarsReported.Modified();
+  const bool byName = self->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME &&
+    (self->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA ||
+      self->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
+  if (byName)
+  {
+    const bool cells = self->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+    vtkErrorWithObjectMacro(self, << "No " << (cells ? "cell" : "point") << " array named '"
+                                  << (self->ArrayName ? self->ArrayName : "") << "' to render.");
+  }
+  else
+  {
+    vtkErrorWithObjectMacro(self, << "Can't use projected tetrahedra without scalars!");
+  }
+  return nullptr;
+}
+
+//------------------------------------------------------------------------------
+// Colors and extinctions per point or cell, in floating point.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::MapColors(
+  vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* scalars, vtkDataArray* mapped,
+  vtkVolumeProperty* property, double unit)
+{
+  vtkProjectedTetrahedraMapper::MapScalarsToColors(this->Colors, property, mapped);
+  // Four dependent unsigned char components are colours in 0..255.
+  const bool bytes = !property->GetIndependentComponents() &&
+    scalars->GetNumberOfComponents() == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR;
+  const vtkIdType count = this->Colors->GetNumberOfTuples();
+  float* c = this->Colors->GetPointer(0);
+  this->Tau.resize(count);
+  this->TauScale = 0;
+  // A NaN or infinite scalar has no colour or opacity: the point is drawn transparent
+  // (black, no extinction) rather than with whatever the transfer functions make of it.
+  vtkIdType nonFinite = 0;
+  const int components = scalars->GetNumberOfComponents();
+  for (vtkIdType i = 0; i < count && i < scalars->GetNumberOfTuples(); ++i)
+  {
+    bool finite = true;
+    for (int k = 0; k < components; ++k)
+    {
+      finite = finite && std::isfinite(scalars->GetComponent(i, k));
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      finite = finite && std::isfinite(c[4 * i + k]);
+    }
+    if (!finite)
+    {
+      c[4 * i] = c[4 * i + 1] = c[4 * i + 2] = c[4 * i + 3] = 0.0f;
+      ++nonFinite;
+    }
+  }
+  if (nonFinite > 0)
+  {
+    vtkWarningWithObjectMacro(self, << nonFinite << " of " << count
+                    << (self->UsingCellColors ? " cells" : " points")
+                    << " have NaN or infinite scalars: drawn transparent there.");
+  }
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    if (bytes)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        c[4 * i + k] /= 255.0f;
+      }
+    }
+    const double tau = std::max(0.0, static_cast<double>(c[4 * i + 3])) / unit;
+    this->Tau[i] = std::isfinite(tau) ? tau : 0.0;
+    this->TauScale = std::max(this->TauScale, this->Tau[i]);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The color method drawn: PRE_INTEGRATED_COLOR falls back where there is nothing to
+// pre-integrate.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::ChooseColorMethod(
+  vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* mapped, vtkVolumeProperty* property,
+  double unit)
+{
+  this->ColorMethod = self->ColorMethod;
+  if (self->ColorMethod == PRE_INTEGRATED_COLOR)
+  {
+    if (self->UsingCellColors || !property->GetIndependentComponents())
+    {
+      if (!this->WarnedFallback)
+      {
+        vtkWarningWithObjectMacro(self, << "PRE_INTEGRATED_COLOR: with "
+                        << (self->UsingCellColors
+                               ? "cell scalars (constant in each cell)"
+                               : "colours given directly (dependent components)")
+                        << " there is nothing to pre-integrate; drawing with "
+                           "PER_FRAGMENT_COLOR.");
+        this->WarnedFallback = true; // once, until pre-integration is possible again
+      }
+      this->ColorMethod = PER_FRAGMENT_COLOR;
+    }
+    else
+    {
+      this->WarnedFallback = false;
+      this->PrepareNodes(mapped, property, unit);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// One tetrahedron in front of the near plane: the fan of Shirley and Tuckman's triangles
+// around the thick vertex, appended to the vertex and index lists.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::AppendFan(
+  const Corner* const c[4], bool constantTau, const FanSettings& fan)
+{
+  const nnsvolume::TetrahedronProjection projection = nnsvolume::ProjectTetrahedron(c);
+  if (projection.Class == 0)
+  {
+    return; // seen edge-on: no area
+  }
+  double thickColor[3] = { 0, 0, 0 }, thickOpacity[3];
+  nnsvolume::ThickVertexValues(
+    projection, fan.Thick, fan.LinearOpacity, constantTau, thickColor, thickOpacity);
+  const auto base = static_cast<unsigned int>(this->Vertices.size() / fan.Layout.Stride);
+  AppendVertex(
+    this->Vertices, fan.Layout, projection.Front, projection.Back, thickColor, thickOpacity);
+  for (int i = 0; i < projection.ThinCount; ++i)
+  {
+    const Corner& v = *c[projection.Thin[i]];
+    const double opacity[3] = { fan.LinearOpacity ? 0.0 : v.Tau, 0.0,
+      !fan.LinearOpacity && constantTau ? 1.0 : 0.0 };
+    AppendVertex(this->Vertices, fan.Layout, v, v, v.Color, opacity);
+  }
+  for (int i = 0; i < projection.ThinCount; ++i)
+  {
+    this->Indices.push_back(base);
+    this->Indices.push_back(base + 1 + i);
+    this->Indices.push_back(base + 1 + (i + 1) % projection.ThinCount);
+  }
+  ++this->Rendered;
+}
+
+//------------------------------------------------------------------------------
+// Tetrahedron `tet` of `cell`: its corners' coordinates and values, and its fan, or the fans
+// of its pieces in front of the near plane when it crosses that.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::AppendTetrahedron(
+  vtkIdType cell, const std::array<vtkIdType, 4>& tet, FanSettings& fan)
+{
+  const float* colors = this->Colors->GetPointer(0);
+  Corner corners[4];
+  const Corner* c[4];
+  for (int i = 0; i < 4; ++i)
+  {
+    Corner& k = corners[i];
+    const vtkIdType p = tet[i];
+    const vtkIdType colorIndex = fan.CellColors ? cell : p;
+    std::copy_n(this->EyePoints.data() + 3 * p, 3, k.Eye);
+    std::copy_n(this->ClipPoints.data() + 4 * p, 4, k.Clip);
+    for (int j = 0; j < 3; ++j)
+    {
+      k.Color[j] = colors[4 * colorIndex + j];
+    }
+    k.Tau = this->Tau[colorIndex];
+    k.Scalar = fan.Layout.PreIntegrated ? this->Scalars[p] : 0.0;
+    c[i] = &k;
+  }
+  if (fan.Layout.PreIntegrated)
+  {
+    if (!(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
+          std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
+    {
+      return; // no scalar to integrate through
+    }
+    const double low =
+      std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
+    fan.Layout.Walk = 2 + static_cast<int>(std::upper_bound(this->NodeScalars.begin(),
+                            this->NodeScalars.end(), low) - this->NodeScalars.begin()) - 1;
+  }
+  const bool constantTau =
+    c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
+  const int inside = nnsvolume::ClipToNearPlane(c, fan.Parallel, this->CutCorners, this->CutPieces);
+  if (inside == 4)
+  {
+    this->AppendFan(c, constantTau, fan);
+    return;
+  }
+  this->Clipped += inside > 0 ? 1 : 0;
+  for (const auto& p : this->CutPieces)
+  {
+    const Corner* piece[4] = { &this->CutCorners[p[0]], &this->CutCorners[p[1]],
+      &this->CutCorners[p[2]], &this->CutCorners[p[3]] };
+    this->AppendFan(piece, constantTau, fan);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Draw into the floating-point framebuffer when it can, over a copy of the scene so far.
+// Not in a multisampled window: there the multisampled float framebuffer came out about
+// 10% too dark on llvmpipe (VTK 9.2, Mesa 22.3) while the window's own buffer is right.
+// framebuffer: the one drawn into, or null for the current one; false: nothing can be drawn.
+bool vtkNNSProjectedTetrahedraMapper::vtkInternals::BeginFramebuffer(
+  vtkNNSProjectedTetrahedraMapper* self, vtkRenderer* renderer, vtkOpenGLRenderWindow* window,
+  vtkOpenGLFramebufferObject*& framebuffer)
+{
+  framebuffer = nullptr;
+  GLint sampleBuffers = 0;
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
+  const bool floatBuffer = self->UseFloatingPointFrameBuffer && sampleBuffers == 0;
+  if (floatBuffer)
+  {
+    self->AllocateFOResources(renderer);
+  }
+  if (!floatBuffer || !self->CanDoFloatingPointFrameBuffer)
+  {
+    return true;
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->PushFramebufferBindings();
+  self->Framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
+  self->Framebuffer->ActivateDrawBuffer(0);
+  const char* problem = nullptr;
+  if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, problem))
+  {
+    vtkErrorWithObjectMacro(self, << "The floating-point framebuffer is not complete ("
+                                  << problem << "): nothing drawn.");
+    state->PopFramebufferBindings();
+    return false;
+  }
+  framebuffer = self->Framebuffer;
+  state->vtkglBlitFramebuffer(0, 0, self->CurrentFBOWidth, self->CurrentFBOHeight, 0, 0,
+    self->CurrentFBOWidth, self->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  window->TextureDepthBlit(window->GetRenderFramebuffer()->GetDepthAttachmentAsTextureObject());
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The floating-point framebuffer's picture copied into the one drawn to before.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::EndFramebuffer(
+  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
+  vtkOpenGLFramebufferObject* framebuffer)
+{
+  if (!framebuffer)
+  {
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
+  state->PopDrawFramebufferBinding();
+  state->vtkglBlitFramebuffer(0, 0, self->CurrentFBOWidth, self->CurrentFBOHeight, 0, 0,
+    self->CurrentFBOWidth, self->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  state->PopReadFramebufferBinding();
+}
+
+//------------------------------------------------------------------------------
+// TEXTURE_OPACITY's tables and their scales, for the paper's fragment shader.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::SetTableUniforms(
+  vtkShaderProgram* program, double range, double tauScale, double lengthScale, int size2)
+{
+  program->SetUniformi("table1D", this->Table1D->GetTextureUnit());
+  program->SetUniformi("table2D", this->Table2D->GetTextureUnit());
+  const float scales[4] = { static_cast<float>(range), static_cast<float>(tauScale),
+    static_cast<float>(lengthScale), 0.0f };
+  program->SetUniform4f("tableScales", scales);
+  const float sizes[2] = { static_cast<float>(this->TableSize), static_cast<float>(size2) };
+  program->SetUniform2f("tableSizes", sizes);
+}
+
+//------------------------------------------------------------------------------
+// The cells in the visibility sort's order, back to front, drawn a batch at a time.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::DrawSortedCells(
+  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
+  vtkShaderProgram* program, FanSettings& fan, const double eye[3], const double direction[3])
+{
+  std::vector<vtkIdType> pieces;
+  auto nnsSort = vtkNNSVisibilitySort::SafeDownCast(self->VisibilitySort);
+  const vtkIdType totalCells = self->GetInput()->GetNumberOfCells();
+  vtkIdType cellsDone = 0;
+  double nextProgress = 0;
+  for (vtkIdTypeArray* ids = self->VisibilitySort->GetNextCells(); ids;
+       ids = self->VisibilitySort->GetNextCells())
+  {
+    if (window->CheckAbortStatus())
+    {
+      break;
+    }
+    const double progress = static_cast<double>(cellsDone) / std::max<vtkIdType>(totalCells, 1);
+    if (progress >= nextProgress)
+    {
+      self->ReportProgress(progress, window);
+      nextProgress += 0.1;
+    }
+    const vtkIdType count = ids->GetNumberOfTuples();
+    // The NNS sort orders cells it cannot take whole by their tetrahedra, one at a time.
+    vtkIdTypeArray* cellPieces = nnsSort ? nnsSort->GetLastCellPieces() : nullptr;
+    for (vtkIdType n = 0; n < count; ++n)
+    {
+      const vtkIdType cell = ids->GetValue(n);
+      this->Tetrahedra.OrderPiece(cell, cellPieces ? cellPieces->GetValue(n) : -1,
+        this->ModelPoints.data(), fan.Parallel, eye, direction, pieces);
+      for (vtkIdType t : pieces)
+      {
+        this->AppendTetrahedron(cell, this->Tetrahedra.Tetrahedron(t), fan);
+      }
+    }
+    cellsDone += count;
+    this->Draw(self, program, fan.Layout);
+  }
+  this->Draw(self, program, fan.Layout);
 }
 
 //------------------------------------------------------------------------------
@@ -776,137 +1158,22 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
   if (this->ColorsMappedTime < this->MTime || this->ColorsMappedTime < input->GetMTime() ||
     this->LastProperty != property || this->ColorsMappedTime < property->GetMTime())
   {
-    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-      this->ArrayAccessMode, this->ArrayId, this->ArrayName, this->UsingCellColors);
-    // Reported once until the input, the mapper or the property changes, not every frame.
-    const bool report = internals.NoScalarsReported < this->MTime ||
-      internals.NoScalarsReported < input->GetMTime() ||
-      internals.NoScalarsReported < property->GetMTime();
-    if (!scalars && !report)
-    {
-      return;
-    }
+    vtkDataArray* scalars = internals.FindScalars(this, input, property);
     if (!scalars)
     {
-      internals.NoScalarsReported.Modified();
-      const bool byName = this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME &&
-        (this->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA ||
-          this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
-      if (byName)
-      {
-        const bool cells = this->ScalarMode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
-        vtkErrorMacro(<< "No " << (cells ? "cell" : "point") << " array named '"
-                      << (this->ArrayName ? this->ArrayName : "") << "' to render.");
-      }
-      else
-      {
-        vtkErrorMacro(<< "Can't use projected tetrahedra without scalars!");
-      }
       return;
     }
     vtkSmartPointer<vtkDataArray> mapped = scalars;
     if (this->VectorMode != FIRST_COMPONENT && scalars->GetNumberOfComponents() > 1 &&
       property->GetIndependentComponents())
     {
-      // The vector's magnitude or one component, as a scalar.
-      const int components = scalars->GetNumberOfComponents();
-      const int component = std::min(this->VectorComponent, components - 1);
-      vtkNew<vtkDoubleArray> single;
-      single->SetNumberOfTuples(scalars->GetNumberOfTuples());
-      for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
-      {
-        double value = 0;
-        if (this->VectorMode == MAGNITUDE)
-        {
-          for (int k = 0; k < components; ++k)
-          {
-            const double x = scalars->GetComponent(i, k);
-            value += x * x;
-          }
-          value = std::sqrt(value);
-        }
-        else
-        {
-          value = scalars->GetComponent(i, component);
-        }
-        single->SetValue(i, value);
-      }
-      mapped = single;
+      mapped = SingleComponent(scalars, this->VectorMode == MAGNITUDE, this->VectorComponent);
     }
-    vtkProjectedTetrahedraMapper::MapScalarsToColors(internals.Colours, property, mapped);
-    // Four dependent unsigned char components are colours in 0..255.
-    const bool bytes = !property->GetIndependentComponents() &&
-      scalars->GetNumberOfComponents() == 4 && scalars->GetDataType() == VTK_UNSIGNED_CHAR;
-    const vtkIdType count = internals.Colours->GetNumberOfTuples();
-    float* c = internals.Colours->GetPointer(0);
     const double unit = property->GetScalarOpacityUnitDistance() > 0
       ? property->GetScalarOpacityUnitDistance()
       : 1.0;
-    internals.Tau.resize(count);
-    internals.TauScale = 0;
-    // A NaN or infinite scalar has no colour or opacity: the point is drawn transparent
-    // (black, no extinction) rather than with whatever the transfer functions make of it.
-    vtkIdType nonFinite = 0;
-    const int components = scalars->GetNumberOfComponents();
-    for (vtkIdType i = 0; i < count && i < scalars->GetNumberOfTuples(); ++i)
-    {
-      bool finite = true;
-      for (int k = 0; k < components; ++k)
-      {
-        finite = finite && std::isfinite(scalars->GetComponent(i, k));
-      }
-      for (int k = 0; k < 4; ++k)
-      {
-        finite = finite && std::isfinite(c[4 * i + k]);
-      }
-      if (!finite)
-      {
-        c[4 * i] = c[4 * i + 1] = c[4 * i + 2] = c[4 * i + 3] = 0.0f;
-        ++nonFinite;
-      }
-    }
-    if (nonFinite > 0)
-    {
-      vtkWarningMacro(<< nonFinite << " of " << count
-                      << (this->UsingCellColors ? " cells" : " points")
-                      << " have NaN or infinite scalars: drawn transparent there.");
-    }
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      if (bytes)
-      {
-        for (int k = 0; k < 4; ++k)
-        {
-          c[4 * i + k] /= 255.0f;
-        }
-      }
-      const double tau = std::max(0.0, static_cast<double>(c[4 * i + 3])) / unit;
-      internals.Tau[i] = std::isfinite(tau) ? tau : 0.0;
-      internals.TauScale = std::max(internals.TauScale, internals.Tau[i]);
-    }
-    internals.ColorMethod = this->ColorMethod;
-    if (this->ColorMethod == PRE_INTEGRATED_COLOR)
-    {
-      if (this->UsingCellColors || !property->GetIndependentComponents())
-      {
-        if (!internals.WarnedFallback)
-        {
-          vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: with "
-                          << (this->UsingCellColors
-                                 ? "cell scalars (constant in each cell)"
-                                 : "colours given directly (dependent components)")
-                          << " there is nothing to pre-integrate; drawing with "
-                             "PER_FRAGMENT_COLOR.");
-          internals.WarnedFallback = true; // once, until pre-integration is possible again
-        }
-        internals.ColorMethod = PER_FRAGMENT_COLOR;
-      }
-      else
-      {
-        internals.WarnedFallback = false;
-        internals.PrepareNodes(mapped, property, unit);
-      }
-    }
+    internals.MapColors(this, scalars, mapped, property, unit);
+    internals.ChooseColorMethod(this, mapped, property, unit);
     this->ColorsMappedTime.Modified();
     this->LastProperty = property;
   }
@@ -929,93 +1196,20 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   vtkInternals& internals = *this->Internals;
   vtkUnstructuredGridBase* input = this->GetInput();
   vtkOpenGLState* state = window->GetState();
+  vtkOpenGLClearErrorMacro();
 
-  // Draw into the floating-point framebuffer when it can, over a copy of the scene so far.
-  // Not in a multisampled window: there the multisampled float framebuffer came out about
-  // 10% too dark on llvmpipe (VTK 9.2, Mesa 22.3) while the window's own buffer is right.
-  GLint sampleBuffers = 0;
-  glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
-  const bool floatBuffer = this->UseFloatingPointFrameBuffer && sampleBuffers == 0;
-  if (floatBuffer)
-  {
-    this->AllocateFOResources(renderer);
-  }
   vtkOpenGLFramebufferObject* framebuffer = nullptr;
-  if (floatBuffer && this->CanDoFloatingPointFrameBuffer)
+  if (!internals.BeginFramebuffer(this, renderer, window, framebuffer))
   {
-    framebuffer = this->Framebuffer;
-    state->PushFramebufferBindings();
-    framebuffer->Bind(vtkOpenGLFramebufferObject::GetDrawMode());
-    framebuffer->ActivateDrawBuffer(0);
-    state->vtkglBlitFramebuffer(0, 0, this->CurrentFBOWidth, this->CurrentFBOHeight, 0, 0,
-      this->CurrentFBOWidth, this->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    window->TextureDepthBlit(window->GetRenderFramebuffer()->GetDepthAttachmentAsTextureObject());
+    return;
   }
 
   // The shader program of the methods.
-  int colourMethod = internals.ColorMethod;
-  // PRE_INTEGRATED: the node table's uniform arrays, a power of two of nodes (a program for
-  // each), within the fragment shader's uniforms (at least 1024 components by OpenGL 3.2).
-  int nodeCapacity = 16;
-  if (colourMethod == PRE_INTEGRATED_COLOR)
-  {
-    while (nodeCapacity < static_cast<int>(internals.Nodes.size() / 5))
-    {
-      nodeCapacity *= 2;
-    }
-    GLint components = 0;
-    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &components);
-    if (4 * (nodeCapacity + nodeCapacity / 4 + 32) > components)
-    {
-      if (!internals.WarnedTooManyNodes)
-      {
-        vtkWarningMacro(<< "PRE_INTEGRATED_COLOR: " << internals.Nodes.size() / 5
-                        << " transfer function nodes are more than this OpenGL's fragment "
-                           "shader holds; drawing with PER_FRAGMENT_COLOR.");
-        internals.WarnedTooManyNodes = true;
-      }
-      colourMethod = PER_FRAGMENT_COLOR;
-    }
-  }
-  const bool perFragment = colourMethod >= PER_FRAGMENT_COLOR;
-  const bool preIntegrated = colourMethod == PRE_INTEGRATED_COLOR;
-  int capacityIndex = 0;
-  while ((16 << capacityIndex) < nodeCapacity)
-  {
-    ++capacityIndex;
-  }
-  const int key = 4 * (3 * capacityIndex + this->OpacityMethod) + colourMethod;
-  if (!this->Tris.Program || internals.ProgramKey != key)
-  {
-    std::string vs = perFragment ? FragmentVertexShader : PaperVertexShader;
-    std::string fs = preIntegrated ? PreIntegratedFragmentShader
-                                   : (perFragment ? FragmentFragmentShader : PaperFragmentShader);
-    vtkShaderProgram::Substitute(fs, "//VTK::AverageTransparency::Impl", AverageTransparencySource);
-    vtkShaderProgram::Substitute(fs, "//VTK::LinearSegment::Impl", LinearSegmentSource);
-    if (preIntegrated)
-    {
-      vtkShaderProgram::Substitute(
-        vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
-      vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
-    }
-    const std::string defines = "\n#define NNS_OPACITY " + std::to_string(this->OpacityMethod) +
-      "\n#define NNS_NODES " + std::to_string(nodeCapacity) + "\n";
-    fs.insert(fs.find('\n'), defines);
-    vtkShaderProgram* program =
-      window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
-    if (program != this->Tris.Program)
-    {
-      this->Tris.Program = program;
-      this->Tris.VAO->ShaderProgramChanged();
-    }
-    this->Tris.ShaderSourceTime.Modified();
-    internals.ProgramKey = key;
-  }
-  else
-  {
-    window->GetShaderCache()->ReadyShaderProgram(this->Tris.Program);
-  }
-  vtkShaderProgram* program = this->Tris.Program;
+  int colorMethod = internals.ColorMethod;
+  const int nodeCapacity = internals.NodeCapacity(this, colorMethod);
+  const bool perFragment = colorMethod >= PER_FRAGMENT_COLOR;
+  const bool preIntegrated = colorMethod == PRE_INTEGRATED_COLOR;
+  vtkShaderProgram* program = internals.ReadyProgram(this, window, colorMethod, nodeCapacity);
   if (!program)
   {
     vtkErrorMacro(<< "The projected-tetrahedra shaders did not compile.");
@@ -1030,97 +1224,23 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   // The tables are bound for every method: without textures bound while drawing into the
   // floating-point framebuffer, Mesa's llvmpipe draws nothing (seen with VTK 9.2 / Mesa
   // 22.3); binding them costs nothing.
-  const bool textures = true;
   const bool sampled = this->OpacityMethod == TEXTURE_OPACITY && !perFragment;
   const double tauScale = internals.TauScale > 0 ? internals.TauScale : 1.0;
   const double lengthScale = internals.Tetrahedra.GetMaximumEdgeLength() > 0
     ? internals.Tetrahedra.GetMaximumEdgeLength()
     : 1.0;
   const int size2 = std::max(16, std::min(1024, this->OpacityTableSize));
-  if (textures &&
-    (internals.TableSize != this->OpacityTableSize ||
-      internals.TableRange != this->OpacityTableRange || internals.TableTau != tauScale ||
-      internals.TableLength != lengthScale))
-  {
-    const int size = this->OpacityTableSize;
-    std::vector<float> table(size);
-    for (int i = 0; i < size; ++i)
-    {
-      const double t = static_cast<double>(i) / (size - 1);
-      table[i] = t >= 1 ? 1.0f
-                        : static_cast<float>(-std::expm1(-this->OpacityTableRange * t / (1 - t)));
-    }
-    std::vector<float> table2(static_cast<size_t>(size2) * size2);
-    for (int j = 0; j < size2; ++j)
-    {
-      const double tl = static_cast<double>(j) / (size2 - 1);
-      for (int i = 0; i < size2; ++i)
-      {
-        const double tt = static_cast<double>(i) / (size2 - 1);
-        const double tau = tt >= 1 ? VTK_DOUBLE_MAX : tauScale * tt / (1 - tt);
-        const double l = tl >= 1 ? VTK_DOUBLE_MAX : lengthScale * tl / (1 - tl);
-        const double u = (tt <= 0 || tl <= 0) ? 0.0 : tau * l;
-        table2[static_cast<size_t>(j) * size2 + i] =
-          std::isfinite(u) ? static_cast<float>(-std::expm1(-u)) : 1.0f;
-      }
-    }
-    for (vtkTextureObject* texture : { internals.Table1D.Get(), internals.Table2D.Get() })
-    {
-      texture->SetContext(window);
-      texture->SetWrapS(vtkTextureObject::ClampToEdge);
-      texture->SetWrapT(vtkTextureObject::ClampToEdge);
-      // Nearest entries: bilinear filtering costs llvmpipe more than the whole exponential.
-      texture->SetMinificationFilter(vtkTextureObject::Nearest);
-      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    }
-    internals.Table1D->Create2DFromRaw(size, 1, 1, VTK_FLOAT, table.data());
-    internals.Table2D->Create2DFromRaw(size2, size2, 1, VTK_FLOAT, table2.data());
-    internals.TableSize = size;
-    internals.TableRange = this->OpacityTableRange;
-    internals.TableTau = tauScale;
-    internals.TableLength = lengthScale;
-  }
-  if (textures)
-  {
-    internals.Table1D->Activate();
-    internals.Table2D->Activate();
-  }
+  internals.UpdateOpacityTables(
+    window, this->OpacityTableSize, this->OpacityTableRange, tauScale, lengthScale, size2);
+  internals.Table1D->Activate();
+  internals.Table2D->Activate();
   if (preIntegrated)
   {
-    const int count = static_cast<int>(internals.Nodes.size() / 5);
-    if (internals.NodesUploaded != internals.NodesVersion || internals.NodesLength != lengthScale)
-    {
-      // Extinctions per unit of lengthScale: the shader's lengths are in those units.
-      internals.NodeValues.assign(4 * static_cast<size_t>(nodeCapacity), 0.0f);
-      internals.NodeScalars4.assign(static_cast<size_t>(nodeCapacity), 0.0f);
-      for (int k = 0; k < count; ++k)
-      {
-        const double* node = internals.Nodes.data() + 5 * k;
-        internals.NodeScalars4[k] =
-          static_cast<float>((node[0] - internals.NodeOffset) / internals.NodeScale);
-        for (int c = 0; c < 3; ++c)
-        {
-          internals.NodeValues[4 * k + c] = static_cast<float>(node[1 + c]);
-        }
-        internals.NodeValues[4 * k + 3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
-      }
-      internals.NodesUploaded = internals.NodesVersion;
-      internals.NodesLength = lengthScale;
-    }
-    program->SetUniform4fv("nodeValues", nodeCapacity, internals.NodeValues.data());
-    program->SetUniform4fv("nodeScalars", nodeCapacity / 4, internals.NodeScalars4.data());
-    program->SetUniformi("nodeCount", count);
+    internals.UploadNodes(program, nodeCapacity, lengthScale);
   }
   if (sampled)
   {
-    program->SetUniformi("table1D", internals.Table1D->GetTextureUnit());
-    program->SetUniformi("table2D", internals.Table2D->GetTextureUnit());
-    const float scales[4] = { static_cast<float>(this->OpacityTableRange),
-      static_cast<float>(tauScale), static_cast<float>(lengthScale), 0.0f };
-    program->SetUniform4f("tableScales", scales);
-    const float sizes[2] = { static_cast<float>(this->OpacityTableSize),
-      static_cast<float>(size2) };
-    program->SetUniform2f("tableSizes", sizes);
+    internals.SetTableUniforms(program, this->OpacityTableRange, tauScale, lengthScale, size2);
   }
 
   // The cells back to front.
@@ -1132,536 +1252,44 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   this->VisibilitySort->SetMaxCellsReturned(1000);
   this->VisibilitySort->InitTraversal();
 
-  // Eye and clip coordinates of every point.
-  vtkCamera* camera = renderer->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> toEye, toClip, fromEye;
-  vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), model, toEye);
-  int width, height, left, bottom;
-  renderer->GetTiledSizeAndOrigin(&width, &height, &left, &bottom);
-  const double aspect = height > 0 ? static_cast<double>(width) / height : 1.0;
-  vtkMatrix4x4::Multiply4x4(
-    camera->GetProjectionTransformMatrix(aspect, -1, 1), toEye, toClip);
-  vtkMatrix4x4::Invert(toEye, fromEye);
-  const bool parallel = camera->GetParallelProjection() != 0;
+  // Eye and clip coordinates of every point; the eye and view direction in model coordinates.
+  const bool parallel = renderer->GetActiveCamera()->GetParallelProjection() != 0;
   double eye[3], direction[3];
-  {
-    const double origin[4] = { 0, 0, 0, 1 }, forward[4] = { 0, 0, -1, 0 };
-    double e[4], d[4];
-    fromEye->MultiplyPoint(origin, e);
-    fromEye->MultiplyPoint(forward, d);
-    for (int k = 0; k < 3; ++k)
-    {
-      eye[k] = e[3] != 0 ? e[k] / e[3] : e[k];
-      direction[k] = d[k];
-    }
-  }
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  internals.EyePoints.resize(3 * static_cast<size_t>(numberOfPoints));
-  internals.ClipPoints.resize(4 * static_cast<size_t>(numberOfPoints));
-  {
-    const double* e = toEye->GetData();
-    const double* m = toClip->GetData();
-    for (vtkIdType i = 0; i < numberOfPoints; ++i)
-    {
-      const double* p = internals.ModelPoints.data() + 3 * i;
-      double* eo = internals.EyePoints.data() + 3 * i;
-      double* co = internals.ClipPoints.data() + 4 * i;
-      for (int r = 0; r < 3; ++r)
-      {
-        eo[r] = e[4 * r] * p[0] + e[4 * r + 1] * p[1] + e[4 * r + 2] * p[2] + e[4 * r + 3];
-      }
-      for (int r = 0; r < 4; ++r)
-      {
-        co[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
-      }
-    }
-  }
+  internals.TransformPoints(renderer, model, eye, direction);
 
+  // Depth tested against the opaque geometry, not written; both faces; blended.  Whatever
+  // the caller had is put back when this function returns.
+  vtkOpenGLState::ScopedglDepthMask depthMaskSaver(state);
+  vtkOpenGLState::ScopedglEnableDisable depthTestSaver(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullFaceSaver(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable blendSaver(state, GL_BLEND);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFuncSaver(state);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglEnable(GL_DEPTH_TEST);
   state->vtkglDisable(GL_CULL_FACE);
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendSaver(state);
-  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(
+    GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
-  const int stride = internals.Stride();
-  const int opacityMethod = this->OpacityMethod;
-  const float* colours = internals.Colours->GetPointer(0);
-  const bool cellColours = this->UsingCellColors != 0;
+  FanSettings fan;
+  fan.Layout = VertexLayout{ internals.Stride(), perFragment, preIntegrated, lengthScale, 0 };
+  fan.Thick = colorMethod == AVERAGE_COLOR
+    ? nnsvolume::ThickColor::Average
+    : (colorMethod == WILLIAMS_MAX_COLOR ? nnsvolume::ThickColor::WilliamsMax
+                                         : nnsvolume::ThickColor::None);
+  fan.LinearOpacity = this->OpacityMethod == LINEAR_OPACITY;
+  fan.Parallel = parallel;
+  fan.CellColors = this->UsingCellColors != 0;
   internals.Rendered = internals.Clipped = 0;
 
-  // One tetrahedron's triangles (Shirley-Tuckman), appended to the vertex and index lists.
-  std::vector<float>& vertices = internals.Vertices;
-  std::vector<unsigned int>& indices = internals.Indices;
-  // PRE_INTEGRATED: 2 + the piece of the table holding the lowest scalar of the tetrahedron
-  // being drawn (the shader walks the table from there).
-  int walk = 0;
-  auto emitVertex = [&](const Corner& front, const Corner& back, const double colour[3],
-                      const double opacity[3]) {
-    const size_t base = vertices.size();
-    vertices.resize(base + stride);
-    float* v = vertices.data() + base;
-    // Normalised device coordinates with w = 1: every varying is then interpolated linearly
-    // in screen space, also where OpenGL clips a triangle to the viewport (Mesa's clipper
-    // gets noperspective varyings wrong there); the per-fragment method divides by the
-    // interpolated 1 / w itself.
-    const double inverse = 1.0 / front.Clip[3];
-    v[0] = static_cast<float>(front.Clip[0] * inverse);
-    v[1] = static_cast<float>(front.Clip[1] * inverse);
-    v[2] = static_cast<float>(front.Clip[2] * inverse);
-    v[3] = 1.0f;
-    if (!perFragment)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        v[4 + k] = static_cast<float>(colour[k]);
-        v[7 + k] = static_cast<float>(opacity[k]);
-      }
-      return;
-    }
-    // In units of the longest edge (lengthScale): eye coordinates over it, extinctions times
-    // it, and the 1 / w times it, so that every attribute is of order one in float whatever
-    // the scale of the grid (1e30 as well as 1e-30); the shader divides by 1 / w.
-    const double wf = lengthScale / front.Clip[3], wb = lengthScale / back.Clip[3];
-    if (preIntegrated)
-    {
-      // No colours: the front and back points, 1 / w, the scalars and the start piece.
-      for (int k = 0; k < 3; ++k)
-      {
-        v[4 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
-        v[7 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
-      }
-      v[10] = static_cast<float>(wf);
-      v[11] = static_cast<float>(wb);
-      v[12] = static_cast<float>(front.Scalar * wf);
-      v[13] = static_cast<float>(back.Scalar * wb);
-      v[14] = static_cast<float>(walk);
-      return;
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      v[4 + k] = static_cast<float>(front.Colour[k] * wf);
-      v[8 + k] = static_cast<float>(back.Colour[k] * wb);
-      v[12 + k] = static_cast<float>(front.Eye[k] / lengthScale * wf);
-      v[15 + k] = static_cast<float>(back.Eye[k] / lengthScale * wb);
-    }
-    v[7] = static_cast<float>(front.Tau * lengthScale * wf);
-    v[11] = static_cast<float>(back.Tau * lengthScale * wb);
-    v[18] = static_cast<float>(wf);
-    v[19] = static_cast<float>(wb);
-  };
-  auto emitTetrahedron = [&](const Corner* c[4], bool constantTau) {
-    double x[4], y[4];
-    for (int i = 0; i < 4; ++i)
-    {
-      x[i] = c[i]->Clip[0] / c[i]->Clip[3];
-      y[i] = c[i]->Clip[1] / c[i]->Clip[3];
-    }
-    // Class 1 of Shirley and Tuckman: one vertex projects inside the triangle of the
-    // others; it is the thick vertex, and A1 lies on the opposite face.  Class 2: two
-    // opposite edges cross; the thick vertex is the crossing.  A face seen edge-on puts a
-    // vertex on an edge of the others' triangle (or two edges' crossing at a vertex), where
-    // round-off decides the tests' signs: each test is scored by how far inside it is
-    // (barycentric coordinates, edge parameters), the best of class 1 is taken when it is
-    // inside up to a relative tolerance, else the best of class 2, and the parameters are
-    // clamped to the triangle or the edges.  Otherwise such a tetrahedron was dropped as if
-    // it had no area, leaving dark wedges in axis-aligned views.
-    constexpr double inside = -1e-7; // relative: barycentric coordinates, edge parameters
-    Corner front, back;
-    int thin[4];
-    int thinCount = 0;
-    {
-      double extent = 0;
-      for (int i = 1; i < 4; ++i)
-      {
-        extent = std::max(extent, std::max(std::abs(x[i] - x[0]), std::abs(y[i] - y[0])));
-      }
-      // Areas and cross products below this are those of points that coincide on screen.
-      const double degenerate = 1e-14 * extent * extent;
-      int best = -1;
-      double bestScore = -VTK_DOUBLE_MAX, bestWeights[3] = { 0, 0, 0 };
-      for (int i = 0; i < 4; ++i)
-      {
-        const int j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
-        const double area = (x[k] - x[j]) * (y[m] - y[j]) - (x[m] - x[j]) * (y[k] - y[j]);
-        if (!(std::abs(area) > degenerate))
-        {
-          continue;
-        }
-        const double bj = ((x[k] - x[i]) * (y[m] - y[i]) - (x[m] - x[i]) * (y[k] - y[i])) / area;
-        const double bk = ((x[m] - x[i]) * (y[j] - y[i]) - (x[j] - x[i]) * (y[m] - y[i])) / area;
-        const double bm = 1 - bj - bk;
-        const double score = std::min(bj, std::min(bk, bm));
-        if (score > bestScore)
-        {
-          best = i;
-          bestScore = score;
-          bestWeights[0] = bj;
-          bestWeights[1] = bk;
-          bestWeights[2] = bm;
-        }
-      }
-      if (best >= 0 && bestScore >= inside)
-      {
-        const int i = best, j = (i + 1) % 4, k = (i + 2) % 4, m = (i + 3) % 4;
-        const double bj = std::max(0.0, bestWeights[0]), bk = std::max(0.0, bestWeights[1]),
-                     bm = std::max(0.0, bestWeights[2]);
-        // Perspective-correct: screen weights over w are the weights in space.
-        double lj = bj / c[j]->Clip[3], lk = bk / c[k]->Clip[3], lm = bm / c[m]->Clip[3];
-        const double sum = lj + lk + lm;
-        lj /= sum;
-        lk /= sum;
-        lm /= sum;
-        Corner face = Lerp(*c[j], *c[k], lj + lk > 0 ? lk / (lj + lk) : 0.0);
-        face = Lerp(face, *c[m], lm);
-        const bool vertexInFront = c[i]->Eye[2] >= face.Eye[2];
-        front = vertexInFront ? *c[i] : face;
-        back = vertexInFront ? face : *c[i];
-        thin[0] = j;
-        thin[1] = k;
-        thin[2] = m;
-        thinCount = 3;
-      }
-    }
-    if (thinCount == 0)
-    {
-      static const int pairs[3][4] = { { 0, 1, 2, 3 }, { 0, 2, 1, 3 }, { 0, 3, 1, 2 } };
-      int best = -1;
-      double bestScore = -VTK_DOUBLE_MAX, bestS = 0, bestT = 0;
-      for (int p = 0; p < 3; ++p)
-      {
-        const int a = pairs[p][0], b = pairs[p][1], cc = pairs[p][2], d = pairs[p][3];
-        const double rx = x[b] - x[a], ry = y[b] - y[a], sx = x[d] - x[cc], sy = y[d] - y[cc];
-        const double denominator = rx * sy - ry * sx;
-        // Parallel on screen (relative to the edges' lengths): they do not cross.
-        if (!(std::abs(denominator) > 1e-14 * (rx * rx + ry * ry + sx * sx + sy * sy)))
-        {
-          continue;
-        }
-        const double qx = x[cc] - x[a], qy = y[cc] - y[a];
-        const double s = (qx * sy - qy * sx) / denominator;
-        const double t = (qx * ry - qy * rx) / denominator;
-        const double score = std::min(std::min(s, 1 - s), std::min(t, 1 - t));
-        if (score > bestScore)
-        {
-          best = p;
-          bestScore = score;
-          bestS = s;
-          bestT = t;
-        }
-      }
-      if (best >= 0 && bestScore >= inside)
-      {
-        const int a = pairs[best][0], b = pairs[best][1], cc = pairs[best][2], d = pairs[best][3];
-        const double s = std::min(1.0, std::max(0.0, bestS));
-        const double t = std::min(1.0, std::max(0.0, bestT));
-        // Screen parameters to parameters in space: s w_a / ((1 - s) w_b + s w_a).
-        const double wa = c[a]->Clip[3], wb = c[b]->Clip[3], wc = c[cc]->Clip[3], wd = c[d]->Clip[3];
-        const Corner first = Lerp(*c[a], *c[b], s * wa / ((1 - s) * wb + s * wa));
-        const Corner second = Lerp(*c[cc], *c[d], t * wc / ((1 - t) * wd + t * wc));
-        const bool firstInFront = first.Eye[2] >= second.Eye[2];
-        front = firstInFront ? first : second;
-        back = firstInFront ? second : first;
-        thin[0] = a;
-        thin[1] = cc;
-        thin[2] = b;
-        thin[3] = d;
-        thinCount = 4;
-      }
-    }
-    if (thinCount == 0)
-    {
-      return; // seen edge-on: no area
-    }
-    const double l = std::sqrt((front.Eye[0] - back.Eye[0]) * (front.Eye[0] - back.Eye[0]) +
-      (front.Eye[1] - back.Eye[1]) * (front.Eye[1] - back.Eye[1]) +
-      (front.Eye[2] - back.Eye[2]) * (front.Eye[2] - back.Eye[2]));
-    const double meanTau = 0.5 * (front.Tau + back.Tau);
-    double thickColour[3], thickOpacity[3] = { 0, 0, 0 };
-    if (colourMethod == AVERAGE_COLOR)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        thickColour[k] = 0.5 * (front.Colour[k] + back.Colour[k]);
-      }
-    }
-    else if (colourMethod == WILLIAMS_MAX_COLOR)
-    {
-      double alpha;
-      nnsvolume::SegmentColour(front.Colour, front.Tau, back.Colour, back.Tau, l, thickColour, alpha);
-    }
-    if (opacityMethod == LINEAR_OPACITY)
-    {
-      thickOpacity[0] = -std::expm1(-meanTau * l);
-    }
-    else
-    {
-      thickOpacity[0] = meanTau;
-      thickOpacity[1] = l;
-      thickOpacity[2] = constantTau ? 1 : 0;
-    }
-    const unsigned int base = static_cast<unsigned int>(vertices.size() / stride);
-    emitVertex(front, back, thickColour, thickOpacity);
-    for (int i = 0; i < thinCount; ++i)
-    {
-      const Corner& v = *c[thin[i]];
-      double opacity[3] = { 0, 0, 0 };
-      if (opacityMethod != LINEAR_OPACITY)
-      {
-        opacity[0] = v.Tau;
-        opacity[2] = constantTau ? 1 : 0;
-      }
-      emitVertex(v, v, v.Colour, opacity);
-    }
-    for (int i = 0; i < thinCount; ++i)
-    {
-      indices.push_back(base);
-      indices.push_back(base + 1 + i);
-      indices.push_back(base + 1 + (i + 1) % thinCount);
-    }
-    ++internals.Rendered;
-  };
+  internals.DrawSortedCells(this, window, program, fan, eye, direction);
 
-  // The near plane: clip z + w >= 0 is in front of it.  A tetrahedron crossing it is cut
-  // there and its part beyond the plane drawn as up to three tetrahedra.
-  auto drawTetrahedron = [&](const Corner* c[4]) {
-    if (preIntegrated)
-    {
-      if (!(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
-            std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
-      {
-        return; // no scalar to integrate through
-      }
-      const double low =
-        std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
-      walk = 2 + static_cast<int>(std::upper_bound(internals.NodeScalars.begin(),
-                   internals.NodeScalars.end(), low) - internals.NodeScalars.begin()) - 1;
-    }
-    const bool constantTau =
-      c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
-    double h[4];
-    int inside = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      h[i] = c[i]->Clip[2] + c[i]->Clip[3];
-      inside += h[i] >= 0 ? 1 : 0;
-    }
-    if (inside == 4)
-    {
-      emitTetrahedron(c, constantTau);
-      return;
-    }
-    if (inside == 0)
-    {
-      return;
-    }
-    ++internals.Clipped;
-    int in[4], out[4], ni = 0, no = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      (h[i] >= 0 ? in[ni++] : out[no++]) = i;
-    }
-    auto cut = [&](int a, int b) { return Lerp(*c[a], *c[b], h[a] / (h[a] - h[b])); };
-    std::vector<Corner> corners;
-    std::vector<std::array<int, 4>> pieces;
-    if (ni == 1)
-    {
-      corners = { *c[in[0]], cut(in[0], out[0]), cut(in[0], out[1]), cut(in[0], out[2]) };
-      pieces = { { 0, 1, 2, 3 } };
-    }
-    else if (ni == 3)
-    {
-      // A wedge: the three inside corners and the cuts towards the outside one.
-      corners = { *c[in[0]], *c[in[1]], *c[in[2]], cut(in[0], out[0]), cut(in[1], out[0]),
-        cut(in[2], out[0]) };
-      pieces = { { 0, 1, 2, 5 }, { 0, 1, 5, 4 }, { 0, 4, 5, 3 } };
-    }
-    else
-    {
-      // Two inside: a wedge with triangles (in0, cut00, cut01) and (in1, cut10, cut11).
-      corners = { *c[in[0]], cut(in[0], out[0]), cut(in[0], out[1]), *c[in[1]],
-        cut(in[1], out[0]), cut(in[1], out[1]) };
-      pieces = { { 0, 1, 2, 5 }, { 0, 1, 5, 4 }, { 0, 4, 5, 3 } };
-    }
-    // The pieces meet face to face: draw them back to front by their shared faces.
-    std::vector<int> order(pieces.size());
-    for (size_t i = 0; i < order.size(); ++i)
-    {
-      order[i] = static_cast<int>(i);
-    }
-    const double origin[3] = { 0, 0, 0 };
-    auto behind = [&](int p, int q) {
-      // Is piece p behind piece q (across their shared face)?
-      int shared[3], apex = -1, count = 0;
-      for (int a : pieces[p])
-      {
-        if (std::find(pieces[q].begin(), pieces[q].end(), a) != pieces[q].end())
-        {
-          if (count < 3)
-          {
-            shared[count] = a;
-          }
-          ++count;
-        }
-        else
-        {
-          apex = a;
-        }
-      }
-      if (count != 3 || apex < 0)
-      {
-        return false;
-      }
-      const double* a = corners[shared[0]].Eye;
-      const double* b = corners[shared[1]].Eye;
-      const double* d = corners[shared[2]].Eye;
-      const double towardsEye[3] = { a[0], a[1], a[2] + 1 };
-      const double eyeSide = nnsvolume::Orientation(a, b, d, parallel ? towardsEye : origin);
-      const double pSide = nnsvolume::Orientation(a, b, d, corners[apex].Eye);
-      return (eyeSide > 0) != (pSide > 0);
-    };
-    // At most three pieces: take the first permutation that puts no piece after one it
-    // is behind.
-    do
-    {
-      bool consistent = true;
-      for (size_t i = 0; consistent && i < order.size(); ++i)
-      {
-        for (size_t j = i + 1; consistent && j < order.size(); ++j)
-        {
-          consistent = !behind(order[j], order[i]);
-        }
-      }
-      if (consistent)
-      {
-        break;
-      }
-    } while (std::next_permutation(order.begin(), order.end()));
-    for (int p : order)
-    {
-      const Corner* piece[4] = { &corners[pieces[p][0]], &corners[pieces[p][1]],
-        &corners[pieces[p][2]], &corners[pieces[p][3]] };
-      emitTetrahedron(piece, constantTau);
-    }
-  };
+  internals.Table1D->Deactivate();
+  internals.Table2D->Deactivate();
 
-  auto flush = [&]() {
-    if (indices.empty())
-    {
-      vertices.clear();
-      return;
-    }
-    this->VBO->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer);
-    this->VBO->Bind();
-    this->Tris.VAO->Bind();
-    if (this->Tris.ShaderSourceTime > this->Tris.AttributeUpdateTime)
-    {
-      const int bytes = static_cast<int>(stride * sizeof(float));
-      struct Attribute
-      {
-        const char* Name;
-        int Offset, Components;
-      };
-      const std::vector<Attribute> attributes = preIntegrated
-        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 4, 3 },
-            { "vertexBackEye", 7, 3 }, { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 3 } }
-        : perFragment
-        ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
-            { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
-            { "vertexInverseW", 18, 2 } }
-        : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColour", 4, 3 },
-            { "vertexOpacity", 7, 3 } };
-      for (const Attribute& a : attributes)
-      {
-        if (!this->Tris.VAO->AddAttributeArray(program, this->VBO, a.Name,
-              static_cast<int>(a.Offset * sizeof(float)), bytes, VTK_FLOAT, a.Components, false))
-        {
-          vtkErrorMacro(<< "Error setting '" << a.Name << "' in the shader's vertex array.");
-        }
-      }
-      this->Tris.AttributeUpdateTime.Modified();
-    }
-    this->Tris.IBO->Upload(indices, vtkOpenGLBufferObject::ElementArrayBuffer);
-    this->Tris.IBO->IndexCount = indices.size();
-    this->Tris.IBO->Bind();
-    glDrawRangeElements(GL_TRIANGLES, 0, static_cast<GLuint>(vertices.size() / stride - 1),
-      static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
-    this->Tris.IBO->Release();
-    this->Tris.VAO->Release();
-    this->VBO->Release();
-    vertices.clear();
-    indices.clear();
-  };
-
-  std::vector<vtkIdType> pieces;
-  auto nnsSort = vtkNNSVisibilitySort::SafeDownCast(this->VisibilitySort);
-  Corner corners[4];
-  const vtkIdType totalCells = input->GetNumberOfCells();
-  vtkIdType cellsDone = 0;
-  double nextProgress = 0;
-  for (vtkIdTypeArray* ids = this->VisibilitySort->GetNextCells(); ids;
-       ids = this->VisibilitySort->GetNextCells())
-  {
-    if (window->CheckAbortStatus())
-    {
-      break;
-    }
-    const double progress = static_cast<double>(cellsDone) / std::max<vtkIdType>(totalCells, 1);
-    if (progress >= nextProgress)
-    {
-      this->ReportProgress(progress, window);
-      nextProgress += 0.1;
-    }
-    const vtkIdType count = ids->GetNumberOfTuples();
-    // The NNS sort orders cells it cannot take whole by their tetrahedra, one at a time.
-    vtkIdTypeArray* cellPieces = nnsSort ? nnsSort->GetLastCellPieces() : nullptr;
-    for (vtkIdType n = 0; n < count; ++n)
-    {
-      const vtkIdType cell = ids->GetValue(n);
-      internals.Tetrahedra.OrderPiece(cell, cellPieces ? cellPieces->GetValue(n) : -1,
-        internals.ModelPoints.data(), parallel, eye, direction, pieces);
-      for (vtkIdType t : pieces)
-      {
-        const auto& tet = internals.Tetrahedra.Tetrahedron(t);
-        const Corner* c[4];
-        for (int i = 0; i < 4; ++i)
-        {
-          Corner& k = corners[i];
-          const vtkIdType p = tet[i];
-          const vtkIdType colourIndex = cellColours ? cell : p;
-          std::copy_n(internals.EyePoints.data() + 3 * p, 3, k.Eye);
-          std::copy_n(internals.ClipPoints.data() + 4 * p, 4, k.Clip);
-          for (int j = 0; j < 3; ++j)
-          {
-            k.Colour[j] = colours[4 * colourIndex + j];
-          }
-          k.Tau = internals.Tau[colourIndex];
-          k.Scalar = preIntegrated ? internals.Scalars[p] : 0.0;
-          c[i] = &k;
-        }
-        drawTetrahedron(c);
-      }
-    }
-    cellsDone += count;
-    flush();
-  }
-  flush();
-
-  if (textures)
-  {
-    internals.Table1D->Deactivate();
-    internals.Table2D->Deactivate();
-  }
-
-  if (framebuffer)
-  {
-    framebuffer->Bind(vtkOpenGLFramebufferObject::GetReadMode());
-    state->PopDrawFramebufferBinding();
-    state->vtkglBlitFramebuffer(0, 0, this->CurrentFBOWidth, this->CurrentFBOHeight, 0, 0,
-      this->CurrentFBOWidth, this->CurrentFBOHeight, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    state->PopReadFramebufferBinding();
-  }
-  state->vtkglDepthMask(GL_TRUE);
+  internals.EndFramebuffer(this, window, framebuffer);
   this->ReportProgress(1.0, window);
+  vtkOpenGLCheckErrorMacro("failed after drawing the projected tetrahedra");
 }
 
 //------------------------------------------------------------------------------
