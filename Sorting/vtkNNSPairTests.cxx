@@ -120,8 +120,18 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
   return NearerThan(zmin, zmax);
 }
 
+// Room for Hull's output for a cell of n points.  Finite points give at most n + 1 (the
+// first point repeated); with NaN or infinite screen coordinates (a degenerate camera, a
+// point on the eye plane) no comparison pops a point and both chains keep every point:
+// 2n - 1.  The hull is then meaningless but must stay inside its buffer (fuzzer finding:
+// a heap-buffer-overflow with a NaN camera once the hulls were made once per view).
+int HullRoom(int n)
+{
+  return 2 * n + 1;
+}
+
 // 2-D convex hull (monotone chain), counterclockwise, of the projected vertices of cell c;
-// hull has room for NumberOfPoints(c) + 1 points.
+// hull has room for HullRoom(NumberOfPoints(c)) points.
 int Hull(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double (*hull)[2])
 {
   const int n = cells.NumberOfPoints(c);
@@ -132,7 +142,12 @@ int Hull(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double (
     const double* s = view.Point(cells.Points(c)[i]);
     p[i] = { s[0], s[1] };
   }
-  std::sort(p, p + n);
+  // Lexicographic, NaN taken as +infinity: a strict weak order for any input, so that
+  // std::sort stays inside the array (a NaN breaks the plain < order).
+  std::sort(p, p + n, [](const std::array<double, 2>& u, const std::array<double, 2>& v) {
+    auto key = [](double x) { return std::isnan(x) ? HUGE_VAL : x; };
+    return key(u[0]) < key(v[0]) || (!(key(v[0]) < key(u[0])) && key(u[1]) < key(v[1]));
+  });
   auto cross = [](const double* o, const double* a, const std::array<double, 2>& b) {
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
   };
@@ -225,7 +240,7 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
 bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
   double centroid[2])
 {
-  const int ma = cells.NumberOfPoints(a) + 1, mb = cells.NumberOfPoints(b) + 1;
+  const int ma = HullRoom(cells.NumberOfPoints(a)), mb = HullRoom(cells.NumberOfPoints(b));
   ScratchArray<std::array<double, 2>, 65> haStore(ma), hbStore(mb);
   ScratchArray<std::array<double, 2>, 132> overlapStore(IntersectionRoom(ma, mb));
   auto ha = reinterpret_cast<double(*)[2]>(haStore.data());
@@ -377,7 +392,7 @@ void ScreenView::ComputeHulls(const ConvexCells& cells, const std::vector<std::u
     {
       this->HullSlots[c] = static_cast<std::int32_t>(this->HullOffsets.size());
       this->HullOffsets.push_back(total);
-      total += 2 * (cells.NumberOfPoints(c) + 1); // Hull's room
+      total += 2 * HullRoom(cells.NumberOfPoints(c));
     }
   }
   this->HullSizes.resize(this->HullOffsets.size());
