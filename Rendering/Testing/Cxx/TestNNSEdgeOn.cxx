@@ -12,6 +12,7 @@
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "NNSReferenceImage.h"
+#include "NNSMapperPicture.h"
 #include "NNSRenderScenes.h"
 #include "NNSTestCheck.h"
 
@@ -53,23 +54,6 @@ struct Scene
   vtkSmartPointer<vtkUnstructuredGrid> Tetrahedral; // the same volume as tetrahedra
   vtkSmartPointer<vtkVolumeProperty> Property;
 };
-
-// The grid's cells as the mapper splits them, for the reference.
-vtkSmartPointer<vtkUnstructuredGrid> SplitCells(vtkUnstructuredGrid* grid)
-{
-  nnsvolume::CellTetrahedra split;
-  split.Build(grid);
-  vtkNew<vtkCellArray> tetrahedra;
-  for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
-  {
-    tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
-  }
-  auto tetrahedral = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  tetrahedral->SetPoints(grid->GetPoints());
-  tetrahedral->SetCells(VTK_TETRA, tetrahedra);
-  tetrahedral->GetPointData()->SetScalars(grid->GetPointData()->GetScalars());
-  return tetrahedral;
-}
 
 vtkSmartPointer<vtkImageData> Wavelet()
 {
@@ -214,19 +198,8 @@ Outcome Compare(vtkImageData* image, const nnsreference::ReferenceImage& referen
 Outcome Render(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
   const Scene& scene, vtkCamera* camera, const nnsreference::ReferenceImage& reference)
 {
-  auto renderer = nnsrenderscenes::VolumeRenderer(mapper, grid, scene.Property, camera);
-  vtkRenderWindow* window = nnsrenderscenes::SharedWindow(Size);
-  window->GetRenderers()->RemoveAllItems();
-  window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  const Outcome outcome = Compare(grab->GetOutput(), reference);
-  window->RemoveRenderer(renderer);
-  return outcome;
+  return Compare(
+    nnsmapperpicture::Draw(mapper, grid, scene.Property, camera, Size), reference);
 }
 }
 
@@ -244,7 +217,7 @@ int TestNNSEdgeOn(int, char*[])
   {
     auto hexahedra = HexahedralWavelet();
     scenes.push_back(
-      { "hexahedral wavelet", hexahedra, SplitCells(hexahedra), PropertyFor(hexahedra) });
+      { "hexahedral wavelet", hexahedra, nnsmapperpicture::MapperTetrahedra(hexahedra), PropertyFor(hexahedra) });
   }
   {
     vtkNew<vtkNNSPistonSource> piston;
@@ -252,7 +225,7 @@ int TestNNSEdgeOn(int, char*[])
     auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
     grid->ShallowCopy(piston->GetOutput());
     grid->GetPointData()->SetActiveScalars("Temperature");
-    scenes.push_back({ "piston", grid, SplitCells(grid), PropertyFor(grid) });
+    scenes.push_back({ "piston", grid, nnsmapperpicture::MapperTetrahedra(grid), PropertyFor(grid) });
   }
   // The six axis directions, then directions in face planes: (-0.3, 0.8, 0.5) lies in the
   // planes x + y - z = c of vtkDataSetTriangleFilter's tetrahedra, the diagonals in the

@@ -11,6 +11,7 @@
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "NNSReferenceImage.h"
+#include "NNSMapperPicture.h"
 #include "NNSRenderScenes.h"
 #include "NNSTestCheck.h"
 #include "NNSTestScenes.h"
@@ -43,19 +44,8 @@ constexpr int Size = 200;
 double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
   vtkVolumeProperty* property, vtkCamera* camera, const nnsreference::ReferenceImage& reference)
 {
-  auto renderer = nnsrenderscenes::VolumeRenderer(mapper, grid, property, camera);
-  vtkRenderWindow* window = nnsrenderscenes::SharedWindow(Size);
-  window->GetRenderers()->RemoveAllItems();
-  window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  const double error = nnsreference::RMSError(grab->GetOutput(), reference);
-  window->RemoveRenderer(renderer);
-  return error;
+  return nnsreference::RMSError(
+    nnsmapperpicture::Draw(mapper, grid, property, camera, Size), reference);
 }
 
 // The mapper on grid (cells of any type) against the reference built on the tetrahedra the
@@ -63,17 +53,8 @@ double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
 // are off by 2.7-2.9).
 void SplitCells(const std::string& name, vtkUnstructuredGrid* grid, const double background[3])
 {
-  nnsvolume::CellTetrahedra split;
-  split.Build(grid);
-  vtkNew<vtkCellArray> tetrahedra;
-  for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
-  {
-    tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
-  }
-  vtkNew<vtkUnstructuredGrid> tetrahedral;
-  tetrahedral->SetPoints(grid->GetPoints());
-  tetrahedral->SetCells(VTK_TETRA, tetrahedra);
-  tetrahedral->GetPointData()->SetScalars(grid->GetPointData()->GetScalars());
+  const auto tetrahedral = nnsmapperpicture::MapperTetrahedra(grid);
+  const vtkIdType pieces = tetrahedral->GetNumberOfCells();
   double range[2];
   grid->GetPointData()->GetScalars()->GetRange(range);
   auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
@@ -94,9 +75,9 @@ void SplitCells(const std::string& name, vtkUnstructuredGrid* grid, const double
     const double error = Error(mapper, grid, property, camera, reference);
     std::printf("%s (%lld cells, %lld tetrahedra), %s: RMS %.2f\n", name.c_str(),
       static_cast<long long>(grid->GetNumberOfCells()),
-      static_cast<long long>(split.GetNumberOfTetrahedra()),
+      static_cast<long long>(pieces),
       parallel ? "parallel" : "perspective", error);
-    Check(split.GetNumberOfTetrahedra() > 0 && error <= 1.5,
+    Check(pieces > 0 && error <= 1.5,
       name + " within 1.5/255 of the reference on the same tetrahedra");
   }
 }

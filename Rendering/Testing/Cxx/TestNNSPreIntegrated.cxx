@@ -13,6 +13,7 @@
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "NNSReferenceImage.h"
+#include "NNSMapperPicture.h"
 #include "NNSRenderScenes.h"
 #include "NNSTestCheck.h"
 
@@ -98,23 +99,6 @@ vtkSmartPointer<vtkUnstructuredGrid> Wavelet(bool tetrahedra)
   return hexahedra;
 }
 
-// The grid's cells as the mapper splits them, for the reference.
-vtkSmartPointer<vtkUnstructuredGrid> SplitCells(vtkUnstructuredGrid* grid)
-{
-  nnsvolume::CellTetrahedra split;
-  split.Build(grid);
-  vtkNew<vtkCellArray> tetrahedra;
-  for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
-  {
-    tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
-  }
-  auto tetrahedral = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  tetrahedral->SetPoints(grid->GetPoints());
-  tetrahedral->SetCells(VTK_TETRA, tetrahedra);
-  tetrahedral->GetPointData()->SetScalars(grid->GetPointData()->GetScalars());
-  return tetrahedral;
-}
-
 // An opacity function over the scalar range [low, high], from points at fractions of it.
 vtkSmartPointer<vtkPiecewiseFunction> Opacity(
   double low, double high, const std::vector<std::pair<double, double>>& points)
@@ -141,24 +125,7 @@ vtkSmartPointer<vtkImageData> Draw(vtkUnstructuredGridVolumeMapper* mapper,
   vtkUnstructuredGrid* grid, vtkVolumeProperty* property, vtkCamera* camera,
   vtkMatrix4x4* model = nullptr)
 {
-  auto renderer = nnsrenderscenes::VolumeRenderer(mapper, grid, property, camera);
-  if (model)
-  {
-    vtkVolume::SafeDownCast(renderer->GetVolumes()->GetItemAsObject(0))->SetUserMatrix(model);
-  }
-  vtkRenderWindow* window = nnsrenderscenes::SharedWindow(Size);
-  window->GetRenderers()->RemoveAllItems();
-  window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  window->RemoveRenderer(renderer);
-  return image;
+  return nnsmapperpicture::Draw(mapper, grid, property, camera, Size, model);
 }
 
 double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
@@ -342,7 +309,7 @@ int TestNNSPreIntegrated(int, char*[])
     auto hexahedra = Wavelet(false);
     auto camera = nnsrenderscenes::SceneCamera(hexahedra, 30, 20, false);
     const auto reference = nnsreference::Render(
-      SplitCells(hexahedra), nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
+      nnsmapperpicture::MapperTetrahedra(hexahedra), nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
     const double error = PreIntegratedError(hexahedra, tent, camera, reference);
     std::printf("hexahedral cells: %.2f\n", error);
     Check(error <= 1.5, "hexahedral cells: pre-integrated within 1.5/255");

@@ -14,6 +14,7 @@
 #include "vtkNNSVisibilitySort.h"
 
 #include "NNSReferenceImage.h"
+#include "NNSMapperPicture.h"
 #include "NNSRenderScenes.h"
 #include "NNSSortedPieces.h"
 #include "NNSTestCheck.h"
@@ -76,35 +77,7 @@ PictureError Compare(vtkImageData* image, const nnsreference::ReferenceImage& re
 PictureError Draw(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
   vtkVolumeProperty* property, vtkCamera* camera, const nnsreference::ReferenceImage& reference)
 {
-  auto renderer = nnsrenderscenes::VolumeRenderer(mapper, grid, property, camera);
-  vtkRenderWindow* window = nnsrenderscenes::SharedWindow(Size);
-  window->GetRenderers()->RemoveAllItems();
-  window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  window->RemoveRenderer(renderer);
-  return Compare(grab->GetOutput(), reference);
-}
-
-// The tetrahedra vtkNNSProjectedTetrahedraMapper draws grid as, as a grid.
-vtkSmartPointer<vtkUnstructuredGrid> MapperTetrahedra(vtkUnstructuredGrid* grid)
-{
-  nnsvolume::CellTetrahedra split;
-  split.Build(grid);
-  vtkNew<vtkCellArray> tetrahedra;
-  for (vtkIdType t = 0; t < split.GetNumberOfTetrahedra(); ++t)
-  {
-    tetrahedra->InsertNextCell(4, split.Tetrahedron(t).data());
-  }
-  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  out->SetPoints(grid->GetPoints());
-  out->SetCells(VTK_TETRA, tetrahedra);
-  out->GetPointData()->SetScalars(grid->GetPointData()->GetScalars());
-  return out;
+  return Compare(nnsmapperpicture::Draw(mapper, grid, property, camera, Size), reference);
 }
 
 void Mesh(const char* file)
@@ -117,7 +90,7 @@ void Mesh(const char* file)
   triangulate->SetInputData(grid);
   triangulate->Update();
   vtkUnstructuredGrid* tetrahedra = triangulate->GetOutput();
-  auto ours = MapperTetrahedra(grid);
+  auto ours = nnsmapperpicture::MapperTetrahedra(grid);
 
   double range[2];
   grid->GetPointData()->GetScalars()->GetRange(range);
