@@ -19,6 +19,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
+#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -394,6 +395,42 @@ inline vtkSmartPointer<vtkRenderer> VolumeRenderer(vtkUnstructuredGridVolumeMapp
   renderer->AddVolume(volume);
   renderer->SetActiveCamera(camera);
   return renderer;
+}
+
+/**
+ * The points of image data joined as VTK_HEXAHEDRON cells (voxel order to hexahedron order),
+ * with its point scalars.
+ */
+inline vtkSmartPointer<vtkUnstructuredGrid> HexahedraOf(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(image->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    points->SetPoint(i, image->GetPoint(i));
+  }
+  auto id = [&](int i, int j, int k) { return i + dims[0] * (j + dims[1] * k); };
+  vtkNew<vtkCellArray> cells;
+  for (int k = 0; k + 1 < dims[2]; ++k)
+  {
+    for (int j = 0; j + 1 < dims[1]; ++j)
+    {
+      for (int i = 0; i + 1 < dims[0]; ++i)
+      {
+        const vtkIdType hex[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k),
+          id(i, j + 1, k), id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
+          id(i, j + 1, k + 1) };
+        cells->InsertNextCell(8, hex);
+      }
+    }
+  }
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(points);
+  grid->SetCells(VTK_HEXAHEDRON, cells);
+  grid->GetPointData()->SetScalars(image->GetPointData()->GetScalars());
+  return grid;
 }
 
 /**

@@ -66,35 +66,7 @@ vtkSmartPointer<vtkImageData> Wavelet()
 // The wavelet's points joined as VTK_HEXAHEDRON cells.
 vtkSmartPointer<vtkUnstructuredGrid> HexahedralWavelet()
 {
-  vtkSmartPointer<vtkImageData> image = Wavelet();
-  int dims[3];
-  image->GetDimensions(dims);
-  vtkNew<vtkPoints> points;
-  points->SetNumberOfPoints(image->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
-  {
-    points->SetPoint(i, image->GetPoint(i));
-  }
-  auto id = [&](int i, int j, int k) { return i + dims[0] * (j + dims[1] * k); };
-  vtkNew<vtkCellArray> cells;
-  for (int k = 0; k + 1 < dims[2]; ++k)
-  {
-    for (int j = 0; j + 1 < dims[1]; ++j)
-    {
-      for (int i = 0; i + 1 < dims[0]; ++i)
-      {
-        const vtkIdType hex[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k),
-          id(i, j + 1, k), id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
-          id(i, j + 1, k + 1) };
-        cells->InsertNextCell(8, hex);
-      }
-    }
-  }
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(points);
-  grid->SetCells(VTK_HEXAHEDRON, cells);
-  grid->GetPointData()->SetScalars(image->GetPointData()->GetScalars());
-  return grid;
+  return nnsrenderscenes::HexahedraOf(Wavelet());
 }
 
 vtkSmartPointer<vtkVolumeProperty> PropertyFor(vtkUnstructuredGrid* grid)

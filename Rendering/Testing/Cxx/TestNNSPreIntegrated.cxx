@@ -67,36 +67,7 @@ vtkSmartPointer<vtkUnstructuredGrid> Wavelet(bool tetrahedra)
   {
     return grid;
   }
-  // The same points as hexahedra (voxel order to hexahedron order).
-  vtkImageData* image = wavelet->GetOutput();
-  int dims[3];
-  image->GetDimensions(dims);
-  auto id = [&](int i, int j, int k) { return i + dims[0] * (j + dims[1] * k); };
-  vtkNew<vtkCellArray> cells;
-  for (int k = 0; k + 1 < dims[2]; ++k)
-  {
-    for (int j = 0; j + 1 < dims[1]; ++j)
-    {
-      for (int i = 0; i + 1 < dims[0]; ++i)
-      {
-        const vtkIdType hex[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k),
-          id(i, j + 1, k), id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
-          id(i, j + 1, k + 1) };
-        cells->InsertNextCell(8, hex);
-      }
-    }
-  }
-  vtkNew<vtkPoints> points;
-  points->SetNumberOfPoints(image->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
-  {
-    points->SetPoint(i, image->GetPoint(i));
-  }
-  auto hexahedra = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  hexahedra->SetPoints(points);
-  hexahedra->SetCells(VTK_HEXAHEDRON, cells);
-  hexahedra->GetPointData()->SetScalars(image->GetPointData()->GetScalars());
-  return hexahedra;
+  return nnsrenderscenes::HexahedraOf(wavelet->GetOutput());
 }
 
 // An opacity function over the scalar range [low, high], from points at fractions of it.
@@ -176,6 +147,44 @@ vtkSmartPointer<vtkCamera> InsideCamera(vtkUnstructuredGrid* grid)
   camera->SetViewAngle(70);
   camera->SetClippingRange(0.01 * size, 3 * size);
   return camera;
+}
+
+// Where pre-integration is not possible: PRE_INTEGRATED_COLOR against PER_FRAGMENT_COLOR, each
+// drawn twice by a mapper that configure sets up; the warnings of both mappers and the number
+// of RGB values that differ between the two pictures.
+struct Fallback
+{
+  int Warnings = 0;
+  int Differing = 0;
+};
+
+template <typename Configure>
+Fallback DrawFallback(vtkUnstructuredGrid* grid, vtkVolumeProperty* property, vtkCamera* camera,
+  Configure configure)
+{
+  Fallback fallback;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&fallback.Warnings);
+  counter->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  vtkSmartPointer<vtkImageData> images[2];
+  for (int m = 0; m < 2; ++m)
+  {
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    mapper->SetColorMethod(m ? vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR
+                             : vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR);
+    configure(mapper);
+    mapper->AddObserver(vtkCommand::WarningEvent, counter);
+    images[m] = Draw(mapper, grid, property, camera);
+    images[m] = Draw(mapper, grid, property, camera);
+  }
+  const auto* a = vtkUnsignedCharArray::SafeDownCast(images[0]->GetPointData()->GetScalars());
+  const auto* b = vtkUnsignedCharArray::SafeDownCast(images[1]->GetPointData()->GetScalars());
+  for (vtkIdType v = 0; v < a->GetNumberOfValues(); ++v)
+  {
+    fallback.Differing += a->GetValue(v) != b->GetValue(v) ? 1 : 0;
+  }
+  return fallback;
 }
 }
 
@@ -354,34 +363,15 @@ int TestNNSPreIntegrated(int, char*[])
     cells->ShallowCopy(grid);
     cells->GetCellData()->AddArray(cellScalars);
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
-    int warnings = 0;
-    vtkNew<vtkCallbackCommand> counter;
-    counter->SetClientData(&warnings);
-    counter->SetCallback(
-      [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
-    vtkSmartPointer<vtkImageData> images[2];
-    for (int m = 0; m < 2; ++m)
-    {
-      vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
-      mapper->SetColorMethod(m ? vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR
-                               : vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR);
-      mapper->SetScalarModeToUseCellFieldData();
-      mapper->SelectScalarArray("cellScalar");
-      mapper->AddObserver(vtkCommand::WarningEvent, counter);
-      images[m] = Draw(mapper, cells, tent, camera);
-      images[m] = Draw(mapper, cells, tent, camera);
-    }
-    const auto* a = vtkUnsignedCharArray::SafeDownCast(images[0]->GetPointData()->GetScalars());
-    const auto* b = vtkUnsignedCharArray::SafeDownCast(images[1]->GetPointData()->GetScalars());
-    int differing = 0;
-    for (vtkIdType v = 0; v < a->GetNumberOfValues(); ++v)
-    {
-      differing += a->GetValue(v) != b->GetValue(v) ? 1 : 0;
-    }
+    const Fallback fallback =
+      DrawFallback(cells, tent, camera, [](vtkNNSProjectedTetrahedraMapper* mapper) {
+        mapper->SetScalarModeToUseCellFieldData();
+        mapper->SelectScalarArray("cellScalar");
+      });
     std::printf("cell scalars: %d warning(s), %d values differ from PER_FRAGMENT_COLOR\n",
-      warnings, differing);
-    Check(warnings == 1, "cell scalars: one warning");
-    Check(differing == 0, "cell scalars: drawn as PER_FRAGMENT_COLOR");
+      fallback.Warnings, fallback.Differing);
+    Check(fallback.Warnings == 1, "cell scalars: one warning");
+    Check(fallback.Differing == 0, "cell scalars: drawn as PER_FRAGMENT_COLOR");
   }
   {
     // More nodes than the fragment shader's uniforms hold (4000; llvmpipe holds about 3200):
@@ -393,32 +383,12 @@ int TestNNSPreIntegrated(int, char*[])
     }
     auto property = nnsrenderscenes::MakeProperty(color, Opacity(low, high, points), unit);
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
-    int warnings = 0;
-    vtkNew<vtkCallbackCommand> counter;
-    counter->SetClientData(&warnings);
-    counter->SetCallback(
-      [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
-    vtkSmartPointer<vtkImageData> images[2];
-    for (int m = 0; m < 2; ++m)
-    {
-      vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
-      mapper->SetColorMethod(m ? vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR
-                               : vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR);
-      mapper->AddObserver(vtkCommand::WarningEvent, counter);
-      images[m] = Draw(mapper, grid, property, camera);
-      images[m] = Draw(mapper, grid, property, camera);
-    }
-    const auto* a = vtkUnsignedCharArray::SafeDownCast(images[0]->GetPointData()->GetScalars());
-    const auto* b = vtkUnsignedCharArray::SafeDownCast(images[1]->GetPointData()->GetScalars());
-    int differing = 0;
-    for (vtkIdType v = 0; v < a->GetNumberOfValues(); ++v)
-    {
-      differing += a->GetValue(v) != b->GetValue(v) ? 1 : 0;
-    }
-    std::printf("4000 nodes: %d warning(s), %d values differ from PER_FRAGMENT_COLOR\n", warnings,
-      differing);
-    Check(warnings == 1, "4000 nodes: one warning");
-    Check(differing == 0, "4000 nodes: drawn as PER_FRAGMENT_COLOR");
+    const Fallback fallback =
+      DrawFallback(grid, property, camera, [](vtkNNSProjectedTetrahedraMapper*) {});
+    std::printf("4000 nodes: %d warning(s), %d values differ from PER_FRAGMENT_COLOR\n",
+      fallback.Warnings, fallback.Differing);
+    Check(fallback.Warnings == 1, "4000 nodes: one warning");
+    Check(fallback.Differing == 0, "4000 nodes: drawn as PER_FRAGMENT_COLOR");
   }
   return nnstest::Result();
 }
