@@ -502,20 +502,11 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       }
     }
   });
-  std::vector<Edge> edges;
-  edges.reserve(shared.size());
-  for (size_t i = 0; i < shared.size(); ++i)
-  {
-    if (direction[i] > 0)
-    {
-      edges.emplace_back(shared[i].A, shared[i].B);
-    }
-    else if (direction[i] < 0)
-    {
-      edges.emplace_back(shared[i].B, shared[i].A);
-    }
-  }
-  statistics.FaceRelations = static_cast<long long>(edges.size());
+  // The face relations become edges after the pair tests, in one allocation with theirs:
+  // meanwhile a byte per shared face is kept instead of an edge (the sort's memory peak).
+  const size_t faceEdges = static_cast<size_t>(
+    std::count_if(direction.begin(), direction.end(), [](std::int8_t d) { return d != 0; }));
+  statistics.FaceRelations = static_cast<long long>(faceEdges);
   timer.Mark("shared-faces");
 
   // Boundary cells.  A ray leaves a cell A through one of its back-facing boundary faces
@@ -838,11 +829,24 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   }
   view.ClearCaches(); // the hulls and facing signs: nothing kept between frames
   timer.Mark("pair-tests");
-  const size_t faceEdges = edges.size();
+  std::vector<Edge> edges;
   edges.reserve(faceEdges +
     static_cast<size_t>(std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) {
       return v != 0;
     }))); // one allocation, not a doubling
+  for (size_t i = 0; i < shared.size(); ++i)
+  {
+    if (direction[i] > 0)
+    {
+      edges.emplace_back(shared[i].A, shared[i].B);
+    }
+    else if (direction[i] < 0)
+    {
+      edges.emplace_back(shared[i].B, shared[i].A);
+    }
+  }
+  direction.clear();
+  direction.shrink_to_fit();
   std::vector<Edge> uncertain;
   for (size_t k = 0; k < pairs.size(); ++k)
   {
