@@ -32,6 +32,11 @@ gtest_discover_tests(NNSVolumeUnitTests
   TEST_PREFIX "NNSVolumeUnit."
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS "NNSVolume;GTest")
+# Every unit test once more, all in one process: a test that changes the process's state
+# (VTK's global warning display, say) fails the tests after it here, where one process per
+# test would hide it.
+add_test(NAME NNSVolumeUnit.AllInOneProcess COMMAND NNSVolumeUnitTests)
+set_tests_properties(NNSVolumeUnit.AllInOneProcess PROPERTIES LABELS "NNSVolume;GTest")
 
 # The same orders in separate processes: STDThread with 1 and 2 threads and the build's
 # default backend (Sequential in ParaView's VTK, TBB in Debian's 9.1) with 2 threads each

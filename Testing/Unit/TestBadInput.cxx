@@ -479,7 +479,10 @@ TEST(BadInput, NonConvexCellsArePiecesInOrder)
           sort->SetInput(test.Grid);
           sort->SetCamera(camera);
           sort->SetDirectionToBackToFront();
-          sort->GlobalWarningDisplayOff();
+          // The split warning is expected: an observer keeps it off the terminal without
+          // GlobalWarningDisplayOff(), which would silence every later test in this process.
+          vtkNew<vtkCallbackCommand> quiet;
+          sort->AddObserver(vtkCommand::WarningEvent, quiet);
           sort->InitTraversal();
           EXPECT_EQ(sort->GetNumberOfSkippedCells(), 0) << test.Name;
           EXPECT_EQ(sort->GetNumberOfSortedCells(), n) << test.Name;
