@@ -292,6 +292,30 @@ class CommandLine(unittest.TestCase):
         true = [float(line.split(", ")[-1].split("/")[0]) for line in out.splitlines() if "RMS" in line]
         self.assertLess(true[1], true[0])
 
+    def test_compare_with_cell_scalars(self):
+        # Cell scalars: the vertex model is the true picture, so both references are one (the
+        # two RMS figures of each line agree), and -q keeps the mapper's fallback warning off
+        # stderr in the comparison's second render too.
+        wavelet = vtk.vtkRTAnalyticSource()
+        wavelet.SetWholeExtent(-3, 3, -3, 3, -3, 3)
+        to_cells = vtk.vtkPointDataToCellData()
+        to_cells.SetInputConnection(wavelet.GetOutputPort())
+        to_cells.PassPointDataOff()
+        tetrahedra = vtk.vtkDataSetTriangleFilter()
+        tetrahedra.SetInputConnection(to_cells.GetOutputPort())
+        tetrahedra.Update()
+        output = self.path("compare-cells.png")
+        code, out, err = run("render", self.write(tetrahedra.GetOutput(), "cells.vtu"), "--compare",
+                             "--size", "80", "80", "-o", output, "-q")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(err.strip(), "")
+        self.assertEqual(read_png(output).shape[:2], (80, 400))
+        lines = [line for line in out.splitlines() if "RMS" in line]
+        self.assertEqual(len(lines), 2)
+        for line in lines:
+            vertex, true = (part.split("RMS")[-1].split("/")[0] for part in line.split(", "))
+            self.assertEqual(float(vertex), float(true), line)
+
     # ------------------------------------------------------------------ what a new user tried
     def assertOneLineError(self, code, err, message, label=""):
         self.assertNotEqual(code, 0, f"{label}: {err}")

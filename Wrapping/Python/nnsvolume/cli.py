@@ -614,6 +614,7 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     times) -- all of the same tetrahedra (VTK's tetrahedralisation of the grid), so that they
     show one volume; each renderer's RMS error against both references is printed."""
     import numpy as np
+    from vtkmodules.vtkCommonCore import vtkCommand
     from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
     from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLProjectedTetrahedraMapper
 
@@ -624,7 +625,11 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     tetrahedralise.TetrahedraOnlyOn()
     tetrahedralise.Update()
     tets = tetrahedralise.GetOutput()
-    warning = reference_warning(tets.GetNumberOfCells(), args.size, references=2)
+    # Cell scalars are constant in each cell: the vertex model is then the true picture, and
+    # one reference serves as both.
+    cell_scalars = kind == "cell"
+    warning = reference_warning(tets.GetNumberOfCells(), args.size,
+                                references=1 if cell_scalars else 2)
     if warning and not args.quiet:
         print(f"nnsvolume: warning: {warning}", file=sys.stderr)
     stock, _camera = _render_with(vtkOpenGLProjectedTetrahedraMapper(), tets, prop, args, kind,
@@ -633,18 +638,21 @@ def _compare(args, grid, prop, kind, name, camera, mapper):
     ours_mapper.SetOpacityMethod(mapper.GetOpacityMethod())
     ours_mapper.SetColorMethod(mapper.GetColorMethod())
     ours_mapper.SetVisibilitySort(mapper.GetVisibilitySort())
+    # Its warnings are the main render's, already reported once (or silenced by -q): kept off
+    # the terminal instead of printed again as VTK's raw log lines.
+    ours_mapper.AddObserver(vtkCommand.WarningEvent, lambda *_: None)
     ours, _camera = _render_with(ours_mapper, tets, prop, args, kind, name)
 
     def reference(label, along_rays):
         bar = _Progress(label, not args.quiet)
         return reference_image(tets, prop, camera, size=tuple(args.size),
                                background=args.background, array=name,
-                               cell_data=(kind == "cell"), with_coverage=True,
+                               cell_data=cell_scalars, with_coverage=True,
                                along_rays=along_rays, progress=bar.show)
 
     vertex, coverage = reference("exact reference", False)
-    # Cell scalars are constant in each cell: the vertex model is then the true picture.
-    true, true_coverage = reference("true transfer functions", True)
+    true, true_coverage = ((vertex, coverage) if cell_scalars
+                           else reference("true transfer functions", True))
     methods = f"{mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}"
     for label, panel in (("VTK stock (vtkOpenGLProjectedTetrahedraMapper)", stock),
                          (f"nnsvolume ({methods})", ours)):
