@@ -582,8 +582,9 @@ class Helpers(unittest.TestCase):
         self.assertGreater(nnsvolume.rms_error(np.zeros_like(pixels), reference, coverage), 20)
 
     def test_vertex_values_match_vtks_evaluation(self):
-        """The reference's table lookup of the transfer functions at the vertices gives what
-        VTK's GetColor and GetValue give, value by value (NaN included)."""
+        """The reference's transfer-function values at the vertices (one evaluation per
+        distinct value) are what VTK's GetColor and GetValue give, value by value (NaN
+        included)."""
         from nnsvolume.scene import _vertex_values
         grid, _camera = wavelet_scene()
         prop = nnsvolume.scene.make_volume(grid, unit_distance=0.7).GetProperty()

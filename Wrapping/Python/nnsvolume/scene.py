@@ -240,25 +240,16 @@ def _transfer_tables(volume_property, low, high, size=65537):
 
 
 def _vertex_values(volume_property, values):
-    """The colour (n x 3) and extinction (n) of the transfer functions at each of ``values``,
-    interpolated in a table of 2^16 + 1 samples of VTK's evaluation over their finite range
-    (exact at the samples; VTK evaluates the NaN and infinite ones itself)."""
-    finite = np.isfinite(values)
-    colours = np.zeros((len(values), 3))
-    tau = np.zeros(len(values))
-    if finite.any():
-        low, high = float(values[finite].min()), float(values[finite].max())
-        grid_x, colour_table, tau_table = _transfer_tables(volume_property, low, high)
-        for c in range(3):
-            colours[finite, c] = np.interp(values[finite], grid_x, colour_table[:, c])
-        tau[finite] = np.interp(values[finite], grid_x, tau_table)
+    """The colour (n x 3) and extinction (n) of the transfer functions at each of ``values``:
+    VTK's own evaluation, once per distinct value (exact: interpolating a table of samples
+    would blur a step in a function for the vertices near it)."""
+    distinct, inverse = np.unique(values, return_inverse=True)
     colour_tf = volume_property.GetRGBTransferFunction()
     opacity_tf = volume_property.GetScalarOpacity()
     unit = volume_property.GetScalarOpacityUnitDistance() or 1.0
-    for i in np.nonzero(~finite)[0]:  # rare: evaluated one by one
-        colours[i] = colour_tf.GetColor(values[i])
-        tau[i] = max(opacity_tf.GetValue(values[i]), 0.0) / unit
-    return colours, tau
+    colours = np.array([colour_tf.GetColor(v) for v in distinct]).reshape(-1, 3)
+    tau = np.array([max(opacity_tf.GetValue(v), 0.0) for v in distinct]) / unit
+    return colours[inverse], tau[inverse]
 
 
 def _along_rays(volume_property, values, s0, s1, span, chunk=200000):
