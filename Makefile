@@ -6,7 +6,7 @@
 #   make install   installs into /usr/local, or PREFIX=... (also on an existing build)
 #   make test-vtk91  builds and tests against Debian's plain VTK 9.1 (part of make test)
 #   make test-sanitize  the whole suite with AddressSanitizer + UBSan (build-asan/)
-#   make test-fuzz   replays the fuzz corpus, then fuzzes the sort FUZZ_SECONDS (build-fuzz/)
+#   make test-fuzz   replays the fuzz corpus, then fuzzes the sort FUZZ_RUNS inputs (build-fuzz/)
 #
 # Debian's VTK and ParaView are built for X only (no OSMesa, no EGL), so every render, in
 # the tests too, runs on Mesa's llvmpipe inside an Xvfb server: each command below that
@@ -85,12 +85,16 @@ test-sanitize: deps
 
 # libFuzzer on the sort (Testing/Fuzz/FuzzSort.cxx), our code built by Clang with ASan and
 # UBSan; only the harness and the Sorting module are built.  The corpus in the repository
-# is replayed first (every seed must pass), then the fuzzer runs FUZZ_SECONDS on a scratch
-# copy of it, so new inputs never land in the source tree.  Any crash, leak, UBSan report,
+# is replayed first (every seed must pass), then the fuzzer runs FUZZ_RUNS inputs from
+# FUZZ_SEED on a scratch copy of it, so new inputs never land in the source tree.  Any crash, leak, UBSan report,
 # broken check (abort), timeout or out-of-memory fails the target; the input is left in
 # $(FUZZ_DIR)/findings/.
 FUZZ_DIR := build-fuzz
-FUZZ_SECONDS ?= 60
+# The run is reproducible: a fixed seed and a fixed number of inputs (FUZZ_SECONDS only
+# caps it).  FUZZ_SEED=0 FUZZ_RUNS=-1 FUZZ_SECONDS=600 make test-fuzz explores at random.
+FUZZ_SEED ?= 1
+FUZZ_RUNS ?= 25000
+FUZZ_SECONDS ?= 300
 FUZZ_JOBS ?= 2
 FUZZ_HARNESS := $(FUZZ_DIR)/Testing/Fuzz/NNSVolumeFuzzSort
 FUZZ_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0 \
@@ -112,7 +116,8 @@ test-fuzz: fuzz-deps
 	rm -rf $(FUZZ_DIR)/corpus $(FUZZ_DIR)/findings
 	mkdir -p $(FUZZ_DIR)/corpus $(FUZZ_DIR)/findings
 	cp Testing/Fuzz/corpus/* $(FUZZ_DIR)/corpus/
-	$(FUZZ_ENV) $(FUZZ_HARNESS) $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) \
+	$(FUZZ_ENV) $(FUZZ_HARNESS) $(FUZZ_FLAGS) -seed=$(FUZZ_SEED) -runs=$(FUZZ_RUNS) \
+	  -max_total_time=$(FUZZ_SECONDS) \
 	  -artifact_prefix=$(CURDIR)/$(FUZZ_DIR)/findings/ $(FUZZ_DIR)/corpus
 
 # PREFIX on an existing build tree too: the tree is configured again for it (the

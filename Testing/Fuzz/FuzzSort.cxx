@@ -48,6 +48,12 @@
 #include <utility>
 #include <vector>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace
 {
 // Small enough that each input sorts in milliseconds: NNS_LIST is quadratic or worse.
@@ -420,8 +426,53 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadSoup(ByteReader& in)
 //------------------------------------------------------------------------------
 // The .vtu modes.  The reader parses whatever it is given; inputs it cannot read give an
 // empty output.
+//
+// VTK's reader (9.1 to 9.5) walks a polyhedron's face stream without bounds checks
+// (vtkXMLUnstructuredDataReader::ReadFaceArray): a "faces" array whose counts run past its
+// end is read out of bounds and may crash it.  That is VTK's bug, not the sort's; the
+// command line guards against it by reading such files in a child process first
+// (nnsvolume/cli.py, _read_in_child), and so does the harness: a text with a
+// "faceoffsets" array is read in a child first, and not sorted if the child dies.
+bool ReaderSurvives(const std::string& text)
+{
+  if (text.find("faceoffsets") == std::string::npos)
+  {
+    return true;
+  }
+  std::fflush(nullptr);
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    // The child's crash is an answer, not a finding: no sanitizer report, no artifact.
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 2);
+    struct sigaction crashed = {};
+    crashed.sa_handler = [](int) { _exit(2); };
+    for (int signal : { SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT })
+    {
+      sigaction(signal, &crashed, nullptr);
+    }
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->ReadFromInputStringOn();
+    reader->SetInputString(text);
+    reader->Update();
+    _exit(0);
+  }
+  int status = 0;
+  return child > 0 && waitpid(child, &status, 0) == child && WIFEXITED(status) &&
+    WEXITSTATUS(status) == 0;
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> ReadVTU(const std::string& text)
 {
+  if (!ReaderSurvives(text))
+  {
+    if (Verbose())
+    {
+      std::fprintf(stderr, "VTK's reader crashed on this text (in a child): not sorted\n");
+    }
+    return nullptr;
+  }
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->ReadFromInputStringOn();
   reader->SetInputString(text);

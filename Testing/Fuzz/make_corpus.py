@@ -263,6 +263,10 @@ def seeds():
     # (262 faces), which the sort refuses with its reason.
     s["vtu-large-polyhedra-raw"] = vtu(large_polyhedra(72, 2), vector=(1, 2, 1.5))
     s["vtu-polyhedron-too-large-raw"] = vtu(large_polyhedra(260, 1))
+    # A face count that runs far past the faces array: VTK's reader walks it without bounds
+    # and crashes (the harness reads such texts in a child first: ReaderSurvives).
+    s["vtu-reader-face-count-overrun-raw"] = vtu(piece(
+        TET, [0, 1, 2, 3], [4], [42], [100000000] + cube_faces[1:17], [17]))
     return s
 
 

@@ -73,6 +73,22 @@ class CommandLine(unittest.TestCase):
             data = handle.read()
         with open(cls.path("truncated.vtu"), "wb") as handle:
             handle.write(data[: len(data) // 2])
+        # A polyhedron whose face count runs far past its faces array: VTK's XML reader
+        # walks it without bounds and crashes (read in a child first: cli._read_in_child).
+        with open(cls.path("face-overrun.vtu"), "w") as handle:
+            handle.write(
+                '<?xml version="1.0"?>\n<VTKFile type="UnstructuredGrid" version="1.0" '
+                'byte_order="LittleEndian" header_type="UInt64">\n<UnstructuredGrid>\n'
+                '<Piece NumberOfPoints="4" NumberOfCells="1">\n<Points><DataArray '
+                'type="Float64" NumberOfComponents="3" format="ascii">0 0 0 1 0 0 0 1 0 0 0 1'
+                '</DataArray></Points>\n<Cells>\n'
+                '<DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3</DataArray>\n'
+                '<DataArray type="Int64" Name="offsets" format="ascii">4</DataArray>\n'
+                '<DataArray type="UInt8" Name="types" format="ascii">42</DataArray>\n'
+                '<DataArray type="Int64" Name="faces" format="ascii">100000000 3 0 1 2 3 0 1 3 '
+                '3 0 2 3 3 1 2 3</DataArray>\n'
+                '<DataArray type="Int64" Name="faceoffsets" format="ascii">17</DataArray>\n'
+                '</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n')
 
     @classmethod
     def path(cls, name):
@@ -125,6 +141,7 @@ class CommandLine(unittest.TestCase):
             self.folder: "is a folder",
             self.path("noise.vtu"): "not a valid",
             self.path("truncated.vtu"): "could be read",
+            self.path("face-overrun.vtu"): "VTK's reader crashed on it",
         }
         for name, message in cases.items():
             code, _out, err, _output = self.render(name)

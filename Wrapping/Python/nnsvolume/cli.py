@@ -121,6 +121,46 @@ def _read_meshio(path):
     return grid
 
 
+def _may_have_polyhedra(path, extension):
+    """Whether the XML file may hold polyhedra (a "faceoffsets" array).  A .pvtu or .vtm
+    names other files, which may: both count as may."""
+    if extension != ".vtu":
+        return True
+    import mmap
+    with open(path, "rb") as handle:
+        if os.path.getsize(path) == 0:
+            return False
+        with mmap.mmap(handle.fileno(), 0, access=mmap.ACCESS_READ) as data:
+            return data.find(b"faceoffsets") >= 0
+
+
+def _read_in_child(reader, path):
+    """Read the file once in a child process first.  VTK's XML reader (9.1 to 9.5) walks a
+    polyhedron's face stream without bounds checks
+    (vtkXMLUnstructuredDataReader::ReadFaceArray): a corrupt "faces" array crashes it.  A
+    crash in the child is reported as a one-line error; the parent then reads the file
+    knowing it is safe.  Only files that may hold polyhedra pay for the second read."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    child = os.fork()
+    if child == 0:
+        code = 1
+        try:
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, 1)
+            os.dup2(devnull, 2)
+            reader.Update()
+            code = 0
+        finally:
+            os._exit(code)
+    _pid, status = os.waitpid(child, 0)
+    if os.WIFSIGNALED(status):
+        import signal
+        raise UserError(f"{path}: could not be read: VTK's reader crashed on it "
+                        f"({signal.Signals(os.WTERMSIG(status)).name}; a corrupt "
+                        "polyhedron face array?)")
+
+
 def read_grid(path):
     """Read an unstructured grid from any format VTK reads (merged when in pieces)."""
     from vtkmodules.vtkIOLegacy import vtkDataSetReader
@@ -163,6 +203,8 @@ def read_grid(path):
         if extension != ".vtk" and not reader.CanReadFile(path):
             raise UserError(f"{path}: not a valid {extension} file")
     reader.SetFileName(path)
+    if extension in (".vtu", ".pvtu", ".vtm") and _may_have_polyhedra(path, extension):
+        _read_in_child(reader, path)
     from vtkmodules.vtkCommonCore import vtkCommand
     failed = []
     observer = reader.AddObserver(vtkCommand.ErrorEvent, lambda *_: failed.append(True))
