@@ -33,7 +33,11 @@
 #include "vtkUnstructuredGridBase.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#if __has_include("vtk_glad.h")
+#include "vtk_glad.h" // VTK 9.4 and later load OpenGL through glad
+#else
 #include "vtk_glew.h"
+#endif
 
 // The shaders, from Rendering/glsl/ (vtk_encode_string).
 #include "vtkNNSAverageTransparency.h"

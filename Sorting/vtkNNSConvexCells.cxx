@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSConvexCells.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkDataSet.h"
 #include "vtkIdList.h"
@@ -258,6 +259,78 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
   return CellDefect::None;
 }
 
+//------------------------------------------------------------------------------
+// VTK 9.4 moved polyhedron faces from one id array of streams (GetFaces(), indexed by
+// GetFaceLocations()) into two cell arrays: GetPolyhedronFaces() holds every face's point
+// ids, GetPolyhedronFaceLocations() each cell's face ids.
+bool PolyhedronFaceStream(
+  vtkUnstructuredGrid* grid, vtkIdType cellId, std::vector<vtkIdType>& stream)
+{
+  stream.clear();
+#if NNSVOLUME_VTK_CELL_ARRAY_FACES
+  vtkCellArray* faces = grid->GetPolyhedronFaces();
+  vtkCellArray* locations = grid->GetPolyhedronFaceLocations();
+  if (!faces || !locations || cellId < 0 || cellId >= locations->GetNumberOfCells())
+  {
+    return false;
+  }
+  vtkIdType nfaces = 0;
+  const vtkIdType* faceIds = nullptr;
+  vtkNew<vtkIdList> faceIdList;
+  locations->GetCellAtId(cellId, nfaces, faceIds, faceIdList);
+  if (nfaces <= 0)
+  {
+    return false;
+  }
+  std::vector<vtkIdType> ids(faceIds, faceIds + nfaces);
+  stream.push_back(nfaces);
+  vtkNew<vtkIdList> pointIdList;
+  for (const vtkIdType face : ids)
+  {
+    if (face < 0 || face >= faces->GetNumberOfCells())
+    {
+      stream.clear();
+      return false;
+    }
+    vtkIdType nv = 0;
+    const vtkIdType* pts = nullptr;
+    faces->GetCellAtId(face, nv, pts, pointIdList);
+    stream.push_back(nv);
+    stream.insert(stream.end(), pts, pts + nv);
+  }
+  return true;
+#else
+  // The stream must lie inside the face array: VTK does not check the face locations a
+  // grid is given (SetCells(), a .vtu file), and GetFaceStream() reads before the array
+  // for a location of -1.  Found by the fuzzer (Testing/Fuzz).
+  vtkIdTypeArray* faceArray = grid->GetFaces();
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  if (!faceArray || !locations || cellId < 0 || cellId >= locations->GetNumberOfValues())
+  {
+    return false;
+  }
+  const vtkIdType begin = locations->GetValue(cellId);
+  const vtkIdType size = faceArray->GetNumberOfValues();
+  if (begin < 0 || begin >= size)
+  {
+    return false;
+  }
+  const vtkIdType* all = faceArray->GetPointer(0);
+  const vtkIdType nfaces = all[begin];
+  vtkIdType at = begin + 1;
+  for (vtkIdType f = 0; f < nfaces; ++f)
+  {
+    if (at >= size || all[at] < 0 || all[at] > size - at - 1)
+    {
+      return false;
+    }
+    at += all[at] + 1;
+  }
+  stream.assign(all + begin, all + at);
+  return nfaces > 0;
+#endif
+}
+
 /**
  * A polyhedron's faces in local indices, consistently oriented.  BadFaces unless the face
  * list is a closed, orientable surface over the cell's points: every face has at least
@@ -268,22 +341,15 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
 CellDefect ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, const vtkIdType* pts,
   vtkIdType npts, PolyShape& poly)
 {
-  // The stream must lie inside the face array: VTK does not check the face locations a
-  // grid is given (SetCells(), a .vtu file), and GetFaceStream() reads before the array
-  // for a location of -1.  Found by the fuzzer (Testing/Fuzz).
-  vtkIdTypeArray* faceArray = grid->GetFaces();
-  vtkIdTypeArray* locations = grid->GetFaceLocations();
-  if (!faceArray || !locations || cellId >= locations->GetNumberOfValues() ||
-    locations->GetValue(cellId) < 0 ||
-    locations->GetValue(cellId) >= faceArray->GetNumberOfValues())
+  std::vector<vtkIdType>& faceStream = poly.Stream;
+  if (!PolyhedronFaceStream(grid, cellId, faceStream))
   {
     return CellDefect::BadFaces;
   }
-  const vtkIdType* streamEnd = faceArray->GetPointer(0) + faceArray->GetNumberOfValues();
-  vtkIdType nfaces = 0;
-  const vtkIdType* stream = nullptr;
-  grid->GetFaceStream(cellId, nfaces, stream);
-  if (!stream || nfaces < 4)
+  const vtkIdType* stream = faceStream.data();
+  const vtkIdType* streamEnd = stream + faceStream.size();
+  const vtkIdType nfaces = *stream++;
+  if (nfaces < 4)
   {
     return CellDefect::BadFaces;
   }
@@ -584,7 +650,7 @@ CellDefect CellChecker::Check(vtkIdType cellId)
 }
 
 //------------------------------------------------------------------------------
-void SplitCell(const CellChecker& checker, vtkDataSet* input, vtkIdType cellId,
+void SplitCell(const CellChecker& checker, vtkDataSet* input, vtkIdType vtkNotUsed(cellId),
   std::vector<std::array<vtkIdType, 4>>& tetrahedra, bool anyApex)
 {
   const CellShape* shape = checker.Shape;
@@ -605,14 +671,14 @@ void SplitCell(const CellChecker& checker, vtkDataSet* input, vtkIdType cellId,
       }
     }
   }
-  else if (auto grid = vtkUnstructuredGrid::SafeDownCast(input))
+  else if (vtkUnstructuredGrid::SafeDownCast(input))
   {
-    // The face stream as given (CellChecker has checked it, and oriented it in Poly).
-    vtkIdType nfaces = 0;
-    const vtkIdType* stream = nullptr;
-    grid->GetFaceStream(cellId, nfaces, stream);
+    // The face stream as given (CellChecker has read and checked it, and oriented it in
+    // Poly).
     const PolyShape& poly = checker.Poly;
-    for (vtkIdType f = 0; stream && f < nfaces; ++f)
+    const vtkIdType* stream = poly.Stream.empty() ? nullptr : poly.Stream.data();
+    const vtkIdType nfaces = stream ? *stream++ : 0;
+    for (vtkIdType f = 0; f < nfaces; ++f)
     {
       const vtkIdType nv = *stream++;
       faces.emplace_back(stream, stream + nv);

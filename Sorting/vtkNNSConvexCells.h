@@ -21,6 +21,14 @@
 #include "vtkIdList.h" // For vtkNew<vtkIdList>
 #include "vtkNew.h"    // For vtkNew
 #include "vtkType.h"
+#include "vtkVersionMacros.h" // For VTK_MAJOR_VERSION, VTK_MINOR_VERSION
+
+// Polyhedron faces are kept in vtkCellArrays since VTK 9.4 (PolyhedronFaceStream).
+#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 4)
+#define NNSVOLUME_VTK_CELL_ARRAY_FACES 1
+#else
+#define NNSVOLUME_VTK_CELL_ARRAY_FACES 0
+#endif
 
 #include <algorithm>
 #include <array>
@@ -71,7 +79,18 @@ struct PolyShape
   std::vector<int> FaceOffsets;
   std::vector<int> FaceVertices;
   std::vector<int> Edges;
+  std::vector<vtkIdType> Stream; // the face stream as the grid gives it (PolyhedronFaceStream)
 };
+
+/**
+ * The face stream of polyhedron `cellId` in VTK's legacy layout -- the number of faces, then
+ * for each face its number of points and its point ids -- read only inside the grid's face
+ * arrays, from either form VTK has kept them in (one id array before VTK 9.4, two cell
+ * arrays since).  False, with an empty stream, when the cell has no stream or its stream
+ * runs out of the arrays.
+ */
+NNSVOLUMESORTING_EXPORT bool PolyhedronFaceStream(
+  vtkUnstructuredGrid* grid, vtkIdType cellId, std::vector<vtkIdType>& stream);
 
 /// Why a cell cannot be sorted (None: it can), in the order the checks are made.
 enum class CellDefect

@@ -464,6 +464,7 @@ inline OracleResult CountViolations(vtkUnstructuredGrid* grid, vtkCamera* camera
     vtkNew<vtkIdList> ids;
     std::vector<vtkIdType> cellPoints;
     std::vector<std::vector<vtkIdType>> faces;
+    vtkNew<vtkIdList> streamIds;
     for (vtkIdType cellId = 0; cellId < numCells; ++cellId)
     {
       const int type = grid->GetCellType(cellId);
@@ -472,10 +473,11 @@ inline OracleResult CountViolations(vtkUnstructuredGrid* grid, vtkCamera* camera
       bool valid = true;
       if (type == VTK_POLYHEDRON)
       {
-        vtkIdType numFaces = 0;
-        const vtkIdType* stream = nullptr;
-        grid->GetFaceStream(cellId, numFaces, stream);
-        if (!stream || numFaces < 4)
+        // GetFaceStream(id, vtkIdList*) is the one face stream call of VTK 9.1 to 9.7.
+        grid->GetFaceStream(cellId, streamIds);
+        const vtkIdType* stream = streamIds->GetPointer(0);
+        const vtkIdType numFaces = streamIds->GetNumberOfIds() > 0 ? *stream++ : 0;
+        if (numFaces < 4)
         {
           continue;
         }

@@ -260,7 +260,7 @@ TEST(BadInput, BadCellsAreSkippedWithTheirReason)
     const std::string& w = s.Warnings[0];
     const std::string skipped =
       "Skipped 21 of " + std::to_string(good + bad) + " cells: ";
-    for (const std::string reason : { skipped, std::string("6 not linear 3-D cells"),
+    for (const std::string& reason : { skipped, std::string("6 not linear 3-D cells"),
            std::string("3 with point ids out of range"),
            std::string("6 polyhedra with a bad face list"),
            std::string("2 with NaN or infinite coordinates"),

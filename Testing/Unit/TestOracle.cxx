@@ -75,9 +75,10 @@ std::vector<std::vector<vtkIdType>> CellFaces(vtkUnstructuredGrid* grid, vtkIdTy
   std::vector<std::vector<vtkIdType>> faces;
   if (grid->GetCellType(cellId) == VTK_POLYHEDRON)
   {
-    vtkIdType numFaces = 0;
-    const vtkIdType* stream = nullptr;
-    grid->GetFaceStream(cellId, numFaces, stream);
+    vtkNew<vtkIdList> streamIds;
+    grid->GetFaceStream(cellId, streamIds);
+    const vtkIdType* stream = streamIds->GetPointer(0);
+    const vtkIdType numFaces = streamIds->GetNumberOfIds() > 0 ? *stream++ : 0;
     for (vtkIdType f = 0; f < numFaces; ++f)
     {
       const vtkIdType count = *stream++;

@@ -19,7 +19,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#if __has_include("vtk_glad.h")
+#include "vtk_glad.h" // VTK 9.4 and later load OpenGL through glad
+#else
 #include "vtk_glew.h"
+#endif
 
 #include <array>
 #include <cstdio>
