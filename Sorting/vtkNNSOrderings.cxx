@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSOrderings.h"
 
+#include "vtkMath.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkTimerLog.h"
@@ -441,22 +442,35 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
 }
 
 //------------------------------------------------------------------------------
-void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdType>& order,
-  OrderingStatistics& statistics)
+namespace
 {
-  const vtkIdType n = cells.GetNumberOfCells();
-  using Edge = std::pair<std::int32_t, std::int32_t>; // first must be drawn before second
-  PhaseTimer timer;
+// GraphOrder's phases.  Each frees what the next does not need, in the order that keeps the
+// sort's memory peak where the README's memory table says it is.
+using Edge = std::pair<std::int32_t, std::int32_t>;     // first must be drawn before second
+using CellPair = std::pair<std::int32_t, std::int32_t>; // indices into the boundary cells
 
-  // Face neighbours: the shared face's plane separates them; the one on the eye's side is
-  // in front.  A face seen edge-on orders nothing.  Nor does a face wholly behind the eye
-  // (perspective, the eye inside the grid): no viewing ray crosses it, and the relation
-  // across such faces -- the order along rays pointing backwards -- can close cycles with
-  // the one in front that would cost a visible pair its order when broken.
+// Cells wholly behind the eye plane are not seen.
+bool InFront(const ScreenView& view, vtkIdType point)
+{
+  return view.Point(point)[2] > -HUGE_VAL;
+}
+
+/**
+ * Face neighbours: the shared face's plane separates them; the one on the eye's side is in
+ * front (+1: B in front, A drawn first; -1: the other way; 0: no relation).  A face seen
+ * edge-on orders nothing.  Nor does a face wholly behind the eye (perspective, the eye
+ * inside the grid): no viewing ray crosses it, and the relation across such faces -- the
+ * order along rays pointing backwards -- can close cycles with the one in front that would
+ * cost a visible pair its order when broken.  Returns the number of relations.  A byte per
+ * shared face is kept until the edges are made, after the pair tests, instead of an edge
+ * (the sort's memory peak).
+ */
+size_t SharedFaceDirections(
+  const ConvexCells& cells, const ScreenView& view, std::vector<std::int8_t>& direction)
+{
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
-  std::vector<std::int8_t> direction(shared.size(), 0);
+  direction.assign(shared.size(), 0);
   const double* model = view.Model.data();
-  auto inFront = [&view](vtkIdType point) { return view.Point(point)[2] > -HUGE_VAL; };
   vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
@@ -465,7 +479,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
         const int* local;
         const int nv = cells.FaceVertices(shared[i].A, shared[i].FaceOfA, local);
         const auto* ids = cells.Points(shared[i].A);
-        if (std::none_of(local, local + nv, [&](int k) { return inFront(ids[k]); }))
+        if (std::none_of(local, local + nv, [&](int k) { return InFront(view, ids[k]); }))
         {
           continue;
         }
@@ -475,26 +489,22 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       {
         continue;
       }
-      double facing, scale;
+      double toEye[3];
       if (view.Parallel)
       {
-        facing = -(normal[0] * view.Direction[0] + normal[1] * view.Direction[1] +
-          normal[2] * view.Direction[2]);
-        scale = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]) *
-          std::sqrt(view.Direction[0] * view.Direction[0] + view.Direction[1] * view.Direction[1] +
-            view.Direction[2] * view.Direction[2]);
+        toEye[0] = -view.Direction[0];
+        toEye[1] = -view.Direction[1];
+        toEye[2] = -view.Direction[2];
       }
       else
       {
-        const double v[3] = { view.Eye[0] - centroid[0], view.Eye[1] - centroid[1],
-          view.Eye[2] - centroid[2] };
-        facing = normal[0] * v[0] + normal[1] * v[1] + normal[2] * v[2];
-        scale = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]) *
-          std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        vtkMath::Subtract(view.Eye, centroid, toEye);
       }
+      const double facing = vtkMath::Dot(normal, toEye);
+      const double scale = vtkMath::Norm(normal) * vtkMath::Norm(toEye);
       if (facing > 1e-12 * scale)
       {
-        direction[i] = 1; // the eye is on B's side: B in front, A first
+        direction[i] = 1;
       }
       else if (facing < -1e-12 * scale)
       {
@@ -502,29 +512,31 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       }
     }
   });
-  // The face relations become edges after the pair tests, in one allocation with theirs:
-  // meanwhile a byte per shared face is kept instead of an edge (the sort's memory peak).
-  const size_t faceEdges = static_cast<size_t>(
+  return static_cast<size_t>(
     std::count_if(direction.begin(), direction.end(), [](std::int8_t d) { return d != 0; }));
-  statistics.FaceRelations = static_cast<long long>(faceEdges);
-  timer.Mark("shared-faces");
+}
 
-  // Boundary cells.  A ray leaves a cell A through one of its back-facing boundary faces
-  // (an exit) and, past a cavity or across a sliding interface, enters a cell B through
-  // one of B's front-facing boundary faces (an entry) lying behind the exit.  So the
-  // paper's tests are needed only on the cell pairs of an exit and an entry whose screen
-  // boxes overlap, the entry reaching behind the exit; they are found through a uniform
-  // grid of screen bins.  A face with a vertex behind the eye has no screen box: its cell
-  // is compared with every other boundary cell.
-  struct BoundaryFace : ScreenView::Extent
-  {
-    std::int32_t Cell = -1;
-    std::int32_t Index = -1; // of Cell in boundaryCells
-    std::uint8_t Exit = 1, Entry = 1;
-  };
-  std::vector<BoundaryFace> faces;
-  std::vector<std::int32_t> unboxed;
-  std::vector<std::int32_t> boundaryCells;
+/// A boundary face's screen box, and whether rays may leave (Exit) or enter (Entry) by it.
+struct BoundaryFace : ScreenView::Extent
+{
+  std::int32_t Cell = -1;  // index of the face's cell in the boundary cells
+  std::uint8_t Exit = 1, Entry = 1;
+};
+
+/**
+ * Boundary cells.  A ray leaves a cell A through one of its back-facing boundary faces (an
+ * exit) and, past a cavity or across a sliding interface, enters a cell B through one of
+ * B's front-facing boundary faces (an entry) lying behind the exit.  So the paper's tests
+ * are needed only on the cell pairs of an exit and an entry whose screen boxes overlap, the
+ * entry reaching behind the exit (ScreenBins).  A face with a vertex behind the eye has no
+ * screen box: its cell is "unboxed", compared with every other boundary cell, and its faces
+ * are left out of `faces`.
+ */
+void CollectBoundaryFaces(const ConvexCells& cells, const ScreenView& view,
+  std::vector<BoundaryFace>& faces, std::vector<std::int32_t>& boundaryCells,
+  std::vector<std::uint8_t>& isUnboxed)
+{
+  const vtkIdType n = cells.GetNumberOfCells();
   for (vtkIdType c = 0; c < n; ++c)
   {
     if (!cells.IsBoundary(c))
@@ -532,15 +544,17 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       continue;
     }
     // A cell wholly behind the eye is not seen: any order will do.
+    const ConvexCells::PointId* ids = cells.Points(c);
     if (!view.Parallel &&
-      std::none_of(cells.Points(c), cells.Points(c) + cells.NumberOfPoints(c), inFront))
+      std::none_of(ids, ids + cells.NumberOfPoints(c), [&](vtkIdType p) { return InFront(view, p); }))
     {
       continue;
     }
+    const auto index = static_cast<std::int32_t>(boundaryCells.size());
     boundaryCells.push_back(static_cast<std::int32_t>(c));
+    const size_t firstFace = faces.size();
     const FacePlane* planes = cells.Planes(c);
-    const ConvexCells::PointId* ids = cells.Points(c);
-    bool behind = false;
+    bool behind = view.Extents[c].BehindEye;
     for (int f = 0; f < cells.NumberOfFaces(c); ++f)
     {
       if (!cells.IsBoundaryFace(c, f))
@@ -548,8 +562,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
         continue;
       }
       BoundaryFace face;
-      face.Cell = static_cast<std::int32_t>(c);
-      face.Index = static_cast<std::int32_t>(boundaryCells.size() - 1);
+      face.Cell = index;
       if (planes[f].Delta >= 0)
       {
         const double facing = view.Facing(planes[f]);
@@ -565,214 +578,226 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       behind = behind || face.BehindEye;
       faces.push_back(face);
     }
-    if (behind || view.Extents[c].BehindEye)
+    isUnboxed.push_back(behind ? 1 : 0);
+    if (behind)
     {
-      unboxed.push_back(static_cast<std::int32_t>(boundaryCells.size() - 1));
+      faces.resize(firstFace); // the cell meets everybody anyway
     }
   }
-  // Faces of unboxed cells are left out of the grid (their cells meet everybody anyway).
-  {
-    std::vector<std::uint8_t> isUnboxed(boundaryCells.size(), 0);
-    for (std::int32_t b : unboxed)
-    {
-      isUnboxed[b] = 1;
-    }
-    faces.erase(std::remove_if(faces.begin(), faces.end(),
-                  [&](const BoundaryFace& f) { return isUnboxed[f.Index] != 0; }),
-      faces.end());
-  }
-  view.ComputeHulls(cells, cells.GetBoundaryFlags());
-  view.ComputeFacingSigns(cells, cells.GetBoundaryFlags());
-  timer.Mark("boundary-faces");
-  const size_t boundaryFaces = faces.size();
+}
 
-  using CellPair = std::pair<std::int32_t, std::int32_t>;
-  struct Local
+/**
+ * A uniform grid of screen bins over the boundary faces, one set of bins for the exits and
+ * one for the entries (a face seen edge-on, or without a plane, is both), in compressed
+ * rows.  Each bin holds copies of what the pairing reads -- the box, the exit's frontmost or
+ * the entry's rearmost Z, the cell -- one after the other: no indirection in the inner loop.
+ */
+class ScreenBins
+{
+public:
+  explicit ScreenBins(const std::vector<BoundaryFace>& faces);
+
+  /// Each pair of an exit u and an entry v of another cell, boxes overlapping and v reaching
+  /// behind u, once, into the thread-local lists.
+  void FindPairs(vtkSMPThreadLocal<std::vector<CellPair>>& pairs) const;
+
+private:
+  struct BinnedFace
   {
-    std::vector<CellPair> Pairs;
-    PairStatistics Statistics;
+    double X[2], Y[2], Z;
+    std::int32_t Cell;
   };
-  vtkSMPThreadLocal<Local> locals;
 
-  if (!faces.empty())
+  int Column(double x) const
   {
-    double lo[2] = { Infinity, Infinity }, hi[2] = { -Infinity, -Infinity };
-    double meanWidth = 0, meanHeight = 0;
-    for (const BoundaryFace& f : faces)
-    {
-      lo[0] = std::min(lo[0], f.X[0]);
-      hi[0] = std::max(hi[0], f.X[1]);
-      lo[1] = std::min(lo[1], f.Y[0]);
-      hi[1] = std::max(hi[1], f.Y[1]);
-      meanWidth += (f.X[1] - f.X[0]) / faces.size();
-      meanHeight += (f.Y[1] - f.Y[0]) / faces.size();
-    }
-    const double width = std::max(hi[0] - lo[0], 1e-300);
-    const double height = std::max(hi[1] - lo[1], 1e-300);
-    auto bins = [](double extent, double mean) {
-      const double count = mean > 0 ? extent / (2 * mean) : 1.0;
-      return static_cast<int>(std::max(1.0, std::min(1024.0, std::floor(count))));
-    };
-    int nx = bins(width, meanWidth), ny = bins(height, meanHeight);
-    while (static_cast<double>(nx) * ny > 4.0 * faces.size() + 16)
-    {
-      nx = std::max(1, nx / 2);
-      ny = std::max(1, ny / 2);
-    }
-    auto column = [&](double x) {
-      return std::min(nx - 1, std::max(0, static_cast<int>((x - lo[0]) / width * nx)));
-    };
-    auto row = [&](double y) {
-      return std::min(ny - 1, std::max(0, static_cast<int>((y - lo[1]) / height * ny)));
-    };
-    // Bins in compressed rows, one set for the exits and one for the entries (a face seen
-    // edge-on, or without a plane, is both): count, then fill.
-    const size_t binCount = static_cast<size_t>(nx) * ny;
-    std::vector<std::int32_t> exitOffsets(binCount + 1, 0), entryOffsets(binCount + 1, 0);
-    auto forBins = [&](const BoundaryFace& f, auto&& visit) {
-      for (int j = row(f.Y[0]); j <= row(f.Y[1]); ++j)
-      {
-        for (int i = column(f.X[0]); i <= column(f.X[1]); ++i)
-        {
-          visit(static_cast<size_t>(j) * nx + i);
-        }
-      }
-    };
-    for (const BoundaryFace& f : faces)
-    {
-      forBins(f, [&](size_t bin) {
-        exitOffsets[bin + 1] += f.Exit;
-        entryOffsets[bin + 1] += f.Entry;
-      });
-    }
-    std::partial_sum(exitOffsets.begin(), exitOffsets.end(), exitOffsets.begin());
-    std::partial_sum(entryOffsets.begin(), entryOffsets.end(), entryOffsets.begin());
-    // The bins hold copies of what the pairing reads (the box, the exit's frontmost or the
-    // entry's rearmost Z, the cell's index in boundaryCells), one after the other: no
-    // indirection in the inner loop.
-    struct BinnedFace
-    {
-      double X[2], Y[2], Z;
-      std::int32_t Cell;
-    };
-    std::vector<BinnedFace> exitFaces(exitOffsets.back()), entryFaces(entryOffsets.back());
-    {
-      std::vector<std::int32_t> exitFill(exitOffsets.begin(), exitOffsets.end() - 1);
-      std::vector<std::int32_t> entryFill(entryOffsets.begin(), entryOffsets.end() - 1);
-      for (const BoundaryFace& f : faces)
-      {
-        forBins(f, [&](size_t bin) {
-          if (f.Exit)
-          {
-            exitFaces[exitFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[0],
-              f.Index };
-          }
-          if (f.Entry)
-          {
-            entryFaces[entryFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[1],
-              f.Index };
-          }
-        });
-      }
-    }
-    // Each bin's entries by their rearmost Z, so that an exit skips at once those wholly in
-    // front of it.
-    vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType bin = begin; bin < end; ++bin)
-      {
-        std::sort(entryFaces.begin() + entryOffsets[bin],
-          entryFaces.begin() + entryOffsets[bin + 1],
-          [](const BinnedFace& a, const BinnedFace& b) { return a.Z < b.Z; });
-      }
-    });
-    timer.Mark("binning");
-
-    // An exit u and an entry v of another cell, boxes overlapping, v reaching behind u.
-    vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
-      Local& local = locals.Local();
-      for (vtkIdType bin = begin; bin < end; ++bin)
-      {
-        const int i = static_cast<int>(bin % nx), j = static_cast<int>(bin / nx);
-        const BinnedFace* entries = entryFaces.data() + entryOffsets[bin];
-        const BinnedFace* entriesEnd = entryFaces.data() + entryOffsets[bin + 1];
-        for (std::int32_t a = exitOffsets[bin]; a < exitOffsets[bin + 1]; ++a)
-        {
-          const BinnedFace& u = exitFaces[a];
-          // An entry whose Z is below u's by more than this is nearer than u for NearerThan
-          // too (whatever its size), and is not reached.
-          const double skip = u.Z - (1e-9 * std::abs(u.Z) + 1e-290);
-          const BinnedFace* first = std::lower_bound(entries, entriesEnd, skip,
-            [](const BinnedFace& f, double z) { return f.Z < z; });
-          for (const BinnedFace* v = first; v != entriesEnd; ++v)
-          {
-            if (u.X[1] < v->X[0] || v->X[1] < u.X[0] || u.Y[1] < v->Y[0] || v->Y[1] < u.Y[0])
-            {
-              continue;
-            }
-            if (u.Cell == v->Cell || NearerThan(v->Z, u.Z))
-            {
-              continue;
-            }
-            // Each overlapping pair is found in one bin only: the one holding the lower
-            // corner of the boxes' intersection.
-            if (column(std::max(u.X[0], v->X[0])) != i || row(std::max(u.Y[0], v->Y[0])) != j)
-            {
-              continue;
-            }
-            local.Pairs.emplace_back(std::min(u.Cell, v->Cell), std::max(u.Cell, v->Cell));
-          }
-        }
-      }
-    });
+    return std::min(this->NX - 1, std::max(0, static_cast<int>((x - this->Low[0]) / this->Width * this->NX)));
   }
+  int Row(double y) const
   {
-    Local& local = locals.Local();
-    std::vector<std::uint8_t> isUnboxed(boundaryCells.size(), 0);
-    for (std::int32_t b : unboxed)
+    return std::min(this->NY - 1, std::max(0, static_cast<int>((y - this->Low[1]) / this->Height * this->NY)));
+  }
+  template <typename Visit>
+  void ForBins(const BoundaryFace& f, Visit&& visit) const
+  {
+    for (int j = this->Row(f.Y[0]); j <= this->Row(f.Y[1]); ++j)
     {
-      isUnboxed[b] = 1;
-    }
-    const std::int32_t count = static_cast<std::int32_t>(boundaryCells.size());
-    for (std::int32_t u : unboxed)
-    {
-      for (std::int32_t b = 0; b < count; ++b)
+      for (int i = this->Column(f.X[0]); i <= this->Column(f.X[1]); ++i)
       {
-        if (b != u && !(isUnboxed[b] && b < u))
-        {
-          local.Pairs.emplace_back(std::min(u, b), std::max(u, b));
-        }
+        visit(static_cast<size_t>(j) * this->NX + i);
       }
     }
   }
 
-  // Each cell pair once, in (first, second) order, then the paper's tests on it.  The pairs,
-  // in indices into boundaryCells (which is in cell order), are gathered by their first cell
-  // (a counting sort), and each cell's few partners sorted and made unique: cheaper than
-  // sorting all face pairs.
-  const vtkIdType boundaryCount = static_cast<vtkIdType>(boundaryCells.size());
+  double Low[2] = { Infinity, Infinity };
+  double Width = 1, Height = 1;
+  int NX = 1, NY = 1;
+  std::vector<std::int32_t> ExitOffsets, EntryOffsets;
+  std::vector<BinnedFace> Exits, Entries;
+};
+
+ScreenBins::ScreenBins(const std::vector<BoundaryFace>& faces)
+{
+  // About two faces across a bin, at most 1024 bins a side and 4 per face.
+  double high[2] = { -Infinity, -Infinity };
+  double meanWidth = 0, meanHeight = 0;
+  for (const BoundaryFace& f : faces)
+  {
+    this->Low[0] = std::min(this->Low[0], f.X[0]);
+    high[0] = std::max(high[0], f.X[1]);
+    this->Low[1] = std::min(this->Low[1], f.Y[0]);
+    high[1] = std::max(high[1], f.Y[1]);
+    meanWidth += (f.X[1] - f.X[0]) / faces.size();
+    meanHeight += (f.Y[1] - f.Y[0]) / faces.size();
+  }
+  this->Width = std::max(high[0] - this->Low[0], 1e-300);
+  this->Height = std::max(high[1] - this->Low[1], 1e-300);
+  auto bins = [](double extent, double mean) {
+    const double count = mean > 0 ? extent / (2 * mean) : 1.0;
+    return static_cast<int>(std::max(1.0, std::min(1024.0, std::floor(count))));
+  };
+  this->NX = bins(this->Width, meanWidth);
+  this->NY = bins(this->Height, meanHeight);
+  while (static_cast<double>(this->NX) * this->NY > 4.0 * faces.size() + 16)
+  {
+    this->NX = std::max(1, this->NX / 2);
+    this->NY = std::max(1, this->NY / 2);
+  }
+
+  // Count, then fill.
+  const size_t binCount = static_cast<size_t>(this->NX) * this->NY;
+  this->ExitOffsets.assign(binCount + 1, 0);
+  this->EntryOffsets.assign(binCount + 1, 0);
+  for (const BoundaryFace& f : faces)
+  {
+    this->ForBins(f, [&](size_t bin) {
+      this->ExitOffsets[bin + 1] += f.Exit;
+      this->EntryOffsets[bin + 1] += f.Entry;
+    });
+  }
+  std::partial_sum(this->ExitOffsets.begin(), this->ExitOffsets.end(), this->ExitOffsets.begin());
+  std::partial_sum(this->EntryOffsets.begin(), this->EntryOffsets.end(), this->EntryOffsets.begin());
+  this->Exits.resize(this->ExitOffsets.back());
+  this->Entries.resize(this->EntryOffsets.back());
+  std::vector<std::int32_t> exitFill(this->ExitOffsets.begin(), this->ExitOffsets.end() - 1);
+  std::vector<std::int32_t> entryFill(this->EntryOffsets.begin(), this->EntryOffsets.end() - 1);
+  for (const BoundaryFace& f : faces)
+  {
+    this->ForBins(f, [&](size_t bin) {
+      if (f.Exit)
+      {
+        this->Exits[exitFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[0], f.Cell };
+      }
+      if (f.Entry)
+      {
+        this->Entries[entryFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[1],
+          f.Cell };
+      }
+    });
+  }
+  // Each bin's entries by their rearmost Z, so that an exit skips at once those wholly in
+  // front of it.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType bin = begin; bin < end; ++bin)
+    {
+      std::sort(this->Entries.begin() + this->EntryOffsets[bin],
+        this->Entries.begin() + this->EntryOffsets[bin + 1],
+        [](const BinnedFace& a, const BinnedFace& b) { return a.Z < b.Z; });
+    }
+  });
+}
+
+void ScreenBins::FindPairs(vtkSMPThreadLocal<std::vector<CellPair>>& pairs) const
+{
+  const vtkIdType binCount = static_cast<vtkIdType>(this->ExitOffsets.size()) - 1;
+  vtkSMPTools::For(0, binCount, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<CellPair>& local = pairs.Local();
+    for (vtkIdType bin = begin; bin < end; ++bin)
+    {
+      const int i = static_cast<int>(bin % this->NX), j = static_cast<int>(bin / this->NX);
+      const BinnedFace* entries = this->Entries.data() + this->EntryOffsets[bin];
+      const BinnedFace* entriesEnd = this->Entries.data() + this->EntryOffsets[bin + 1];
+      for (std::int32_t a = this->ExitOffsets[bin]; a < this->ExitOffsets[bin + 1]; ++a)
+      {
+        const BinnedFace& u = this->Exits[a];
+        // An entry whose Z is below u's by more than this is nearer than u for NearerThan
+        // too (whatever its size), and is not reached.
+        const double skip = u.Z - (1e-9 * std::abs(u.Z) + 1e-290);
+        const BinnedFace* first = std::lower_bound(
+          entries, entriesEnd, skip, [](const BinnedFace& f, double z) { return f.Z < z; });
+        for (const BinnedFace* v = first; v != entriesEnd; ++v)
+        {
+          if (u.X[1] < v->X[0] || v->X[1] < u.X[0] || u.Y[1] < v->Y[0] || v->Y[1] < u.Y[0])
+          {
+            continue;
+          }
+          if (u.Cell == v->Cell || NearerThan(v->Z, u.Z))
+          {
+            continue;
+          }
+          // Each overlapping pair is found in one bin only: the one holding the lower
+          // corner of the boxes' intersection.
+          if (this->Column(std::max(u.X[0], v->X[0])) != i ||
+            this->Row(std::max(u.Y[0], v->Y[0])) != j)
+          {
+            continue;
+          }
+          local.emplace_back(std::min(u.Cell, v->Cell), std::max(u.Cell, v->Cell));
+        }
+      }
+    }
+  });
+}
+
+/// Every unboxed boundary cell with every other boundary cell (each such pair once).
+void AddUnboxedPairs(
+  const std::vector<std::uint8_t>& isUnboxed, vtkSMPThreadLocal<std::vector<CellPair>>& pairs)
+{
+  std::vector<CellPair>& local = pairs.Local();
+  const auto count = static_cast<std::int32_t>(isUnboxed.size());
+  for (std::int32_t u = 0; u < count; ++u)
+  {
+    for (std::int32_t b = 0; isUnboxed[u] && b < count; ++b)
+    {
+      if (b != u && !(isUnboxed[b] && b < u))
+      {
+        local.emplace_back(std::min(u, b), std::max(u, b));
+      }
+    }
+  }
+}
+
+/**
+ * Each cell pair once, in (first, second) order and in cell ids: the pairs, in indices into
+ * boundaryCells (which is in cell order), are gathered by their first cell (a counting
+ * sort), and each cell's few partners sorted and made unique -- cheaper than sorting all
+ * face pairs.  The thread-local lists are emptied.  `facePairs`: how many pairs the lists
+ * held.
+ */
+std::vector<CellPair> UniqueCellPairs(vtkSMPThreadLocal<std::vector<CellPair>>& found,
+  const std::vector<std::int32_t>& boundaryCells, size_t& facePairs)
+{
+  const auto boundaryCount = static_cast<vtkIdType>(boundaryCells.size());
   std::vector<vtkIdType> firstOffsets(boundaryCount + 1, 0);
-  size_t facePairs = 0;
-  for (Local& local : locals)
+  facePairs = 0;
+  for (const std::vector<CellPair>& local : found)
   {
-    facePairs += local.Pairs.size();
-    for (const CellPair& pair : local.Pairs)
+    facePairs += local.size();
+    for (const CellPair& pair : local)
     {
       ++firstOffsets[pair.first + 1];
     }
   }
-  timer.Mark("face-pairs");
   std::partial_sum(firstOffsets.begin(), firstOffsets.end(), firstOffsets.begin());
   std::vector<std::int32_t> partners(facePairs);
   {
     std::vector<vtkIdType> fill(firstOffsets.begin(), firstOffsets.end() - 1);
-    for (Local& local : locals)
+    for (std::vector<CellPair>& local : found)
     {
-      for (const CellPair& pair : local.Pairs)
+      for (const CellPair& pair : local)
       {
         partners[fill[pair.first]++] = pair.second;
       }
-      local.Pairs.clear();
-      local.Pairs.shrink_to_fit();
+      std::vector<CellPair>().swap(local);
     }
   }
   std::vector<vtkIdType> uniqueOffsets(boundaryCount + 1, 0);
@@ -797,20 +822,26 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       }
     }
   });
-  partners.clear();
-  partners.shrink_to_fit();
-  statistics.CandidatePairs = static_cast<long long>(pairs.size());
-  timer.Mark("cell-pairs");
-  // Each pair's verdict goes to its own slot, and the edges are gathered from the slots in
-  // pair order: the graph, and so the order, must not depend on how the threads split the
-  // pairs (thread-local edge lists, concatenated, did: the Tarjan walk follows the
-  // predecessors in the order they were added).
+  return pairs;
+}
+
+/**
+ * The paper's tests on each pair (CompareCells): +1 when the first is behind, -1 when the
+ * second is, 0 when neither must be.  Each verdict goes to its own slot, and the edges are
+ * later gathered from the slots in pair order: the graph, and so the order, must not depend
+ * on how the threads split the pairs (thread-local edge lists, concatenated, did: the
+ * Tarjan walk follows the predecessors in the order they were added).
+ */
+std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& view,
+  const std::vector<CellPair>& pairs, PairStatistics& statistics)
+{
   std::vector<std::int8_t> verdict(pairs.size(), 0);
+  vtkSMPThreadLocal<PairStatistics> locals;
   vtkSMPTools::For(0, static_cast<vtkIdType>(pairs.size()), [&](vtkIdType begin, vtkIdType end) {
-    Local& local = locals.Local();
+    PairStatistics& local = locals.Local();
     for (vtkIdType k = begin; k < end; ++k)
     {
-      switch (CompareCells(cells, view, pairs[k].first, pairs[k].second, &local.Statistics))
+      switch (CompareCells(cells, view, pairs[k].first, pairs[k].second, &local))
       {
         case Order::FirstBehind:
           verdict[k] = 1;
@@ -823,31 +854,34 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       }
     }
   });
-  for (Local& local : locals)
+  for (const PairStatistics& local : locals)
   {
-    statistics.Pairs.Add(local.Statistics);
+    statistics.Add(local);
   }
-  view.ClearCaches(); // the hulls and facing signs: nothing kept between frames
-  timer.Mark("pair-tests");
+  return verdict;
+}
+
+/**
+ * The relation's edges: the face relations, then the pairs' in pair order (one allocation,
+ * not a doubling).  `uncertain`: the pair edges with a cell reaching behind the eye, sorted
+ * (BreakCycles prefers them).
+ */
+std::vector<Edge> MakeEdges(const ConvexCells& cells, const ScreenView& view,
+  const std::vector<std::int8_t>& direction, size_t faceEdges, const std::vector<CellPair>& pairs,
+  const std::vector<std::int8_t>& verdict, std::vector<Edge>& uncertain)
+{
+  const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   std::vector<Edge> edges;
   edges.reserve(faceEdges +
-    static_cast<size_t>(std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) {
-      return v != 0;
-    }))); // one allocation, not a doubling
+    static_cast<size_t>(
+      std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) { return v != 0; })));
   for (size_t i = 0; i < shared.size(); ++i)
   {
-    if (direction[i] > 0)
+    if (direction[i] != 0)
     {
-      edges.emplace_back(shared[i].A, shared[i].B);
-    }
-    else if (direction[i] < 0)
-    {
-      edges.emplace_back(shared[i].B, shared[i].A);
+      edges.push_back(direction[i] > 0 ? Edge(shared[i].A, shared[i].B) : Edge(shared[i].B, shared[i].A));
     }
   }
-  direction.clear();
-  direction.shrink_to_fit();
-  std::vector<Edge> uncertain;
   for (size_t k = 0; k < pairs.size(); ++k)
   {
     if (verdict[k] == 0)
@@ -861,19 +895,19 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
       uncertain.push_back(edges.back());
     }
   }
-  statistics.PairRelations += static_cast<long long>(edges.size() - faceEdges);
-  pairs.clear();
-  pairs.shrink_to_fit();
-  verdict.clear();
-  verdict.shrink_to_fit();
-
   std::sort(uncertain.begin(), uncertain.end());
+  return edges;
+}
 
-  // A topological order of the relation, cycles broken by the paper's rule.
+/// A topological order of the relation (freed on the way), cycles broken by the paper's rule.
+void OrderComponents(const ConvexCells& cells, const ScreenView& view, std::vector<Edge>& edges,
+  const std::vector<Edge>& uncertain, std::vector<vtkIdType>& order,
+  OrderingStatistics& statistics, PhaseTimer& timer)
+{
+  const vtkIdType n = cells.GetNumberOfCells();
   Predecessors graph;
   graph.Build(n, edges);
-  edges.clear();
-  edges.shrink_to_fit();
+  std::vector<Edge>().swap(edges);
   std::vector<std::int32_t> roots(n);
   std::iota(roots.begin(), roots.end(), 0);
   timer.Mark("graph-build");
@@ -887,27 +921,74 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     if (component.size() == 1)
     {
       order.push_back(component[0]);
+      return;
     }
-    else
+    if (!inner)
     {
-      if (!inner)
-      {
-        inner.reset(new ComponentWalker(n));
-        stamps.assign(n, -1);
-      }
-      BreakCycles(
-        cells, view, graph, uncertain, component, *inner, stamps, nextStamp, order, statistics);
+      inner.reset(new ComponentWalker(n));
+      stamps.assign(n, -1);
     }
+    BreakCycles(
+      cells, view, graph, uncertain, component, *inner, stamps, nextStamp, order, statistics);
   });
   std::sort(statistics.CycleCells.begin(), statistics.CycleCells.end());
   timer.Mark("components");
+}
+}
+
+//------------------------------------------------------------------------------
+void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdType>& order,
+  OrderingStatistics& statistics)
+{
+  PhaseTimer timer;
+  std::vector<std::int8_t> direction;
+  const size_t faceEdges = SharedFaceDirections(cells, view, direction);
+  statistics.FaceRelations = static_cast<long long>(faceEdges);
+  timer.Mark("shared-faces");
+
+  std::vector<BoundaryFace> faces;
+  std::vector<std::int32_t> boundaryCells;
+  std::vector<std::uint8_t> isUnboxed;
+  CollectBoundaryFaces(cells, view, faces, boundaryCells, isUnboxed);
+  view.ComputeHulls(cells, cells.GetBoundaryFlags());
+  view.ComputeFacingSigns(cells, cells.GetBoundaryFlags());
+  timer.Mark("boundary-faces");
+
+  vtkSMPThreadLocal<std::vector<CellPair>> found;
+  const size_t boundaryFaces = faces.size();
+  if (!faces.empty())
+  {
+    const ScreenBins bins(faces);
+    std::vector<BoundaryFace>().swap(faces);
+    timer.Mark("binning");
+    bins.FindPairs(found);
+  }
+  AddUnboxedPairs(isUnboxed, found);
+  timer.Mark("face-pairs");
+  size_t facePairs = 0;
+  std::vector<CellPair> pairs = UniqueCellPairs(found, boundaryCells, facePairs);
+  statistics.CandidatePairs = static_cast<long long>(pairs.size());
+  timer.Mark("cell-pairs");
+
+  std::vector<std::int8_t> verdict = TestPairs(cells, view, pairs, statistics.Pairs);
+  view.ClearCaches(); // the hulls and facing signs: nothing kept between frames
+  timer.Mark("pair-tests");
+
+  std::vector<Edge> uncertain;
+  std::vector<Edge> edges = MakeEdges(cells, view, direction, faceEdges, pairs, verdict, uncertain);
+  statistics.PairRelations += static_cast<long long>(edges.size() - faceEdges);
+  std::vector<std::int8_t>().swap(direction);
+  std::vector<CellPair>().swap(pairs);
+  std::vector<std::int8_t>().swap(verdict);
+  OrderComponents(cells, view, edges, uncertain, order, statistics, timer);
+
   if (timer.Enabled)
   {
     std::fprintf(stderr,
       "NNSVOLUME_PROFILE counts shared %zu boundary-cells %zu boundary-faces %zu face-pairs %zu "
       "candidates %lld relations %lld cycles %lld\n",
-      shared.size(), boundaryCells.size(), boundaryFaces, facePairs, statistics.CandidatePairs,
-      statistics.PairRelations, statistics.CyclesBroken);
+      cells.GetSharedFaces().size(), boundaryCells.size(), boundaryFaces, facePairs,
+      statistics.CandidatePairs, statistics.PairRelations, statistics.CyclesBroken);
     std::fprintf(stderr, "NNSVOLUME_PROFILE stages");
     for (int i = 0; i < PairStatistics::Stages; ++i)
     {

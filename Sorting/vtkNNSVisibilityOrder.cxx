@@ -22,7 +22,11 @@ vtkStandardNewMacro(vtkNNSVisibilityOrder);
 vtkCxxSetObjectMacro(vtkNNSVisibilityOrder, Camera, vtkCamera);
 
 //------------------------------------------------------------------------------
-vtkNNSVisibilityOrder::vtkNNSVisibilityOrder() = default;
+vtkNNSVisibilityOrder::vtkNNSVisibilityOrder()
+{
+  // The sort's warnings (skipped cells) are the filter's.
+  this->Sort->AddObserver(vtkCommand::WarningEvent, this, &vtkNNSVisibilityOrder::ForwardWarning);
+}
 
 //------------------------------------------------------------------------------
 vtkNNSVisibilityOrder::~vtkNNSVisibilityOrder()
@@ -81,14 +85,12 @@ int vtkNNSVisibilityOrder::RequestData(
     camera->SetParallelProjection(this->CameraParallelProjection);
   }
 
-  vtkNew<vtkNNSVisibilitySort> sort;
+  vtkNNSVisibilitySort* sort = this->Sort;
   sort->SetMethod(this->Method);
   sort->SetToleranceFloor(this->ToleranceFloor);
   sort->SetInput(input);
   sort->SetCamera(camera);
   sort->SetDirectionToBackToFront();
-  // The sort's warnings (skipped cells) are the filter's.
-  sort->AddObserver(vtkCommand::WarningEvent, this, &vtkNNSVisibilityOrder::ForwardWarning);
   sort->InitTraversal();
 
   const vtkIdType cells = input->GetNumberOfCells();
@@ -140,4 +142,5 @@ void vtkNNSVisibilityOrder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CameraParallelProjection: " << this->CameraParallelProjection << "\n";
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "ToleranceFloor: " << this->ToleranceFloor << "\n";
+  os << indent << "Sort: " << this->Sort << "\n";
 }

@@ -23,10 +23,11 @@
 #define vtkNNSVisibilityOrder_h
 
 #include "NNSVolumeSortingModule.h" // For export macro
+#include "vtkNNSVisibilitySort.h"    // For vtkNew member
+#include "vtkNew.h"                  // For vtkNew member
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class vtkCamera;
-class vtkNNSVisibilitySort;
 
 class NNSVOLUMESORTING_EXPORT vtkNNSVisibilityOrder : public vtkUnstructuredGridAlgorithm
 {
@@ -84,6 +85,13 @@ public:
    */
   vtkMTimeType GetMTime() override;
 
+  /**
+   * The sort the filter runs, kept between runs: what it prepared for an input (the cells'
+   * faces and planes) serves every later camera until the input changes.  Its statistics
+   * (cycles, timings) describe the last run.
+   */
+  vtkNNSVisibilitySort* GetSort() { return this->Sort; }
+
 protected:
   vtkNNSVisibilityOrder();
   ~vtkNNSVisibilityOrder() override;
@@ -99,6 +107,7 @@ protected:
   bool CameraParallelProjection = false;
   int Method = 0;
   double ToleranceFloor = 1e-6;
+  vtkNew<vtkNNSVisibilitySort> Sort;
 
 private:
   vtkNNSVisibilityOrder(const vtkNNSVisibilityOrder&) = delete;

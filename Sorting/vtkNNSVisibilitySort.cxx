@@ -239,8 +239,10 @@ void vtkNNSVisibilitySort::InitTraversal()
   double start = vtkTimerLog::GetUniversalTime();
 
   // Preparation, when the input changed.
+  bool prepared = false;
   if (internals.PreparedInput != this->Input || internals.PreparedTime < this->Input->GetMTime())
   {
+    prepared = true;
     internals.Cells.Build(this->Input);
     internals.HavePlanes = false;
     if (internals.Cells.GetNumberOfSkipped() > 0)
@@ -273,12 +275,13 @@ void vtkNNSVisibilitySort::InitTraversal()
       internals.PlanesFloor != this->ToleranceFloor))
   {
     internals.Cells.ComputePlanes(this->Input, planesForAll, this->ToleranceFloor);
+    prepared = true;
     internals.HavePlanes = true;
     internals.PlanesForAll = planesForAll;
     internals.PlanesFloor = this->ToleranceFloor;
   }
   double now = vtkTimerLog::GetUniversalTime();
-  internals.PreparationTime = now - start;
+  internals.PreparationTime = prepared ? now - start : 0; // exactly 0 when nothing was prepared
   start = now;
 
   if (internals.Cells.GetNumberOfCells() > 0)

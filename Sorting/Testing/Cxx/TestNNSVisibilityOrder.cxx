@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkNNSVisibilityOrder adds VisibilityRank (the back-to-front position, -1 for skipped
-// cells) and VisibilityCycle to the piston mesh, follows the camera, and refuses to run
-// without one.
+// cells) and VisibilityCycle to the piston mesh, follows the camera, and keeps its sort's
+// preparation between cameras.
 #include "NNSTestCheck.h"
 
 #include "vtkNNSPistonSource.h"
@@ -55,6 +55,7 @@ int TestNNSVisibilityOrder(int, char*[])
 
   // No camera: the default one, down -z at the centre, equals that camera set explicitly.
   order->Update();
+  Check(warnings == 1, "one warning for the skipped triangle");
   vtkNew<vtkIdTypeArray> defaultRanks;
   defaultRanks->DeepCopy(order->GetOutput()->GetCellData()->GetArray("VisibilityRank"));
   {
@@ -94,7 +95,7 @@ int TestNNSVisibilityOrder(int, char*[])
   Check(rank != nullptr && cycle != nullptr, "both arrays are added");
   Check(output->GetNumberOfCells() == grid->GetNumberOfCells(), "all cells are passed through");
   Check(output->GetCellData()->GetArray("Part") != nullptr, "input arrays are kept");
-  Check(warnings == 1, "one warning for the skipped triangle");
+  Check(warnings == 0, "the skipped triangle is reported once per input, not per camera");
   if (!rank || !cycle)
   {
     return EXIT_FAILURE;
@@ -136,6 +137,13 @@ int TestNNSVisibilityOrder(int, char*[])
   rank = vtkIdTypeArray::SafeDownCast(order->GetOutput()->GetCellData()->GetArray("VisibilityRank"));
   Check(rank && rank->GetValue(firstBefore) > hexahedra / 2,
     "from the other side the first cell is drawn late");
+  // The filter keeps its sort: a new camera re-sorts without preparing the cells again (and
+  // without warning again); a modified input is prepared anew.
+  Check(order->GetSort()->GetPreparationTime() == 0, "a camera change does not prepare again");
+  grid->Modified();
+  order->Update();
+  Check(order->GetSort()->GetPreparationTime() > 0, "a modified input is prepared again");
+  Check(warnings == 1, "and its skipped cells reported again");
 
   return nnstest::Result();
 }
