@@ -10,6 +10,8 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMath.h"
@@ -292,7 +294,11 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* color,
 struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 {
   nnsvolume::CellTetrahedra Tetrahedra;
-  std::vector<double> ModelPoints; // the input's points, 3 doubles each
+  // The input's points, 3 doubles each: the input's own array when its points are doubles,
+  // else ModelCopy.
+  const double* ModelPoints = nullptr;
+  vtkIdType NumberOfPoints = 0;
+  std::vector<double> ModelCopy;
   vtkNew<vtkFloatArray> Colors;   // RGBA per point or cell; A = scalar opacity
   std::vector<double> Tau;         // extinction per point or cell
   double TauScale = 1;
@@ -658,7 +664,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::TransformPoints(
       direction[k] = d[k];
     }
   }
-  const vtkIdType numberOfPoints = static_cast<vtkIdType>(this->ModelPoints.size() / 3);
+  const vtkIdType numberOfPoints = this->NumberOfPoints;
   this->EyePoints.resize(3 * static_cast<size_t>(numberOfPoints));
   this->ClipPoints.resize(4 * static_cast<size_t>(numberOfPoints));
   {
@@ -666,7 +672,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::TransformPoints(
     const double* m = toClip->GetData();
     for (vtkIdType i = 0; i < numberOfPoints; ++i)
     {
-      const double* p = this->ModelPoints.data() + 3 * i;
+      const double* p = this->ModelPoints + 3 * i;
       double* eo = this->EyePoints.data() + 3 * i;
       double* co = this->ClipPoints.data() + 4 * i;
       for (int r = 0; r < 3; ++r)
@@ -996,7 +1002,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::DrawSortedCells(
     {
       const vtkIdType cell = ids->GetValue(n);
       this->Tetrahedra.OrderPiece(cell, cellPieces ? cellPieces->GetValue(n) : -1,
-        this->ModelPoints.data(), fan.Parallel, eye, direction, pieces);
+        this->ModelPoints, fan.Parallel, eye, direction, pieces);
       for (vtkIdType t : pieces)
       {
         this->AppendTetrahedron(cell, this->Tetrahedra.Tetrahedron(t), fan);
@@ -1093,10 +1099,23 @@ void vtkNNSProjectedTetrahedraMapper::AnalyzeInput()
   }
   internals.Tetrahedra.Build(input);
   const vtkIdType n = input->GetNumberOfPoints();
-  internals.ModelPoints.resize(3 * static_cast<size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
+  internals.NumberOfPoints = n;
+  auto* pointSet = vtkPointSet::SafeDownCast(input);
+  auto* doubles = vtkDoubleArray::FastDownCast(
+    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr);
+  if (doubles && doubles->GetNumberOfComponents() == 3 && doubles->GetNumberOfTuples() == n)
   {
-    input->GetPoint(i, internals.ModelPoints.data() + 3 * i);
+    internals.ModelPoints = doubles->GetPointer(0); // read in place: no copy
+    std::vector<double>().swap(internals.ModelCopy);
+  }
+  else
+  {
+    internals.ModelCopy.resize(3 * static_cast<size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      input->GetPoint(i, internals.ModelCopy.data() + 3 * i);
+    }
+    internals.ModelPoints = internals.ModelCopy.data();
   }
   internals.WarnedNoCells = false;
   internals.AnalyzedInput = input;

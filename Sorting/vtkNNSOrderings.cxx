@@ -470,7 +470,7 @@ size_t SharedFaceDirections(
 {
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   direction.assign(shared.size(), 0);
-  const double* model = view.Model.data();
+  const double* model = view.Model;
   vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {

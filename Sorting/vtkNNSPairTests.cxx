@@ -4,6 +4,7 @@
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
 #include "vtkDataSet.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -280,6 +281,39 @@ bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType
 }
 
 //------------------------------------------------------------------------------
+void ScreenView::ReadModelPoints(vtkDataSet* input)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
+  vtkDataArray* points =
+    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
+  auto* doubles = vtkDoubleArray::FastDownCast(points);
+  if (doubles && doubles->GetNumberOfComponents() == 3 && doubles->GetNumberOfTuples() == n)
+  {
+    this->Model = doubles->GetPointer(0); // read in place: no copy
+    std::vector<double>().swap(this->ModelCopy);
+    this->CopiedPoints = nullptr;
+    return;
+  }
+  if (!points || points != this->CopiedPoints || points->GetMTime() != this->CopiedTime ||
+    this->ModelCopy.size() != 3 * static_cast<size_t>(n))
+  {
+    this->ModelCopy.resize(3 * static_cast<size_t>(n));
+    CopyPoints copy{ this->ModelCopy.data() };
+    if (!points || !vtkArrayDispatch::Dispatch::Execute(points, copy))
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        input->GetPoint(i, this->ModelCopy.data() + 3 * i);
+      }
+    }
+    this->CopiedPoints = points;
+    this->CopiedTime = points ? points->GetMTime() : 0;
+  }
+  this->Model = this->ModelCopy.data();
+}
+
+//------------------------------------------------------------------------------
 void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* model)
 {
   // Stage 1 of the paper: all viewing transformations, then a perspective-corrected Z.
@@ -304,18 +338,7 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   this->HullSlots.clear();
   this->FacingSignStore.clear();
   const vtkIdType n = input->GetNumberOfPoints();
-  this->Model.resize(3 * static_cast<size_t>(n));
-  vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
-  vtkDataArray* points =
-    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
-  CopyPoints copy{ this->Model.data() };
-  if (!points || !vtkArrayDispatch::Dispatch::Execute(points, copy))
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      input->GetPoint(i, this->Model.data() + 3 * i);
-    }
-  }
+  this->ReadModelPoints(input);
 
   this->Screen.resize(3 * static_cast<size_t>(n));
   const double* m = toClip->GetData();
@@ -325,7 +348,7 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const double* p = this->Model.data() + 3 * i;
+      const double* p = this->Model + 3 * i;
       double* out = this->Screen.data() + 3 * i;
       const double x = m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3];
       const double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];

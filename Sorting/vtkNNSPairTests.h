@@ -36,6 +36,7 @@
 #include <vector>
 
 class vtkCamera;
+class vtkDataArray;
 class vtkDataSet;
 class vtkMatrix4x4;
 
@@ -82,7 +83,10 @@ public:
   double Eye[3] = { 0, 0, 0 };       // perspective: the eye in model coordinates
   double Direction[3] = { 0, 0, -1 }; // parallel: the direction of projection, model coords
   std::vector<double> Screen;        // 3 per point: x, y, Z
-  std::vector<double> Model;         // 3 per point: the input's points, model coordinates
+  /// 3 per point: the input's points, model coordinates -- the input's own array when its
+  /// points are doubles, else ModelCopy (made when the points change, not every frame).
+  const double* Model = nullptr;
+  std::vector<double> ModelCopy;
 
   struct Extent
   {
@@ -147,12 +151,15 @@ public:
   void ClearCaches();
 
   const double* Point(vtkIdType id) const { return this->Screen.data() + 3 * id; }
-  const double* ModelPoint(vtkIdType id) const { return this->Model.data() + 3 * id; }
+  const double* ModelPoint(vtkIdType id) const { return this->Model + 3 * id; }
 
   /// Facing of a plane: > 0 front-facing (eye on its outer side), < 0 back-facing.
   double Facing(const FacePlane& plane) const;
 
 private:
+  void ReadModelPoints(vtkDataSet* input);
+  vtkDataArray* CopiedPoints = nullptr; // what ModelCopy was made of, and when
+  vtkMTimeType CopiedTime = 0;
   std::vector<std::int32_t> HullSlots; // per cell: its hull's slot, -1: none; empty: none made
   std::vector<int> HullSizes;          // per slot
   std::vector<vtkIdType> HullOffsets;  // per slot: first double of its hull in HullPoints
