@@ -106,6 +106,12 @@ vtk_module_build(
   TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/ExternalData/Testing/Data"
   TEST_OUTPUT_DIRECTORY      "${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
 
+# Only what a header exports (the NNSVOLUME*_EXPORT macros) is visible outside the
+# libraries, on Linux as on Windows: the private classes stay private.
+set_target_properties(Sorting Rendering PROPERTIES
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
 if (NNSVOLUME_WRAP_PYTHON)
   add_subdirectory(Wrapping/Python)
 endif ()

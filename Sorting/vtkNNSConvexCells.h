@@ -11,7 +11,9 @@
  * that need them, each face's outward plane by Newell's method through the face centroid
  * with the per-face tolerance delta of section "Non-planar Faces".
  *
- * Not part of the public API; exported only for the project's unit tests.
+ * Not part of the public API.  Exported are only the cell checks and the split
+ * (CellShape, CellChecker, SplitCell, DescribeDefects), which the Rendering module's
+ * vtkNNSCellTetrahedra uses too; the unit tests compile this file in (Testing/CMakeLists.txt).
  */
 
 #ifndef vtkNNSConvexCells_h
@@ -89,7 +91,7 @@ struct PolyShape
  * arrays since).  False, with an empty stream, when the cell has no stream or its stream
  * runs out of the arrays.
  */
-NNSVOLUMESORTING_EXPORT bool PolyhedronFaceStream(
+bool PolyhedronFaceStream(
   vtkUnstructuredGrid* grid, vtkIdType cellId, std::vector<vtkIdType>& stream);
 
 /// Why a cell cannot be sorted (None: it can), in the order the checks are made.
@@ -156,7 +158,7 @@ NNSVOLUMESORTING_EXPORT void SplitCell(const CellChecker& checker, vtkDataSet* i
 /// reported (their order may be approximate).
 constexpr double WarpLimit = 0.05;
 
-class NNSVOLUMESORTING_EXPORT ConvexCells
+class ConvexCells
 {
 public:
   /**
@@ -303,7 +305,7 @@ private:
  * Newell's method (section "Non-planar Faces"): the area-weighted normal of the polygon of
  * n points (not normalised), and its centroid.
  */
-NNSVOLUMESORTING_EXPORT void NewellNormal(const double (*points)[3], int n, double normal[3],
+void NewellNormal(const double (*points)[3], int n, double normal[3],
   double centroid[3]);
 
 }

@@ -18,7 +18,8 @@
  *   A topological order of that relation is therefore exact; its strongly connected
  *   components are the cycles, broken by the paper's rule.
  *
- * Not part of the public API; exported only for the project's unit tests.
+ * Not part of the public API, nor exported: the unit tests compile this file in
+ * (Testing/CMakeLists.txt).
  */
 
 #ifndef vtkNNSOrderings_h
@@ -47,20 +48,20 @@ struct OrderingStatistics
 };
 
 /// Rough order: cell indices, rearmost Z farthest first (ties by index).
-NNSVOLUMESORTING_EXPORT void RoughOrder(const ConvexCells& cells, const ScreenView& view,
+void RoughOrder(const ConvexCells& cells, const ScreenView& view,
   std::vector<vtkIdType>& order);
 
 /**
  * The paper's list algorithm, from the rough order in `order` (replaced by the result).
  * Needs planes and extents for every cell.
  */
-NNSVOLUMESORTING_EXPORT void ListOrder(const ConvexCells& cells, const ScreenView& view,
+void ListOrder(const ConvexCells& cells, const ScreenView& view,
   std::vector<vtkIdType>& order, OrderingStatistics& statistics);
 
 /**
  * The exact graph order, back to front.  Needs planes and extents for the boundary cells.
  */
-NNSVOLUMESORTING_EXPORT void GraphOrder(const ConvexCells& cells, ScreenView& view,
+void GraphOrder(const ConvexCells& cells, ScreenView& view,
   std::vector<vtkIdType>& order, OrderingStatistics& statistics);
 
 }

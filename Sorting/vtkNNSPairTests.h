@@ -20,7 +20,8 @@
  * behind the eye plane has Z = -infinity and no screen position; tests in screen space
  * are not used for its cell.
  *
- * Not part of the public API; exported only for the project's unit tests.
+ * Not part of the public API, nor exported: the unit tests compile this file in
+ * (Testing/CMakeLists.txt).
  */
 
 #ifndef vtkNNSPairTests_h
@@ -69,7 +70,7 @@ struct PairStatistics
 };
 
 /// Per-view data: screen-space points, the eye, per-cell screen extents.
-class NNSVOLUMESORTING_EXPORT ScreenView
+class ScreenView
 {
 public:
   /// Stage 1: take every point of input to screen space for camera and model transform.
@@ -187,7 +188,7 @@ enum class Order
  * middle of their overlap then settles the order.  In the nested case the paper's argument
  * (Figure 5(b)) gives the same answer; the ray also covers the cases it does not.
  */
-NNSVOLUMESORTING_EXPORT bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view,
+bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view,
   vtkIdType p, vtkIdType q, PairStatistics* statistics);
 
 /**
@@ -195,21 +196,21 @@ NNSVOLUMESORTING_EXPORT bool TestPolyhedra(const ConvexCells& cells, const Scree
  * any ray meets both.  Silhouettes are compared exactly first, so a pair whose screen
  * boxes overlap but whose projections do not is given no order at all.
  */
-NNSVOLUMESORTING_EXPORT Order CompareCells(const ConvexCells& cells, const ScreenView& view,
+Order CompareCells(const ConvexCells& cells, const ScreenView& view,
   vtkIdType a, vtkIdType b, PairStatistics* statistics);
 
 /// Tests 3 and 4 alone: is P behind a back-plane of Q, or Q in front of a front-plane of P?
-NNSVOLUMESORTING_EXPORT bool BehindBackPlane(
+bool BehindBackPlane(
   const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
-NNSVOLUMESORTING_EXPORT bool InFrontOfFrontPlane(
+bool InFrontOfFrontPlane(
   const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
 
 /// Test 5 alone: +1 when Q is nearer where projected edges cross, -1 when P is, 0 if none.
-NNSVOLUMESORTING_EXPORT int EdgeIntersection(
+int EdgeIntersection(
   const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
 
 /// Do the projections of two cells (in front of the eye) overlap with positive area?
-NNSVOLUMESORTING_EXPORT bool SilhouettesOverlap(
+bool SilhouettesOverlap(
   const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b);
 
 }

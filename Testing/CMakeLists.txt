@@ -11,13 +11,19 @@ add_executable(NNSVolumeUnitTests
   Unit/TestRayIntegral.cxx
   Unit/TestRoughSort.cxx
   Unit/TestTetrahedronProjection.cxx
-  # The renderer's private geometry, compiled in rather than exported for the tests.
+  # The private classes the tests reach, compiled in rather than exported for them: the
+  # sort's cells, pair tests and orderings, and the renderer's geometry.
+  "${PROJECT_SOURCE_DIR}/Sorting/vtkNNSConvexCells.cxx"
+  "${PROJECT_SOURCE_DIR}/Sorting/vtkNNSOrderings.cxx"
+  "${PROJECT_SOURCE_DIR}/Sorting/vtkNNSPairTests.cxx"
   "${PROJECT_SOURCE_DIR}/Rendering/vtkNNSTetrahedronProjection.cxx")
 target_link_libraries(NNSVolumeUnitTests
   PRIVATE
     NNSVolume::Sorting
     VTK::CommonCore
     VTK::CommonDataModel
+    VTK::CommonMath
+    VTK::CommonSystem
     VTK::CommonTransforms
     VTK::FiltersGeneral
     VTK::IOXML
