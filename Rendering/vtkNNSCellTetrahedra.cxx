@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSCellTetrahedra.h"
 
-#include "vtkNNSConvexCells.h" // CellShape: the face tables of the sort
+#include "vtkNNSConvexCells.h" // CellChecker, SplitCell, Orientation
 
 #include "vtkBoundingBox.h"
 #include "vtkCellType.h"
@@ -96,8 +96,7 @@ void CellTetrahedra::Build(vtkDataSet* input)
     {
       for (int j = i + 1; j < 4; ++j)
       {
-        const double d = std::sqrt((p[i][0] - p[j][0]) * (p[i][0] - p[j][0]) +
-          (p[i][1] - p[j][1]) * (p[i][1] - p[j][1]) + (p[i][2] - p[j][2]) * (p[i][2] - p[j][2]));
+        const double d = std::sqrt(vtkMath::Distance2BetweenPoints(p[i], p[j]));
         if (std::isfinite(d))
         {
           this->MaximumEdgeLength = std::max(this->MaximumEdgeLength, d);

@@ -30,17 +30,6 @@ class vtkDataSet;
 namespace nnsvolume
 {
 
-/// Six times the signed volume of tetrahedron (a, b, c, d): which side of plane (a, b, c)
-/// point d is on.
-inline double Orientation(const double* a, const double* b, const double* c, const double* d)
-{
-  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-    u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
-
 class CellTetrahedra
 {
 public:

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSTetrahedronProjection.h"
 
-#include "vtkNNSCellTetrahedra.h"
+#include "vtkNNSConvexCells.h" // For Orientation
 #include "vtkNNSRayIntegral.h"
+
+#include "vtkMath.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -278,9 +280,7 @@ void ThickVertexValues(const TetrahedronProjection& projection, ThickColor color
 {
   const ProjectedCorner& front = projection.Front;
   const ProjectedCorner& back = projection.Back;
-  const double l = std::sqrt((front.Eye[0] - back.Eye[0]) * (front.Eye[0] - back.Eye[0]) +
-    (front.Eye[1] - back.Eye[1]) * (front.Eye[1] - back.Eye[1]) +
-    (front.Eye[2] - back.Eye[2]) * (front.Eye[2] - back.Eye[2]));
+  const double l = std::sqrt(vtkMath::Distance2BetweenPoints(front.Eye, back.Eye));
   const double meanTau = 0.5 * (front.Tau + back.Tau);
   if (color == ThickColor::Average)
   {

@@ -6,6 +6,7 @@
 #include "vtkDataSet.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
@@ -218,20 +219,15 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
       const double* b = face[(k + 1) % n].data();
       const double r[3] = { a[0] - g[0], a[1] - g[1], a[2] - g[2] };
       const double t[3] = { b[0] - g[0], b[1] - g[1], b[2] - g[2] };
-      const double cross[3] = { r[1] * t[2] - r[2] * t[1], r[2] * t[0] - r[0] * t[2],
-        r[0] * t[1] - r[1] * t[0] };
-      area += std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-      const double u[3] = { g[0] - c[0], g[1] - c[1], g[2] - c[2] };
-      const double v[3] = { a[0] - c[0], a[1] - c[1], a[2] - c[2] };
-      const double w[3] = { b[0] - c[0], b[1] - c[1], b[2] - c[2] };
-      const double volume = u[0] * (v[1] * w[2] - v[2] * w[1]) +
-        u[1] * (v[2] * w[0] - v[0] * w[2]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+      double cross[3];
+      vtkMath::Cross(r, t, cross);
+      area += vtkMath::Norm(cross);
+      const double volume = Orientation(c, g, a, b);
       total += volume;
       lowest = std::min(lowest, volume);
       highest = std::max(highest, volume);
     }
-    const double length =
-      std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    const double length = vtkMath::Norm(normal);
     // Newell's normal is twice the face's vector area: much less than its triangles' area
     // when the face folds over itself (a bow-tie, or the sides of a twisted cell).
     folded = folded || (n > 3 && length < 0.5 * area);
@@ -718,12 +714,7 @@ void SplitCell(const CellChecker& checker, vtkDataSet* input, vtkIdType vtkNotUs
           {
             input->GetPoint(t[i], x[i]);
           }
-          const double u[3] = { x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2] };
-          const double v[3] = { x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2] };
-          const double w[3] = { x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2] };
-          const double volume = turn[f] *
-            (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-              u[2] * (v[0] * w[1] - v[1] * w[0]));
+          const double volume = turn[f] * Orientation(x[0], x[1], x[2], x[3]);
           positive += volume > 0;
           negative += volume < 0;
         }
@@ -822,12 +813,7 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
         {
           input->GetPoint(tetrahedra[k][i], x[i]);
         }
-        const double u[3] = { x[1][0] - x[0][0], x[1][1] - x[0][1], x[1][2] - x[0][2] };
-        const double v[3] = { x[2][0] - x[0][0], x[2][1] - x[0][1], x[2][2] - x[0][2] };
-        const double w[3] = { x[3][0] - x[0][0], x[3][1] - x[0][1], x[3][2] - x[0][2] };
-        if (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-            u[2] * (v[0] * w[1] - v[1] * w[0]) !=
-          0)
+        if (Orientation(x[0], x[1], x[2], x[3]) != 0)
         {
           this->AddCell(cellId, tetra, tetrahedra[k].data(), 4, nullptr, static_cast<int>(k));
         }
@@ -1065,9 +1051,7 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
           hi[k] = std::max(hi[k], p[i][k]);
         }
       }
-      const double diameter =
-        std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-          (hi[2] - lo[2]) * (hi[2] - lo[2]));
+      const double diameter = std::sqrt(vtkMath::Distance2BetweenPoints(lo, hi));
       FacePlane* planes = this->PlaneStore.data() + this->PlaneOffsets[c];
       const int faces = this->NumberOfFaces(c);
       for (int f = 0; f < faces; ++f)
@@ -1081,8 +1065,7 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
         }
         double normal[3], centroid[3];
         NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), nv, normal, centroid);
-        const double length =
-          std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+        const double length = vtkMath::Norm(normal);
         FacePlane& plane = planes[f];
         // A face of no area (or a NaN point) defines no plane: Delta < 0 marks it unusable.
         if (!(length > 1e-300) || !std::isfinite(length) || !(diameter > 0))
@@ -1093,10 +1076,9 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
         {
           plane.N[k] = normal[k] / length;
         }
-        plane.D = -(plane.N[0] * centroid[0] + plane.N[1] * centroid[1] + plane.N[2] * centroid[2]);
+        plane.D = -vtkMath::Dot(plane.N, centroid);
         // Outward: the cell's centre lies on the inner (negative) side.
-        const double inside =
-          plane.N[0] * centre[0] + plane.N[1] * centre[1] + plane.N[2] * centre[2] + plane.D;
+        const double inside = vtkMath::Dot(plane.N, centre) + plane.D;
         if (inside > 0)
         {
           plane.N[0] = -plane.N[0];

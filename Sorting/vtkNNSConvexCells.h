@@ -21,6 +21,7 @@
 
 #include "NNSVolumeSortingModule.h" // For export macro
 #include "vtkIdList.h" // For vtkNew<vtkIdList>
+#include "vtkMath.h"   // For Orientation
 #include "vtkNew.h"    // For vtkNew
 #include "vtkType.h"
 #include "vtkVersionMacros.h" // For VTK_MAJOR_VERSION, VTK_MINOR_VERSION
@@ -35,6 +36,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,22 @@ class vtkUnstructuredGrid;
 
 namespace nnsvolume
 {
+
+/// Six times the signed volume of tetrahedron (a, b, c, d): which side of plane (a, b, c)
+/// point d is on.
+inline double Orientation(const double* a, const double* b, const double* c, const double* d)
+{
+  double u[3], v[3], w[3], vw[3];
+  vtkMath::Subtract(b, a, u);
+  vtkMath::Subtract(c, a, v);
+  vtkMath::Subtract(d, a, w);
+  vtkMath::Cross(v, w, vw);
+  return vtkMath::Dot(u, vw);
+}
+
+/// The one infinity of the sort's code (the Z of points on or behind the eye plane, empty
+/// extents).
+constexpr double Infinity = std::numeric_limits<double>::infinity();
 
 /// The face and edge tables of a linear 3-D cell, in local vertex indices.
 struct NNSVOLUMESORTING_EXPORT CellShape

@@ -20,7 +20,6 @@ namespace nnsvolume
 {
 namespace
 {
-constexpr double Infinity = std::numeric_limits<double>::infinity();
 
 // Seconds per phase of GraphOrder, printed to stderr when NNSVOLUME_PROFILE is set (for
 // profiling by hand: README, "Benchmarks"; nothing else reads it).
@@ -452,7 +451,7 @@ using CellPair = std::pair<std::int32_t, std::int32_t>; // indices into the boun
 // Cells wholly behind the eye plane are not seen.
 bool InFront(const ScreenView& view, vtkIdType point)
 {
-  return view.Point(point)[2] > -HUGE_VAL;
+  return view.Point(point)[2] > -Infinity;
 }
 
 /**

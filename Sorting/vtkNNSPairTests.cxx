@@ -7,6 +7,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkDataSet.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -22,7 +23,6 @@ namespace nnsvolume
 {
 namespace
 {
-constexpr double Infinity = std::numeric_limits<double>::infinity();
 
 // Copies the input's points as doubles (model coordinates) for the plane tests.
 struct CopyPoints
@@ -46,7 +46,7 @@ struct CopyPoints
 
 double Evaluate(const FacePlane& plane, const double* x)
 {
-  return plane.N[0] * x[0] + plane.N[1] * x[1] + plane.N[2] * x[2] + plane.D;
+  return vtkMath::Dot(plane.N, x) + plane.D;
 }
 
 // Ray probe of section "The Sorting Algorithm"'s Figure 5(b): the screen-space depth
@@ -86,8 +86,8 @@ bool DepthInterval(const ConvexCells& cells, const ScreenView& view, vtkIdType q
     }
     double normal[3], centroid[3];
     NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), nv, normal, centroid);
-    double d = -(normal[0] * centroid[0] + normal[1] * centroid[1] + normal[2] * centroid[2]);
-    if (normal[0] * centre[0] + normal[1] * centre[1] + normal[2] * centre[2] + d > 0)
+    double d = -vtkMath::Dot(normal, centroid);
+    if (vtkMath::Dot(normal, centre) + d > 0)
     {
       normal[0] = -normal[0];
       normal[1] = -normal[1];
@@ -146,7 +146,7 @@ int Hull(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double (
   // Lexicographic, NaN taken as +infinity: a strict weak order for any input, so that
   // std::sort stays inside the array (a NaN breaks the plain < order).
   std::sort(p, p + n, [](const std::array<double, 2>& u, const std::array<double, 2>& v) {
-    auto key = [](double x) { return std::isnan(x) ? HUGE_VAL : x; };
+    auto key = [](double x) { return std::isnan(x) ? Infinity : x; };
     return key(u[0]) < key(v[0]) || (!(key(v[0]) < key(u[0])) && key(u[1]) < key(v[1]));
   });
   auto cross = [](const double* o, const double* a, const std::array<double, 2>& b) {
@@ -477,8 +477,7 @@ double ScreenView::Facing(const FacePlane& plane) const
 {
   if (this->Parallel)
   {
-    return -(plane.N[0] * this->Direction[0] + plane.N[1] * this->Direction[1] +
-      plane.N[2] * this->Direction[2]);
+    return -vtkMath::Dot(plane.N, this->Direction);
   }
   return Evaluate(plane, this->Eye);
 }
@@ -679,7 +678,7 @@ bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view, vtkIdType p
     // not apply.  The paper's answer is "true" (its "error" of test 5: no projected edges
     // to intersect); "false" where tests 3 and 4 prove the pair the other way round --
     // unless one of the cells is wholly behind the eye, and so not seen at all.
-    const bool unseen = !(ep.Z[1] > -HUGE_VAL) || !(eq.Z[1] > -HUGE_VAL);
+    const bool unseen = !(ep.Z[1] > -Infinity) || !(eq.Z[1] > -Infinity);
     return unseen ||
       (!BehindBackPlane(cells, view, q, p) && !InFrontOfFrontPlane(cells, view, q, p));
   }

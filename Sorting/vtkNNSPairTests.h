@@ -92,14 +92,14 @@ public:
   struct Extent
   {
     // Z[0]: frontmost, Z[1]: rearmost
-    double X[2] = { HUGE_VAL, -HUGE_VAL }, Y[2] = { HUGE_VAL, -HUGE_VAL },
-           Z[2] = { HUGE_VAL, -HUGE_VAL };
+    double X[2] = { Infinity, -Infinity }, Y[2] = { Infinity, -Infinity },
+           Z[2] = { Infinity, -Infinity };
     bool BehindEye = false; // a vertex on or behind the eye plane (or not a number)
 
     /// Grow by screen point p.
     void Add(const double* p)
     {
-      if (!(p[2] > -HUGE_VAL) || !std::isfinite(p[0]) || !std::isfinite(p[1]) || std::isnan(p[2]))
+      if (!(p[2] > -Infinity) || !std::isfinite(p[0]) || !std::isfinite(p[1]) || std::isnan(p[2]))
       {
         this->BehindEye = true;
       }
