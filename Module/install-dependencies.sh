@@ -21,7 +21,7 @@ purpose="NNSVolume"
 packages="
   cmake ninja-build g++ make
   paraview paraview-dev python3-paraview python3-numpy
-  libgtest-dev
+  libgtest-dev clang-format-14
   xvfb xauth libgl1-mesa-dri
   libopenmpi-dev libutfcpp-dev libglew-dev liblz4-dev libdouble-conversion-dev libtiff-dev
   libeigen3-dev libexpat1-dev libfreetype-dev libfontconfig-dev libjpeg-dev libpng-dev

@@ -112,9 +112,8 @@ void CellTetrahedra::Build(vtkDataSet* input)
 }
 
 //------------------------------------------------------------------------------
-void CellTetrahedra::OrderPiece(vtkIdType c, vtkIdType piece, const double* points,
-  bool parallel, const double eye[3], const double direction[3],
-  std::vector<vtkIdType>& order) const
+void CellTetrahedra::OrderPiece(vtkIdType c, vtkIdType piece, const double* points, bool parallel,
+  const double eye[3], const double direction[3], std::vector<vtkIdType>& order) const
 {
   if (piece < 0)
   {

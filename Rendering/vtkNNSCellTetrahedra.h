@@ -66,10 +66,7 @@ public:
   /// The largest edge length of any tetrahedron (for the opacity tables' ranges).
   double GetMaximumEdgeLength() const { return this->MaximumEdgeLength; }
   /// The bounds of the tetrahedra's points (uninitialized, as vtkMath's, when there are none).
-  void GetBounds(double bounds[6]) const
-  {
-    std::copy(this->Bounds, this->Bounds + 6, bounds);
-  }
+  void GetBounds(double bounds[6]) const { std::copy(this->Bounds, this->Bounds + 6, bounds); }
 
 private:
   std::string SkipReason;
@@ -78,9 +75,9 @@ private:
   // Faces shared by two tetrahedra of one cell, for ordering them.
   struct InnerFace
   {
-    std::int32_t First, Second;  // tetrahedra (global indices)
-    vtkIdType Face[3];           // the shared face's points
-    vtkIdType Apex;              // First's vertex off the face
+    std::int32_t First, Second; // tetrahedra (global indices)
+    vtkIdType Face[3];          // the shared face's points
+    vtkIdType Apex;             // First's vertex off the face
   };
   std::vector<vtkIdType> InnerOffsets; // per cell
   std::vector<InnerFace> InnerFaces;

@@ -10,8 +10,6 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
-#include "vtkPointSet.h"
-#include "vtkPoints.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMath.h"
@@ -27,6 +25,8 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -139,8 +139,7 @@ void AppendVertex(std::vector<float>& vertices, const VertexLayout& layout, cons
 }
 
 // The vector's magnitude or one of its components, as a scalar.
-vtkSmartPointer<vtkDataArray> SingleComponent(
-  vtkDataArray* scalars, bool magnitude, int component)
+vtkSmartPointer<vtkDataArray> SingleComponent(vtkDataArray* scalars, bool magnitude, int component)
 {
   const int components = scalars->GetNumberOfComponents();
   const int which = std::max(0, std::min(component, components - 1));
@@ -214,8 +213,8 @@ double OpacityAt(
 // (at most 32 to an interval).
 void SampleIntervals(std::vector<double>& xs, int maximumNodes)
 {
-  const int parts = static_cast<int>(
-    std::max<size_t>(1, std::min<size_t>(32, maximumNodes / (2 * xs.size()))));
+  const int parts =
+    static_cast<int>(std::max<size_t>(1, std::min<size_t>(32, maximumNodes / (2 * xs.size()))));
   std::vector<double> sampled;
   for (size_t i = 0; i + 1 < xs.size(); ++i)
   {
@@ -299,8 +298,8 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   const double* ModelPoints = nullptr;
   vtkIdType NumberOfPoints = 0;
   std::vector<double> ModelCopy;
-  vtkNew<vtkFloatArray> Colors;   // RGBA per point or cell; A = scalar opacity
-  std::vector<double> Tau;         // extinction per point or cell
+  vtkNew<vtkFloatArray> Colors; // RGBA per point or cell; A = scalar opacity
+  std::vector<double> Tau;      // extinction per point or cell
   double TauScale = 1;
 
   // Per frame.
@@ -323,7 +322,7 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   std::vector<double> NodeScalars; // in the table's units
   std::vector<double> Scalars;
   double NodeOffset = 0, NodeScale = 1;
-  std::vector<float> NodeValues;  // RGB, extinction per unit of the longest edge
+  std::vector<float> NodeValues;   // RGB, extinction per unit of the longest edge
   std::vector<float> NodeScalars4; // the scalars, four to a vec4
   int NodesVersion = 0, NodesUploaded = -1;
   double NodesLength = 0;
@@ -335,10 +334,10 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 
   vtkShaderProgram* ReadyProgram(vtkNNSProjectedTetrahedraMapper* self,
     vtkOpenGLRenderWindow* window, int colorMethod, int nodeCapacity);
-  void UpdateOpacityTables(vtkOpenGLRenderWindow* window, int size, double range,
-    double tauScale, double lengthScale, int size2);
-  void Draw(vtkNNSProjectedTetrahedraMapper* self, vtkShaderProgram* program,
-    const VertexLayout& layout);
+  void UpdateOpacityTables(vtkOpenGLRenderWindow* window, int size, double range, double tauScale,
+    double lengthScale, int size2);
+  void Draw(
+    vtkNNSProjectedTetrahedraMapper* self, vtkShaderProgram* program, const VertexLayout& layout);
   void TransformPoints(
     vtkRenderer* renderer, vtkMatrix4x4* model, double eye[3], double direction[3]);
   void AppendTetrahedron(vtkIdType cell, const std::array<vtkIdType, 4>& tet, FanSettings& fan);
@@ -353,10 +352,10 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
     vtkShaderProgram* program, double range, double tauScale, double lengthScale, int size2);
   std::vector<Corner> CutCorners; // a tetrahedron's pieces in front of the near plane
   std::vector<std::array<int, 4>> CutPieces;
-  vtkDataArray* FindScalars(vtkNNSProjectedTetrahedraMapper* self,
-    vtkUnstructuredGridBase* input, vtkVolumeProperty* property);
-  void MapColors(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* scalars,
-    vtkDataArray* mapped, vtkVolumeProperty* property, double unit);
+  vtkDataArray* FindScalars(vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
+    vtkVolumeProperty* property);
+  void MapColors(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* scalars, vtkDataArray* mapped,
+    vtkVolumeProperty* property, double unit);
   void ChooseColorMethod(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* mapped,
     vtkVolumeProperty* property, double unit);
 
@@ -451,9 +450,10 @@ int vtkNNSProjectedTetrahedraMapper::vtkInternals::NodeCapacity(
   {
     if (!this->WarnedTooManyNodes)
     {
-      vtkWarningWithObjectMacro(self, << "PRE_INTEGRATED_COLOR: " << this->Nodes.size() / 5
-                      << " transfer function nodes are more than this OpenGL's fragment "
-                         "shader holds; drawing with PER_FRAGMENT_COLOR.");
+      vtkWarningWithObjectMacro(
+        self, << "PRE_INTEGRATED_COLOR: " << this->Nodes.size() / 5
+              << " transfer function nodes are more than this OpenGL's fragment "
+                 "shader holds; drawing with PER_FRAGMENT_COLOR.");
       this->WarnedTooManyNodes = true;
     }
     colorMethod = PER_FRAGMENT_COLOR;
@@ -608,12 +608,11 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::Draw(
     const std::vector<Attribute> attributes = layout.PreIntegrated
       ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFrontEye", 4, 3 },
           { "vertexBackEye", 7, 3 }, { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 3 } }
-      : layout.PerFragment
-      ? std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 },
-          { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 },
-          { "vertexInverseW", 18, 2 } }
-      : std::vector<Attribute>{ { "vertexClip", 0, 4 }, { "vertexColor", 4, 3 },
-          { "vertexOpacity", 7, 3 } };
+      : layout.PerFragment ? std::vector<Attribute>{ { "vertexClip", 0, 4 },
+          { "vertexFront", 4, 4 }, { "vertexBack", 8, 4 }, { "vertexFrontEye", 12, 3 },
+          { "vertexBackEye", 15, 3 }, { "vertexInverseW", 18, 2 } }
+                           : std::vector<Attribute>{ { "vertexClip", 0, 4 },
+                               { "vertexColor", 4, 3 }, { "vertexOpacity", 7, 3 } };
     for (const Attribute& a : attributes)
     {
       if (!self->Tris.VAO->AddAttributeArray(program, self->VBO, a.Name,
@@ -629,8 +628,8 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::Draw(
   self->Tris.IBO->IndexCount = this->Indices.size();
   self->Tris.IBO->Bind();
   const auto last = static_cast<GLuint>(this->Vertices.size() / layout.Stride - 1);
-  glDrawRangeElements(GL_TRIANGLES, 0, last, static_cast<GLsizei>(this->Indices.size()),
-    GL_UNSIGNED_INT, nullptr);
+  glDrawRangeElements(
+    GL_TRIANGLES, 0, last, static_cast<GLsizei>(this->Indices.size()), GL_UNSIGNED_INT, nullptr);
   self->Tris.IBO->Release();
   self->Tris.VAO->Release();
   self->VBO->Release();
@@ -650,8 +649,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::TransformPoints(
   int width, height, left, bottom;
   renderer->GetTiledSizeAndOrigin(&width, &height, &left, &bottom);
   const double aspect = height > 0 ? static_cast<double>(width) / height : 1.0;
-  vtkMatrix4x4::Multiply4x4(
-    camera->GetProjectionTransformMatrix(aspect, -1, 1), toEye, toClip);
+  vtkMatrix4x4::Multiply4x4(camera->GetProjectionTransformMatrix(aspect, -1, 1), toEye, toClip);
   vtkMatrix4x4::Invert(toEye, fromEye);
   {
     const double origin[4] = { 0, 0, 0, 1 }, forward[4] = { 0, 0, -1, 0 };
@@ -702,8 +700,7 @@ vtkDataArray* vtkNNSProjectedTetrahedraMapper::vtkInternals::FindScalars(
   }
   // Reported once until the input, the mapper or the property changes, not every frame.
   const bool report = this->NoScalarsReported < self->MTime ||
-    this->NoScalarsReported < input->GetMTime() ||
-    this->NoScalarsReported < property->GetMTime();
+    this->NoScalarsReported < input->GetMTime() || this->NoScalarsReported < property->GetMTime();
   if (!report)
   {
     return nullptr;
@@ -727,9 +724,8 @@ vtkDataArray* vtkNNSProjectedTetrahedraMapper::vtkInternals::FindScalars(
 
 //------------------------------------------------------------------------------
 // Colors and extinctions per point or cell, in floating point.
-void vtkNNSProjectedTetrahedraMapper::vtkInternals::MapColors(
-  vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* scalars, vtkDataArray* mapped,
-  vtkVolumeProperty* property, double unit)
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::MapColors(vtkNNSProjectedTetrahedraMapper* self,
+  vtkDataArray* scalars, vtkDataArray* mapped, vtkVolumeProperty* property, double unit)
 {
   vtkProjectedTetrahedraMapper::MapScalarsToColors(this->Colors, property, mapped);
   // Four dependent unsigned char components are colours in 0..255.
@@ -763,8 +759,8 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::MapColors(
   if (nonFinite > 0)
   {
     vtkWarningWithObjectMacro(self, << nonFinite << " of " << count
-                    << (self->UsingCellColors ? " cells" : " points")
-                    << " have NaN or infinite scalars: drawn transparent there.");
+                                    << (self->UsingCellColors ? " cells" : " points")
+                                    << " have NaN or infinite scalars: drawn transparent there.");
   }
   for (vtkIdType i = 0; i < count; ++i)
   {
@@ -795,12 +791,12 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::ChooseColorMethod(
     {
       if (!this->WarnedFallback)
       {
-        vtkWarningWithObjectMacro(self, << "PRE_INTEGRATED_COLOR: with "
-                        << (self->UsingCellColors
-                               ? "cell scalars (constant in each cell)"
-                               : "colours given directly (dependent components)")
-                        << " there is nothing to pre-integrate; drawing with "
-                           "PER_FRAGMENT_COLOR.");
+        vtkWarningWithObjectMacro(
+          self, << "PRE_INTEGRATED_COLOR: with "
+                << (self->UsingCellColors ? "cell scalars (constant in each cell)"
+                                          : "colours given directly (dependent components)")
+                << " there is nothing to pre-integrate; drawing with "
+                   "PER_FRAGMENT_COLOR.");
         this->WarnedFallback = true; // once, until pre-integration is possible again
       }
       this->ColorMethod = PER_FRAGMENT_COLOR;
@@ -879,8 +875,10 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::AppendTetrahedron(
     }
     const double low =
       std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
-    fan.Layout.Walk = 2 + static_cast<int>(std::upper_bound(this->NodeScalars.begin(),
-                            this->NodeScalars.end(), low) - this->NodeScalars.begin()) - 1;
+    fan.Layout.Walk = 2 +
+      static_cast<int>(std::upper_bound(this->NodeScalars.begin(), this->NodeScalars.end(), low) -
+        this->NodeScalars.begin()) -
+      1;
   }
   const bool constantTau =
     c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
@@ -927,8 +925,8 @@ bool vtkNNSProjectedTetrahedraMapper::vtkInternals::BeginFramebuffer(
   const char* problem = nullptr;
   if (!vtkOpenGLFramebufferObject::GetFrameBufferStatus(GL_DRAW_FRAMEBUFFER, problem))
   {
-    vtkErrorWithObjectMacro(self, << "The floating-point framebuffer is not complete ("
-                                  << problem << "): nothing drawn.");
+    vtkErrorWithObjectMacro(self, << "The floating-point framebuffer is not complete (" << problem
+                                  << "): nothing drawn.");
     state->PopFramebufferBindings();
     return false;
   }
@@ -974,8 +972,8 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::SetTableUniforms(
 //------------------------------------------------------------------------------
 // The cells in the visibility sort's order, back to front, drawn a batch at a time.
 void vtkNNSProjectedTetrahedraMapper::vtkInternals::DrawSortedCells(
-  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
-  vtkShaderProgram* program, FanSettings& fan, const double eye[3], const double direction[3])
+  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, vtkShaderProgram* program,
+  FanSettings& fan, const double eye[3], const double direction[3])
 {
   std::vector<vtkIdType> pieces;
   auto nnsSort = vtkNNSVisibilitySort::SafeDownCast(self->VisibilitySort);
@@ -1146,8 +1144,7 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
   {
     return;
   }
-  vtkOpenGLRenderWindow* window =
-    vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
   vtkUnstructuredGridBase* input = this->GetInput();
   vtkVolumeProperty* property = volume->GetProperty();
   if (!window || !input || !property)
@@ -1192,9 +1189,8 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
     {
       mapped = SingleComponent(scalars, this->VectorMode == MAGNITUDE, this->VectorComponent);
     }
-    const double unit = property->GetScalarOpacityUnitDistance() > 0
-      ? property->GetScalarOpacityUnitDistance()
-      : 1.0;
+    const double unit =
+      property->GetScalarOpacityUnitDistance() > 0 ? property->GetScalarOpacityUnitDistance() : 1.0;
     internals.MapColors(this, scalars, mapped, property, unit);
     internals.ChooseColorMethod(this, mapped, property, unit);
     this->ColorsMappedTime.Modified();

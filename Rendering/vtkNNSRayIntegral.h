@@ -48,7 +48,8 @@ inline double AverageTransparency(double a, double d)
   // Gauss-Legendre on each piece; beyond an optical depth of 40 nothing is left.
   static const double nodes[2] = { 0.3399810435848563, 0.8611363115940526 };
   static const double weights[2] = { 0.6521451548625461, 0.3478548451374538 };
-  auto inverse = [a, b](double p) {
+  auto inverse = [a, b](double p)
+  {
     // x with phi(x) = p, in the form without cancellation.
     return 2 * p / (a + std::sqrt(std::max(0.0, a * a + 4 * b * p)));
   };
@@ -77,8 +78,8 @@ inline double AverageTransparency(double a, double d)
  * The colour (I / alpha, per channel) and opacity of a segment of length l with front
  * colour c0 and extinction tau0, back colour c1 and extinction tau1 (per unit length).
  */
-inline void SegmentColor(const double c0[3], double tau0, const double c1[3], double tau1,
-  double l, double color[3], double& alpha)
+inline void SegmentColor(const double c0[3], double tau0, const double c1[3], double tau1, double l,
+  double color[3], double& alpha)
 {
   const double a = std::max(tau0, 0.0) * l, d = std::max(tau1, 0.0) * l;
   const double depth = 0.5 * (a + d);

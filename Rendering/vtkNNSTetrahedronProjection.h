@@ -68,9 +68,9 @@ int ClipToNearPlane(const ProjectedCorner* const corners[4], bool parallel,
 /// How the thick vertex's colour is made.
 enum class ThickColor
 {
-  Average,    ///< the mean of A0's and A1's
+  Average,     ///< the mean of A0's and A1's
   WilliamsMax, ///< the exact colour of the segment A0A1 (vtkNNSRayIntegral.h)
-  None        ///< not made here (the per-fragment methods)
+  None         ///< not made here (the per-fragment methods)
 };
 
 /**

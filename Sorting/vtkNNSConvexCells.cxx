@@ -235,8 +235,8 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
     {
       for (int k = 0; k < n; ++k)
       {
-        const double along = normal[0] * (face[k][0] - g[0]) +
-          normal[1] * (face[k][1] - g[1]) + normal[2] * (face[k][2] - g[2]);
+        const double along = normal[0] * (face[k][0] - g[0]) + normal[1] * (face[k][1] - g[1]) +
+          normal[2] * (face[k][2] - g[2]);
         const double distance = along / length;
         warp = std::max(warp, std::abs(distance));
       }
@@ -465,10 +465,10 @@ const CellShape* CellShape::ForType(int cellType)
   static const CellShape voxel{ 8, 6, HexFaceOffsets, VoxelFaces, 12, VoxelEdges };
   static const CellShape wedge{ 6, 5, WedgeFaceOffsets, WedgeFaces, 9, WedgeEdges };
   static const CellShape pyramid{ 5, 5, PyramidFaceOffsets, PyramidFaces, 8, PyramidEdges };
-  static const CellShape pentagonal{ 10, 7, PentagonalPrism().FaceOffsets,
-    PentagonalPrism().Faces, 15, PentagonalPrism().Edges };
-  static const CellShape hexagonal{ 12, 8, HexagonalPrism().FaceOffsets, HexagonalPrism().Faces,
-    18, HexagonalPrism().Edges };
+  static const CellShape pentagonal{ 10, 7, PentagonalPrism().FaceOffsets, PentagonalPrism().Faces,
+    15, PentagonalPrism().Edges };
+  static const CellShape hexagonal{ 12, 8, HexagonalPrism().FaceOffsets, HexagonalPrism().Faces, 18,
+    HexagonalPrism().Edges };
   switch (cellType)
   {
     case VTK_TETRA:
@@ -567,9 +567,8 @@ std::string DescribeDefects(const vtkIdType counts[static_cast<int>(CellDefect::
   static const char* const what[] = { "", "not linear 3-D cells", "with point ids out of range",
     "polyhedra with a bad face list",
     "polyhedra of more than 254 faces or with a face of more than 255 vertices",
-    "with NaN or infinite coordinates",
-    "with coordinates beyond 1e100 or a size below 1e-100", "of zero volume",
-    "not convex (faces fold over)" };
+    "with NaN or infinite coordinates", "with coordinates beyond 1e100 or a size below 1e-100",
+    "of zero volume", "not convex (faces fold over)" };
   std::string text;
   for (int d = 1; d < static_cast<int>(CellDefect::Count); ++d)
   {
@@ -638,11 +637,11 @@ CellDefect CellChecker::Check(vtkIdType cellId)
   {
     this->Input->GetPoint(pts[k], this->Points[k].data());
   }
-  return this->Shape ? CheckGeometry(this->Points, this->Shape->FaceOffsets,
-                         this->Shape->FaceVertices, this->Shape->NumberOfFaces, this->Warp)
-                     : CheckGeometry(this->Points, this->Poly.FaceOffsets.data(),
-                         this->Poly.FaceVertices.data(),
-                         static_cast<int>(this->Poly.FaceOffsets.size()) - 1, this->Warp);
+  return this->Shape
+    ? CheckGeometry(this->Points, this->Shape->FaceOffsets, this->Shape->FaceVertices,
+        this->Shape->NumberOfFaces, this->Warp)
+    : CheckGeometry(this->Points, this->Poly.FaceOffsets.data(), this->Poly.FaceVertices.data(),
+        static_cast<int>(this->Poly.FaceOffsets.size()) - 1, this->Warp);
 }
 
 //------------------------------------------------------------------------------
@@ -690,7 +689,8 @@ void SplitCell(const CellChecker& checker, vtkDataSet* input, vtkIdType vtkNotUs
   }
   // The star from apex over the fans of the faces away from it; false when its pieces do
   // not all turn the same way (they overlap: the cell is not star-shaped from apex).
-  auto star = [&](vtkIdType apex) {
+  auto star = [&](vtkIdType apex)
+  {
     const size_t first = tetrahedra.size();
     int positive = 0, negative = 0;
     for (size_t f = 0; f < faces.size(); ++f)
@@ -704,8 +704,8 @@ void SplitCell(const CellChecker& checker, vtkDataSet* input, vtkIdType vtkNotUs
       const size_t start = std::min_element(face.begin(), face.end()) - face.begin();
       for (size_t k = 1; k + 1 < face.size(); ++k)
       {
-        const std::array<vtkIdType, 4> t = { apex, face[start],
-          face[(start + k) % face.size()], face[(start + k + 1) % face.size()] };
+        const std::array<vtkIdType, 4> t = { apex, face[start], face[(start + k) % face.size()],
+          face[(start + k + 1) % face.size()] };
         tetrahedra.push_back(t);
         if (anyApex)
         {
@@ -862,7 +862,8 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
   const vtkIdType numberOfCells = this->GetNumberOfCells();
   this->Boundary.assign(numberOfCells, 0);
   // Builds, sorts and groups the face keys; they are freed before the faces are oriented.
-  auto matchFaces = [this, numberOfCells](auto idType) {
+  auto matchFaces = [this, numberOfCells](auto idType)
+  {
     using Id = decltype(idType);
     std::vector<FaceKey<Id>> keys;
     keys.reserve(4 * numberOfCells);
@@ -881,15 +882,16 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
           ids[k] = points[local[k]];
         }
         std::partial_sort(ids.begin(), ids.begin() + 3, ids.end());
-        keys.push_back({ { static_cast<Id>(ids[0]), static_cast<Id>(ids[1]),
-                           static_cast<Id>(ids[2]) },
-          static_cast<std::int32_t>(c), static_cast<std::uint8_t>(f),
-          static_cast<std::uint8_t>(std::min(n, 255)) });
+        keys.push_back(
+          { { static_cast<Id>(ids[0]), static_cast<Id>(ids[1]), static_cast<Id>(ids[2]) },
+            static_cast<std::int32_t>(c), static_cast<std::uint8_t>(f),
+            static_cast<std::uint8_t>(std::min(n, 255)) });
       }
     }
     vtkSMPTools::Sort(keys.begin(), keys.end());
 
-    auto sortedFace = [this](const FaceKey<Id>& key) {
+    auto sortedFace = [this](const FaceKey<Id>& key)
+    {
       const int* local;
       const int n = this->FaceVertices(key.Cell, key.Face, local);
       std::vector<vtkIdType> v(n);
@@ -1027,78 +1029,80 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
   }
   this->PlaneStore.assign(total, FacePlane{ { 0, 0, 0 }, 0, -1 });
 
-  vtkSMPTools::For(0, numberOfCells, [&](vtkIdType begin, vtkIdType end) {
-    std::vector<std::array<double, 3>> p;
-    std::vector<std::array<double, 3>> face;
-    for (vtkIdType c = begin; c < end; ++c)
+  vtkSMPTools::For(0, numberOfCells,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      if (this->PlaneOffsets[c] < 0)
+      std::vector<std::array<double, 3>> p;
+      std::vector<std::array<double, 3>> face;
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        continue;
-      }
-      const int n = this->NumberOfPoints(c);
-      p.resize(n);
-      double centre[3] = { 0, 0, 0 };
-      double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-      double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
-      for (int i = 0; i < n; ++i)
-      {
-        input->GetPoint(this->Points(c)[i], p[i].data());
-        for (int k = 0; k < 3; ++k)
-        {
-          centre[k] += p[i][k] / n;
-          lo[k] = std::min(lo[k], p[i][k]);
-          hi[k] = std::max(hi[k], p[i][k]);
-        }
-      }
-      const double diameter = std::sqrt(vtkMath::Distance2BetweenPoints(lo, hi));
-      FacePlane* planes = this->PlaneStore.data() + this->PlaneOffsets[c];
-      const int faces = this->NumberOfFaces(c);
-      for (int f = 0; f < faces; ++f)
-      {
-        const int* local;
-        const int nv = this->FaceVertices(c, f, local);
-        face.resize(nv);
-        for (int k = 0; k < nv; ++k)
-        {
-          face[k] = p[local[k]];
-        }
-        double normal[3], centroid[3];
-        NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), nv, normal, centroid);
-        const double length = vtkMath::Norm(normal);
-        FacePlane& plane = planes[f];
-        // A face of no area (or a NaN point) defines no plane: Delta < 0 marks it unusable.
-        if (!(length > 1e-300) || !std::isfinite(length) || !(diameter > 0))
+        if (this->PlaneOffsets[c] < 0)
         {
           continue;
         }
-        for (int k = 0; k < 3; ++k)
+        const int n = this->NumberOfPoints(c);
+        p.resize(n);
+        double centre[3] = { 0, 0, 0 };
+        double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+        double hi[3] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MIN, VTK_DOUBLE_MIN };
+        for (int i = 0; i < n; ++i)
         {
-          plane.N[k] = normal[k] / length;
+          input->GetPoint(this->Points(c)[i], p[i].data());
+          for (int k = 0; k < 3; ++k)
+          {
+            centre[k] += p[i][k] / n;
+            lo[k] = std::min(lo[k], p[i][k]);
+            hi[k] = std::max(hi[k], p[i][k]);
+          }
         }
-        plane.D = -vtkMath::Dot(plane.N, centroid);
-        // Outward: the cell's centre lies on the inner (negative) side.
-        const double inside = vtkMath::Dot(plane.N, centre) + plane.D;
-        if (inside > 0)
+        const double diameter = std::sqrt(vtkMath::Distance2BetweenPoints(lo, hi));
+        FacePlane* planes = this->PlaneStore.data() + this->PlaneOffsets[c];
+        const int faces = this->NumberOfFaces(c);
+        for (int f = 0; f < faces; ++f)
         {
-          plane.N[0] = -plane.N[0];
-          plane.N[1] = -plane.N[1];
-          plane.N[2] = -plane.N[2];
-          plane.D = -plane.D;
+          const int* local;
+          const int nv = this->FaceVertices(c, f, local);
+          face.resize(nv);
+          for (int k = 0; k < nv; ++k)
+          {
+            face[k] = p[local[k]];
+          }
+          double normal[3], centroid[3];
+          NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), nv, normal, centroid);
+          const double length = vtkMath::Norm(normal);
+          FacePlane& plane = planes[f];
+          // A face of no area (or a NaN point) defines no plane: Delta < 0 marks it unusable.
+          if (!(length > 1e-300) || !std::isfinite(length) || !(diameter > 0))
+          {
+            continue;
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            plane.N[k] = normal[k] / length;
+          }
+          plane.D = -vtkMath::Dot(plane.N, centroid);
+          // Outward: the cell's centre lies on the inner (negative) side.
+          const double inside = vtkMath::Dot(plane.N, centre) + plane.D;
+          if (inside > 0)
+          {
+            plane.N[0] = -plane.N[0];
+            plane.N[1] = -plane.N[1];
+            plane.N[2] = -plane.N[2];
+            plane.D = -plane.D;
+          }
+          // Section "Non-planar Faces": a unique delta per face, the largest deviation of a
+          // vertex from its average plane; the floor absorbs round-off on planar faces.
+          double deviation = 0;
+          for (int k = 0; k < nv; ++k)
+          {
+            const double distance =
+              plane.N[0] * face[k][0] + plane.N[1] * face[k][1] + plane.N[2] * face[k][2] + plane.D;
+            deviation = std::max(deviation, std::abs(distance));
+          }
+          plane.Delta = deviation + deltaFloor * diameter;
         }
-        // Section "Non-planar Faces": a unique delta per face, the largest deviation of a
-        // vertex from its average plane; the floor absorbs round-off on planar faces.
-        double deviation = 0;
-        for (int k = 0; k < nv; ++k)
-        {
-          const double distance = plane.N[0] * face[k][0] + plane.N[1] * face[k][1] +
-            plane.N[2] * face[k][2] + plane.D;
-          deviation = std::max(deviation, std::abs(distance));
-        }
-        plane.Delta = deviation + deltaFloor * diameter;
       }
-    }
-  });
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -20,9 +20,9 @@
 #define vtkNNSConvexCells_h
 
 #include "NNSVolumeSortingModule.h" // For export macro
-#include "vtkIdList.h" // For vtkNew<vtkIdList>
-#include "vtkMath.h"   // For Orientation
-#include "vtkNew.h"    // For vtkNew
+#include "vtkIdList.h"              // For vtkNew<vtkIdList>
+#include "vtkMath.h"                // For Orientation
+#include "vtkNew.h"                 // For vtkNew
 #include "vtkType.h"
 #include "vtkVersionMacros.h" // For VTK_MAJOR_VERSION, VTK_MINOR_VERSION
 
@@ -193,8 +193,8 @@ public:
    * The outward normal (not normalised) and the centroid of shared face s, from the
    * points `model` (3 doubles per input point).  Returns false for a face of no area.
    */
-  bool SharedFaceNormal(const SharedFace& s, const double* model, double normal[3],
-    double centroid[3]) const;
+  bool SharedFaceNormal(
+    const SharedFace& s, const double* model, double normal[3], double centroid[3]) const;
 
   /**
    * Compute the outward face planes of the cells that need them: every cell when
@@ -323,8 +323,7 @@ private:
  * Newell's method (section "Non-planar Faces"): the area-weighted normal of the polygon of
  * n points (not normalised), and its centroid.
  */
-void NewellNormal(const double (*points)[3], int n, double normal[3],
-  double centroid[3]);
+void NewellNormal(const double (*points)[3], int n, double normal[3], double centroid[3]);
 
 }
 

@@ -47,8 +47,8 @@ private:
 };
 
 // The Z extent (nearest, rearmost) of one cell: the rough key and the cycle-breaking key.
-void ZExtent(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double& front,
-  double& rear)
+void ZExtent(
+  const ConvexCells& cells, const ScreenView& view, vtkIdType c, double& front, double& rear)
 {
   front = Infinity;
   rear = -Infinity;
@@ -216,7 +216,8 @@ void BreakCycles(const ConvexCells& cells, const ScreenView& view, const Predece
   std::vector<std::vector<std::int32_t>> pending;
   pending.push_back(component);
   statistics.CycleCells.insert(statistics.CycleCells.end(), component.begin(), component.end());
-  auto split = [&](const std::vector<std::int32_t>& cellsLeft) {
+  auto split = [&](const std::vector<std::int32_t>& cellsLeft)
+  {
     const std::int32_t stamp = nextStamp++;
     for (std::int32_t c : cellsLeft)
     {
@@ -283,13 +284,15 @@ void RoughOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vt
 {
   const vtkIdType n = cells.GetNumberOfCells();
   std::vector<double> rear(n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      double front;
-      ZExtent(cells, view, c, front, rear[c]);
-    }
-  });
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        double front;
+        ZExtent(cells, view, c, front, rear[c]);
+      }
+    });
   order.resize(n);
   std::iota(order.begin(), order.end(), vtkIdType(0));
   const double* key = rear.data();
@@ -313,7 +316,8 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
     previous[order[i]] = i > 0 ? order[i - 1] : end;
     next[order[i]] = i + 1 < n ? order[i + 1] : end;
   }
-  auto unlink = [&](vtkIdType c) {
+  auto unlink = [&](vtkIdType c)
+  {
     if (previous[c] != end)
     {
       next[previous[c]] = next[c];
@@ -327,7 +331,8 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
       previous[next[c]] = previous[c];
     }
   };
-  auto pushFront = [&](vtkIdType c) {
+  auto pushFront = [&](vtkIdType c)
+  {
     previous[c] = end;
     next[c] = head;
     if (head != end)
@@ -339,7 +344,8 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
 
   std::vector<std::uint8_t> moved(n, 0), tagged(n, 0);
   std::vector<vtkIdType> tags;
-  auto clearTags = [&]() {
+  auto clearTags = [&]()
+  {
     for (vtkIdType c : tags)
     {
       tagged[c] = 0;
@@ -362,7 +368,8 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
   std::unordered_set<std::uint64_t> passedBefore;
   std::vector<std::uint8_t> remembers(n, 0); // has the head any pair in passedBefore?
   std::vector<vtkIdType> passedNow;
-  auto pairKey = [n](vtkIdType p, vtkIdType q) {
+  auto pairKey = [n](vtkIdType p, vtkIdType q)
+  {
     return static_cast<std::uint64_t>(p) * static_cast<std::uint64_t>(n) +
       static_cast<std::uint64_t>(q);
   };
@@ -470,47 +477,49 @@ size_t SharedFaceDirections(
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   direction.assign(shared.size(), 0);
   const double* model = view.Model;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      if (view.AnyBehindEye)
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        const int* local;
-        const int nv = cells.FaceVertices(shared[i].A, shared[i].FaceOfA, local);
-        const auto* ids = cells.Points(shared[i].A);
-        if (std::none_of(local, local + nv, [&](int k) { return InFront(view, ids[k]); }))
+        if (view.AnyBehindEye)
+        {
+          const int* local;
+          const int nv = cells.FaceVertices(shared[i].A, shared[i].FaceOfA, local);
+          const auto* ids = cells.Points(shared[i].A);
+          if (std::none_of(local, local + nv, [&](int k) { return InFront(view, ids[k]); }))
+          {
+            continue;
+          }
+        }
+        double normal[3], centroid[3];
+        if (!cells.SharedFaceNormal(shared[i], model, normal, centroid))
         {
           continue;
         }
+        double toEye[3];
+        if (view.Parallel)
+        {
+          toEye[0] = -view.Direction[0];
+          toEye[1] = -view.Direction[1];
+          toEye[2] = -view.Direction[2];
+        }
+        else
+        {
+          vtkMath::Subtract(view.Eye, centroid, toEye);
+        }
+        const double facing = vtkMath::Dot(normal, toEye);
+        const double scale = vtkMath::Norm(normal) * vtkMath::Norm(toEye);
+        if (facing > 1e-12 * scale)
+        {
+          direction[i] = 1;
+        }
+        else if (facing < -1e-12 * scale)
+        {
+          direction[i] = -1;
+        }
       }
-      double normal[3], centroid[3];
-      if (!cells.SharedFaceNormal(shared[i], model, normal, centroid))
-      {
-        continue;
-      }
-      double toEye[3];
-      if (view.Parallel)
-      {
-        toEye[0] = -view.Direction[0];
-        toEye[1] = -view.Direction[1];
-        toEye[2] = -view.Direction[2];
-      }
-      else
-      {
-        vtkMath::Subtract(view.Eye, centroid, toEye);
-      }
-      const double facing = vtkMath::Dot(normal, toEye);
-      const double scale = vtkMath::Norm(normal) * vtkMath::Norm(toEye);
-      if (facing > 1e-12 * scale)
-      {
-        direction[i] = 1;
-      }
-      else if (facing < -1e-12 * scale)
-      {
-        direction[i] = -1;
-      }
-    }
-  });
+    });
   return static_cast<size_t>(
     std::count_if(direction.begin(), direction.end(), [](std::int8_t d) { return d != 0; }));
 }
@@ -518,7 +527,7 @@ size_t SharedFaceDirections(
 /// A boundary face's screen box, and whether rays may leave (Exit) or enter (Entry) by it.
 struct BoundaryFace : ScreenView::Extent
 {
-  std::int32_t Cell = -1;  // index of the face's cell in the boundary cells
+  std::int32_t Cell = -1; // index of the face's cell in the boundary cells
   std::uint8_t Exit = 1, Entry = 1;
 };
 
@@ -545,7 +554,8 @@ void CollectBoundaryFaces(const ConvexCells& cells, const ScreenView& view,
     // A cell wholly behind the eye is not seen: any order will do.
     const ConvexCells::PointId* ids = cells.Points(c);
     if (!view.Parallel &&
-      std::none_of(ids, ids + cells.NumberOfPoints(c), [&](vtkIdType p) { return InFront(view, p); }))
+      std::none_of(
+        ids, ids + cells.NumberOfPoints(c), [&](vtkIdType p) { return InFront(view, p); }))
     {
       continue;
     }
@@ -609,11 +619,13 @@ private:
 
   int Column(double x) const
   {
-    return std::min(this->NX - 1, std::max(0, static_cast<int>((x - this->Low[0]) / this->Width * this->NX)));
+    return std::min(
+      this->NX - 1, std::max(0, static_cast<int>((x - this->Low[0]) / this->Width * this->NX)));
   }
   int Row(double y) const
   {
-    return std::min(this->NY - 1, std::max(0, static_cast<int>((y - this->Low[1]) / this->Height * this->NY)));
+    return std::min(
+      this->NY - 1, std::max(0, static_cast<int>((y - this->Low[1]) / this->Height * this->NY)));
   }
   template <typename Visit>
   void ForBins(const BoundaryFace& f, Visit&& visit) const
@@ -650,7 +662,8 @@ ScreenBins::ScreenBins(const std::vector<BoundaryFace>& faces)
   }
   this->Width = std::max(high[0] - this->Low[0], 1e-300);
   this->Height = std::max(high[1] - this->Low[1], 1e-300);
-  auto bins = [](double extent, double mean) {
+  auto bins = [](double extent, double mean)
+  {
     const double count = mean > 0 ? extent / (2 * mean) : 1.0;
     return static_cast<int>(std::max(1.0, std::min(1024.0, std::floor(count))));
   };
@@ -668,83 +681,92 @@ ScreenBins::ScreenBins(const std::vector<BoundaryFace>& faces)
   this->EntryOffsets.assign(binCount + 1, 0);
   for (const BoundaryFace& f : faces)
   {
-    this->ForBins(f, [&](size_t bin) {
-      this->ExitOffsets[bin + 1] += f.Exit;
-      this->EntryOffsets[bin + 1] += f.Entry;
-    });
+    this->ForBins(f,
+      [&](size_t bin)
+      {
+        this->ExitOffsets[bin + 1] += f.Exit;
+        this->EntryOffsets[bin + 1] += f.Entry;
+      });
   }
   std::partial_sum(this->ExitOffsets.begin(), this->ExitOffsets.end(), this->ExitOffsets.begin());
-  std::partial_sum(this->EntryOffsets.begin(), this->EntryOffsets.end(), this->EntryOffsets.begin());
+  std::partial_sum(
+    this->EntryOffsets.begin(), this->EntryOffsets.end(), this->EntryOffsets.begin());
   this->Exits.resize(this->ExitOffsets.back());
   this->Entries.resize(this->EntryOffsets.back());
   std::vector<std::int32_t> exitFill(this->ExitOffsets.begin(), this->ExitOffsets.end() - 1);
   std::vector<std::int32_t> entryFill(this->EntryOffsets.begin(), this->EntryOffsets.end() - 1);
   for (const BoundaryFace& f : faces)
   {
-    this->ForBins(f, [&](size_t bin) {
-      if (f.Exit)
+    this->ForBins(f,
+      [&](size_t bin)
       {
-        this->Exits[exitFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[0], f.Cell };
-      }
-      if (f.Entry)
-      {
-        this->Entries[entryFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[1],
-          f.Cell };
-      }
-    });
+        if (f.Exit)
+        {
+          this->Exits[exitFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[0], f.Cell };
+        }
+        if (f.Entry)
+        {
+          this->Entries[entryFill[bin]++] = { { f.X[0], f.X[1] }, { f.Y[0], f.Y[1] }, f.Z[1],
+            f.Cell };
+        }
+      });
   }
   // Each bin's entries by their rearmost Z, so that an exit skips at once those wholly in
   // front of it.
-  vtkSMPTools::For(0, static_cast<vtkIdType>(binCount), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType bin = begin; bin < end; ++bin)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(binCount),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      std::sort(this->Entries.begin() + this->EntryOffsets[bin],
-        this->Entries.begin() + this->EntryOffsets[bin + 1],
-        [](const BinnedFace& a, const BinnedFace& b) { return a.Z < b.Z; });
-    }
-  });
+      for (vtkIdType bin = begin; bin < end; ++bin)
+      {
+        std::sort(this->Entries.begin() + this->EntryOffsets[bin],
+          this->Entries.begin() + this->EntryOffsets[bin + 1],
+          [](const BinnedFace& a, const BinnedFace& b) { return a.Z < b.Z; });
+      }
+    });
 }
 
 void ScreenBins::FindPairs(vtkSMPThreadLocal<std::vector<CellPair>>& pairs) const
 {
   const vtkIdType binCount = static_cast<vtkIdType>(this->ExitOffsets.size()) - 1;
-  vtkSMPTools::For(0, binCount, [&](vtkIdType begin, vtkIdType end) {
-    std::vector<CellPair>& local = pairs.Local();
-    for (vtkIdType bin = begin; bin < end; ++bin)
+  vtkSMPTools::For(0, binCount,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int i = static_cast<int>(bin % this->NX), j = static_cast<int>(bin / this->NX);
-      const BinnedFace* entries = this->Entries.data() + this->EntryOffsets[bin];
-      const BinnedFace* entriesEnd = this->Entries.data() + this->EntryOffsets[bin + 1];
-      for (std::int32_t a = this->ExitOffsets[bin]; a < this->ExitOffsets[bin + 1]; ++a)
+      std::vector<CellPair>& local = pairs.Local();
+      for (vtkIdType bin = begin; bin < end; ++bin)
       {
-        const BinnedFace& u = this->Exits[a];
-        // An entry whose Z is below u's by more than this is nearer than u for NearerThan
-        // too (whatever its size), and is not reached.
-        const double skip = u.Z - (1e-9 * std::abs(u.Z) + 1e-290);
-        const BinnedFace* first = std::lower_bound(
-          entries, entriesEnd, skip, [](const BinnedFace& f, double z) { return f.Z < z; });
-        for (const BinnedFace* v = first; v != entriesEnd; ++v)
+        const int i = static_cast<int>(bin % this->NX), j = static_cast<int>(bin / this->NX);
+        const BinnedFace* entries = this->Entries.data() + this->EntryOffsets[bin];
+        const BinnedFace* entriesEnd = this->Entries.data() + this->EntryOffsets[bin + 1];
+        for (std::int32_t a = this->ExitOffsets[bin]; a < this->ExitOffsets[bin + 1]; ++a)
         {
-          if (u.X[1] < v->X[0] || v->X[1] < u.X[0] || u.Y[1] < v->Y[0] || v->Y[1] < u.Y[0])
+          const BinnedFace& u = this->Exits[a];
+          // An entry whose Z is below u's by more than this is nearer than u for NearerThan
+          // too (whatever its size), and is not reached.
+          const double skip = u.Z - (1e-9 * std::abs(u.Z) + 1e-290);
+          const BinnedFace* first = std::lower_bound(
+            entries, entriesEnd, skip, [](const BinnedFace& f, double z) { return f.Z < z; });
+          for (const BinnedFace* v = first; v != entriesEnd; ++v)
           {
-            continue;
+            if (u.X[1] < v->X[0] || v->X[1] < u.X[0] || u.Y[1] < v->Y[0] || v->Y[1] < u.Y[0])
+            {
+              continue;
+            }
+            if (u.Cell == v->Cell || NearerThan(v->Z, u.Z))
+            {
+              continue;
+            }
+            // Each overlapping pair is found in one bin only: the one holding the lower
+            // corner of the boxes' intersection.
+            if (this->Column(std::max(u.X[0], v->X[0])) != i ||
+              this->Row(std::max(u.Y[0], v->Y[0])) != j)
+            {
+              continue;
+            }
+            local.emplace_back(std::min(u.Cell, v->Cell), std::max(u.Cell, v->Cell));
           }
-          if (u.Cell == v->Cell || NearerThan(v->Z, u.Z))
-          {
-            continue;
-          }
-          // Each overlapping pair is found in one bin only: the one holding the lower
-          // corner of the boxes' intersection.
-          if (this->Column(std::max(u.X[0], v->X[0])) != i ||
-            this->Row(std::max(u.Y[0], v->Y[0])) != j)
-          {
-            continue;
-          }
-          local.emplace_back(std::min(u.Cell, v->Cell), std::max(u.Cell, v->Cell));
         }
       }
-    }
-  });
+    });
 }
 
 /// Every unboxed boundary cell with every other boundary cell (each such pair once).
@@ -800,27 +822,31 @@ std::vector<CellPair> UniqueCellPairs(vtkSMPThreadLocal<std::vector<CellPair>>& 
     }
   }
   std::vector<vtkIdType> uniqueOffsets(boundaryCount + 1, 0);
-  vtkSMPTools::For(0, boundaryCount, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType b = begin; b < end; ++b)
+  vtkSMPTools::For(0, boundaryCount,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      auto first = partners.begin() + firstOffsets[b];
-      auto last = partners.begin() + firstOffsets[b + 1];
-      std::sort(first, last);
-      uniqueOffsets[b + 1] = std::unique(first, last) - first;
-    }
-  });
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        auto first = partners.begin() + firstOffsets[b];
+        auto last = partners.begin() + firstOffsets[b + 1];
+        std::sort(first, last);
+        uniqueOffsets[b + 1] = std::unique(first, last) - first;
+      }
+    });
   std::partial_sum(uniqueOffsets.begin(), uniqueOffsets.end(), uniqueOffsets.begin());
   std::vector<CellPair> pairs(uniqueOffsets[boundaryCount]);
-  vtkSMPTools::For(0, boundaryCount, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType b = begin; b < end; ++b)
+  vtkSMPTools::For(0, boundaryCount,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType k = uniqueOffsets[b]; k < uniqueOffsets[b + 1]; ++k)
+      for (vtkIdType b = begin; b < end; ++b)
       {
-        pairs[k] = CellPair(
-          boundaryCells[b], boundaryCells[partners[firstOffsets[b] + k - uniqueOffsets[b]]]);
+        for (vtkIdType k = uniqueOffsets[b]; k < uniqueOffsets[b + 1]; ++k)
+        {
+          pairs[k] = CellPair(
+            boundaryCells[b], boundaryCells[partners[firstOffsets[b] + k - uniqueOffsets[b]]]);
+        }
       }
-    }
-  });
+    });
   return pairs;
 }
 
@@ -836,23 +862,25 @@ std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& v
 {
   std::vector<std::int8_t> verdict(pairs.size(), 0);
   vtkSMPThreadLocal<PairStatistics> locals;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(pairs.size()), [&](vtkIdType begin, vtkIdType end) {
-    PairStatistics& local = locals.Local();
-    for (vtkIdType k = begin; k < end; ++k)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(pairs.size()),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      switch (CompareCells(cells, view, pairs[k].first, pairs[k].second, &local))
+      PairStatistics& local = locals.Local();
+      for (vtkIdType k = begin; k < end; ++k)
       {
-        case Order::FirstBehind:
-          verdict[k] = 1;
-          break;
-        case Order::SecondBehind:
-          verdict[k] = -1;
-          break;
-        case Order::None:
-          break;
+        switch (CompareCells(cells, view, pairs[k].first, pairs[k].second, &local))
+        {
+          case Order::FirstBehind:
+            verdict[k] = 1;
+            break;
+          case Order::SecondBehind:
+            verdict[k] = -1;
+            break;
+          case Order::None:
+            break;
+        }
       }
-    }
-  });
+    });
   for (const PairStatistics& local : locals)
   {
     statistics.Add(local);
@@ -878,7 +906,8 @@ std::vector<Edge> MakeEdges(const ConvexCells& cells, const ScreenView& view,
   {
     if (direction[i] != 0)
     {
-      edges.push_back(direction[i] > 0 ? Edge(shared[i].A, shared[i].B) : Edge(shared[i].B, shared[i].A));
+      edges.push_back(
+        direction[i] > 0 ? Edge(shared[i].A, shared[i].B) : Edge(shared[i].B, shared[i].A));
     }
   }
   for (size_t k = 0; k < pairs.size(); ++k)
@@ -900,8 +929,8 @@ std::vector<Edge> MakeEdges(const ConvexCells& cells, const ScreenView& view,
 
 /// A topological order of the relation (freed on the way), cycles broken by the paper's rule.
 void OrderComponents(const ConvexCells& cells, const ScreenView& view, std::vector<Edge>& edges,
-  const std::vector<Edge>& uncertain, std::vector<vtkIdType>& order,
-  OrderingStatistics& statistics, PhaseTimer& timer)
+  const std::vector<Edge>& uncertain, std::vector<vtkIdType>& order, OrderingStatistics& statistics,
+  PhaseTimer& timer)
 {
   const vtkIdType n = cells.GetNumberOfCells();
   Predecessors graph;
@@ -916,20 +945,22 @@ void OrderComponents(const ConvexCells& cells, const ScreenView& view, std::vect
   std::int32_t nextStamp = 1;
   order.clear();
   order.reserve(n);
-  walker.Walk(graph, roots, nullptr, 0, [&](const std::vector<std::int32_t>& component) {
-    if (component.size() == 1)
+  walker.Walk(graph, roots, nullptr, 0,
+    [&](const std::vector<std::int32_t>& component)
     {
-      order.push_back(component[0]);
-      return;
-    }
-    if (!inner)
-    {
-      inner.reset(new ComponentWalker(n));
-      stamps.assign(n, -1);
-    }
-    BreakCycles(
-      cells, view, graph, uncertain, component, *inner, stamps, nextStamp, order, statistics);
-  });
+      if (component.size() == 1)
+      {
+        order.push_back(component[0]);
+        return;
+      }
+      if (!inner)
+      {
+        inner.reset(new ComponentWalker(n));
+        stamps.assign(n, -1);
+      }
+      BreakCycles(
+        cells, view, graph, uncertain, component, *inner, stamps, nextStamp, order, statistics);
+    });
   std::sort(statistics.CycleCells.begin(), statistics.CycleCells.end());
   timer.Mark("components");
 }

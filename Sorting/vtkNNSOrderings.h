@@ -39,30 +39,29 @@ namespace nnsvolume
 struct OrderingStatistics
 {
   PairStatistics Pairs;
-  long long Moves = 0;           // ListOrder: cells moved to the head of the list
-  long long CyclesBroken = 0;    // cycles broken (one cell taken out of each)
-  long long FaceRelations = 0;   // GraphOrder: pairs ordered by a shared face
-  long long CandidatePairs = 0;  // GraphOrder: boundary pairs with overlapping screen boxes
-  long long PairRelations = 0;   // GraphOrder: boundary pairs given an order by the tests
+  long long Moves = 0;               // ListOrder: cells moved to the head of the list
+  long long CyclesBroken = 0;        // cycles broken (one cell taken out of each)
+  long long FaceRelations = 0;       // GraphOrder: pairs ordered by a shared face
+  long long CandidatePairs = 0;      // GraphOrder: boundary pairs with overlapping screen boxes
+  long long PairRelations = 0;       // GraphOrder: boundary pairs given an order by the tests
   std::vector<vtkIdType> CycleCells; // cell indices that took part in a broken cycle
 };
 
 /// Rough order: cell indices, rearmost Z farthest first (ties by index).
-void RoughOrder(const ConvexCells& cells, const ScreenView& view,
-  std::vector<vtkIdType>& order);
+void RoughOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order);
 
 /**
  * The paper's list algorithm, from the rough order in `order` (replaced by the result).
  * Needs planes and extents for every cell.
  */
-void ListOrder(const ConvexCells& cells, const ScreenView& view,
-  std::vector<vtkIdType>& order, OrderingStatistics& statistics);
+void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order,
+  OrderingStatistics& statistics);
 
 /**
  * The exact graph order, back to front.  Needs planes and extents for the boundary cells.
  */
-void GraphOrder(const ConvexCells& cells, ScreenView& view,
-  std::vector<vtkIdType>& order, OrderingStatistics& statistics);
+void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdType>& order,
+  OrderingStatistics& statistics);
 
 }
 

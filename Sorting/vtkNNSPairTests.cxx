@@ -4,10 +4,10 @@
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
 #include "vtkDataArrayRange.h"
-#include "vtkDoubleArray.h"
 #include "vtkDataSet.h"
-#include "vtkMatrix4x4.h"
+#include "vtkDoubleArray.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
@@ -32,15 +32,17 @@ struct CopyPoints
   void operator()(ArrayT* points)
   {
     const auto range = vtk::DataArrayTupleRange<3>(points);
-    vtkSMPTools::For(0, range.size(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    vtkSMPTools::For(0, range.size(),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const auto p = range[i];
-        this->Out[3 * i] = static_cast<double>(p[0]);
-        this->Out[3 * i + 1] = static_cast<double>(p[1]);
-        this->Out[3 * i + 2] = static_cast<double>(p[2]);
-      }
-    });
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          const auto p = range[i];
+          this->Out[3 * i] = static_cast<double>(p[0]);
+          this->Out[3 * i + 1] = static_cast<double>(p[1]);
+          this->Out[3 * i + 2] = static_cast<double>(p[2]);
+        }
+      });
   }
 };
 
@@ -145,13 +147,14 @@ int Hull(const ConvexCells& cells, const ScreenView& view, vtkIdType c, double (
   }
   // Lexicographic, NaN taken as +infinity: a strict weak order for any input, so that
   // std::sort stays inside the array (a NaN breaks the plain < order).
-  std::sort(p, p + n, [](const std::array<double, 2>& u, const std::array<double, 2>& v) {
-    auto key = [](double x) { return std::isnan(x) ? Infinity : x; };
-    return key(u[0]) < key(v[0]) || (!(key(v[0]) < key(u[0])) && key(u[1]) < key(v[1]));
-  });
-  auto cross = [](const double* o, const double* a, const std::array<double, 2>& b) {
-    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-  };
+  std::sort(p, p + n,
+    [](const std::array<double, 2>& u, const std::array<double, 2>& v)
+    {
+      auto key = [](double x) { return std::isnan(x) ? Infinity : x; };
+      return key(u[0]) < key(v[0]) || (!(key(v[0]) < key(u[0])) && key(u[1]) < key(v[1]));
+    });
+  auto cross = [](const double* o, const double* a, const std::array<double, 2>& b)
+  { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); };
   int k = 0;
   for (int i = 0; i < n; ++i)
   {
@@ -185,8 +188,7 @@ int IntersectionRoom(int ns, int nc)
   return 2 * (ns + nc) + 2;
 }
 
-int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int nc,
-  double (*out)[2])
+int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int nc, double (*out)[2])
 {
   const int room = IntersectionRoom(ns, nc);
   ScratchArray<std::array<double, 2>, 132> aStore(room), bStore(room);
@@ -202,9 +204,8 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
   {
     const double* p = clip[e];
     const double* q = clip[e + 1 < nc ? e + 1 : 0];
-    auto side = [&](const double* x) {
-      return (q[0] - p[0]) * (x[1] - p[1]) - (q[1] - p[1]) * (x[0] - p[0]);
-    };
+    auto side = [&](const double* x)
+    { return (q[0] - p[0]) * (x[1] - p[1]) - (q[1] - p[1]) * (x[0] - p[0]); };
     int m = 0;
     for (int i = 0; i < n && m + 2 <= room; ++i)
     {
@@ -238,8 +239,8 @@ int Intersect(const double (*subject)[2], int ns, const double (*clip)[2], int n
 
 // The centroid of the overlap of the projections of cells a and b, when the overlap has
 // an area (relative to the cells' projected size); false when they do not overlap.
-bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
-  double centroid[2])
+bool OverlapCentroid(
+  const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b, double centroid[2])
 {
   const int ma = HullRoom(cells.NumberOfPoints(a)), mb = HullRoom(cells.NumberOfPoints(b));
   ScratchArray<std::array<double, 2>, 65> haStore(ma), hbStore(mb);
@@ -268,8 +269,8 @@ bool OverlapCentroid(const ConvexCells& cells, const ScreenView& view, vtkIdType
   }
   const ScreenView::Extent& ea = view.Extents[a];
   const ScreenView::Extent& eb = view.Extents[b];
-  const double size = std::max({ ea.X[1] - ea.X[0], ea.Y[1] - ea.Y[0], eb.X[1] - eb.X[0],
-    eb.Y[1] - eb.Y[0] });
+  const double size =
+    std::max({ ea.X[1] - ea.X[0], ea.Y[1] - ea.Y[0], eb.X[1] - eb.X[0], eb.Y[1] - eb.Y[0] });
   if (!(area > 1e-12 * size * size))
   {
     return false; // apart, or touching along an edge or at a point
@@ -345,36 +346,38 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   const double* e = toEye->GetData();
   const bool parallel = this->Parallel;
   std::atomic<bool> behind(false);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const double* p = this->Model + 3 * i;
-      double* out = this->Screen.data() + 3 * i;
-      const double x = m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3];
-      const double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
-      if (parallel)
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        out[0] = x;
-        out[1] = y;
-        out[2] = -(e[8] * p[0] + e[9] * p[1] + e[10] * p[2] + e[11]);
-        continue;
+        const double* p = this->Model + 3 * i;
+        double* out = this->Screen.data() + 3 * i;
+        const double x = m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3];
+        const double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
+        if (parallel)
+        {
+          out[0] = x;
+          out[1] = y;
+          out[2] = -(e[8] * p[0] + e[9] * p[1] + e[10] * p[2] + e[11]);
+          continue;
+        }
+        const double w = m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
+        if (w > 0)
+        {
+          out[0] = x / w;
+          out[1] = y / w;
+          out[2] = -1.0 / w; // affine along projected lines; grows away from the eye
+        }
+        else
+        {
+          out[0] = x;
+          out[1] = y;
+          out[2] = -Infinity; // on or behind the eye plane: nearer than anything in front
+          behind.store(true, std::memory_order_relaxed);
+        }
       }
-      const double w = m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
-      if (w > 0)
-      {
-        out[0] = x / w;
-        out[1] = y / w;
-        out[2] = -1.0 / w; // affine along projected lines; grows away from the eye
-      }
-      else
-      {
-        out[0] = x;
-        out[1] = y;
-        out[2] = -Infinity; // on or behind the eye plane: nearer than anything in front
-        behind.store(true, std::memory_order_relaxed);
-      }
-    }
-  });
+    });
   this->AnyBehindEye = behind.load();
 }
 
@@ -383,22 +386,24 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
 {
   const vtkIdType n = cells.GetNumberOfCells();
   this->Extents.resize(n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      if (needed && !(*needed)[c])
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        continue;
+        if (needed && !(*needed)[c])
+        {
+          continue;
+        }
+        Extent& e = this->Extents[c];
+        e = Extent();
+        const ConvexCells::PointId* ids = cells.Points(c);
+        for (int i = 0; i < cells.NumberOfPoints(c); ++i)
+        {
+          e.Add(this->Point(ids[i]));
+        }
       }
-      Extent& e = this->Extents[c];
-      e = Extent();
-      const ConvexCells::PointId* ids = cells.Points(c);
-      for (int i = 0; i < cells.NumberOfPoints(c); ++i)
-      {
-        e.Add(this->Point(ids[i]));
-      }
-    }
-  });
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -420,17 +425,19 @@ void ScreenView::ComputeHulls(const ConvexCells& cells, const std::vector<std::u
   }
   this->HullSizes.resize(this->HullOffsets.size());
   this->HullPoints.resize(total);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const std::int32_t slot = this->HullSlots[c];
-      if (slot >= 0)
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        this->HullSizes[slot] = nnsvolume::Hull(cells, *this, c,
-          reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]));
+        const std::int32_t slot = this->HullSlots[c];
+        if (slot >= 0)
+        {
+          this->HullSizes[slot] = nnsvolume::Hull(cells, *this, c,
+            reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]));
+        }
       }
-    }
-  });
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -439,22 +446,24 @@ void ScreenView::ComputeFacingSigns(
 {
   const vtkIdType n = cells.GetNumberOfCells();
   this->FacingSignStore.assign(std::max<vtkIdType>(cells.GetNumberOfPlanes(), 1), NoSign);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType c = begin; c < end; ++c)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      if (!needed[c] || !cells.HasPlanes(c))
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        continue;
+        if (!needed[c] || !cells.HasPlanes(c))
+        {
+          continue;
+        }
+        const FacePlane* planes = cells.Planes(c);
+        std::int8_t* signs = this->FacingSignStore.data() + cells.PlaneIndex(c);
+        for (int f = 0; f < cells.NumberOfFaces(c); ++f)
+        {
+          const double facing = this->Facing(planes[f]);
+          signs[f] = facing > 0 ? 1 : (facing < 0 ? -1 : 0);
+        }
       }
-      const FacePlane* planes = cells.Planes(c);
-      std::int8_t* signs = this->FacingSignStore.data() + cells.PlaneIndex(c);
-      for (int f = 0; f < cells.NumberOfFaces(c); ++f)
-      {
-        const double facing = this->Facing(planes[f]);
-        signs[f] = facing > 0 ? 1 : (facing < 0 ? -1 : 0);
-      }
-    }
-  });
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -80,10 +80,10 @@ public:
   void ComputeExtents(const ConvexCells& cells, const std::vector<std::uint8_t>* needed);
 
   bool Parallel = false;
-  bool AnyBehindEye = false; // has any point Z = -infinity (on or behind the eye plane)?
-  double Eye[3] = { 0, 0, 0 };       // perspective: the eye in model coordinates
+  bool AnyBehindEye = false;          // has any point Z = -infinity (on or behind the eye plane)?
+  double Eye[3] = { 0, 0, 0 };        // perspective: the eye in model coordinates
   double Direction[3] = { 0, 0, -1 }; // parallel: the direction of projection, model coords
-  std::vector<double> Screen;        // 3 per point: x, y, Z
+  std::vector<double> Screen;         // 3 per point: x, y, Z
   /// 3 per point: the input's points, model coordinates -- the input's own array when its
   /// points are doubles, else ModelCopy (made when the points change, not every frame).
   const double* Model = nullptr;
@@ -188,30 +188,27 @@ enum class Order
  * middle of their overlap then settles the order.  In the nested case the paper's argument
  * (Figure 5(b)) gives the same answer; the ray also covers the cases it does not.
  */
-bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view,
-  vtkIdType p, vtkIdType q, PairStatistics* statistics);
+bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q,
+  PairStatistics* statistics);
 
 /**
  * The exact relation of two cells for the graph sort: which one must be drawn first, if
  * any ray meets both.  Silhouettes are compared exactly first, so a pair whose screen
  * boxes overlap but whose projections do not is given no order at all.
  */
-Order CompareCells(const ConvexCells& cells, const ScreenView& view,
-  vtkIdType a, vtkIdType b, PairStatistics* statistics);
+Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
+  PairStatistics* statistics);
 
 /// Tests 3 and 4 alone: is P behind a back-plane of Q, or Q in front of a front-plane of P?
-bool BehindBackPlane(
-  const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
+bool BehindBackPlane(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
 bool InFrontOfFrontPlane(
   const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
 
 /// Test 5 alone: +1 when Q is nearer where projected edges cross, -1 when P is, 0 if none.
-int EdgeIntersection(
-  const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
+int EdgeIntersection(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);
 
 /// Do the projections of two cells (in front of the eye) overlap with positive area?
-bool SilhouettesOverlap(
-  const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b);
+bool SilhouettesOverlap(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b);
 
 }
 

@@ -141,8 +141,8 @@ PlanarMesh MakeAnnulus(double innerRadius, double outerRadius, int n, int layers
 }
 
 // Extrude a planar mesh through z levels into hexahedra of one part.
-void Extrude(const PlanarMesh& mesh, double z0, double z1, int layers, int part,
-  vtkPoints* points, vtkCellArray* cells, vtkIntArray* parts)
+void Extrude(const PlanarMesh& mesh, double z0, double z1, int layers, int part, vtkPoints* points,
+  vtkCellArray* cells, vtkIntArray* parts)
 {
   const vtkIdType base = points->GetNumberOfPoints();
   const vtkIdType perLevel = static_cast<vtkIdType>(mesh.Points.size());
@@ -198,11 +198,11 @@ int vtkNNSPistonSource::RequestData(
 
   // The wall's axial layers (height 3 / 3n) and the piston's (0.8 / n) never line up, so
   // the piston's side faces meet the wall's inner faces on parts of faces only.
-  Extrude(MakeAnnulus(InnerRadius, OuterRadius, n, half), 0.0, WallHeight, 3 * n, 0, points,
-    cells, parts);
+  Extrude(MakeAnnulus(InnerRadius, OuterRadius, n, half), 0.0, WallHeight, 3 * n, 0, points, cells,
+    parts);
   Extrude(MakeDisk(InnerRadius, n, half), pistonBottom, pistonTop, n, 1, points, cells, parts);
-  Extrude(MakeDisk(OuterRadius, n, half + 1), WallHeight, WallHeight + HeadHeight, half, 2,
-    points, cells, parts);
+  Extrude(MakeDisk(OuterRadius, n, half + 1), WallHeight, WallHeight + HeadHeight, half, 2, points,
+    cells, parts);
 
   // Temperature: hottest in the chamber between the piston crown and the head, falling off
   // with the distance from it, a little hotter on the +x side.

@@ -4,8 +4,8 @@
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkCamera.h"
-#include "vtkCommand.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"

@@ -23,8 +23,8 @@
 #define vtkNNSVisibilityOrder_h
 
 #include "NNSVolumeSortingModule.h" // For export macro
-#include "vtkNNSVisibilitySort.h"    // For vtkNew member
-#include "vtkNew.h"                  // For vtkNew member
+#include "vtkNNSVisibilitySort.h"   // For vtkNew member
+#include "vtkNew.h"                 // For vtkNew member
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class vtkCamera;

@@ -304,7 +304,8 @@ void vtkNNSVisibilitySort::InitTraversal()
         now = vtkTimerLog::GetUniversalTime();
         internals.RoughTime = now - start;
         start = now;
-        nnsvolume::ListOrder(internals.Cells, internals.View, internals.Order, internals.Statistics);
+        nnsvolume::ListOrder(
+          internals.Cells, internals.View, internals.Order, internals.Statistics);
         internals.FineTime = vtkTimerLog::GetUniversalTime() - start;
         break;
       default:
@@ -418,8 +419,8 @@ void vtkNNSVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfFaceRelations: " << this->GetNumberOfFaceRelations() << "\n";
   os << indent << "NumberOfCandidatePairs: " << this->GetNumberOfCandidatePairs() << "\n";
   static const char* names[nnsvolume::PairStatistics::Stages] = { "1 X extents", "2 Y extents",
-    "3 behind a back plane", "4 in front of a front plane", "5 edge intersection",
-    "6 ray probe", "7 silhouettes" };
+    "3 behind a back plane", "4 in front of a front plane", "5 edge intersection", "6 ray probe",
+    "7 silhouettes" };
   for (int t = 1; t <= nnsvolume::PairStatistics::Stages; ++t)
   {
     os << indent << "Test " << names[t - 1] << ": " << this->GetNumberOfPairsTested(t)

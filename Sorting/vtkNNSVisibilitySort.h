@@ -12,10 +12,10 @@
  *
  * The cells are tetrahedra, pyramids, wedges, hexahedra, voxels, pentagonal and hexagonal
  * prisms and convex VTK_POLYHEDRON cells; cells of these types that are not convex are
- * sorted by their tetrahedra (GetNumberOfSplitCells()), with one warning.  Other cells (vertices, lines, polygons, higher-order cells), cells
- * whose point ids are out of range, cells with no geometry (NaN or infinite coordinates,
- * zero volume) and polyhedra whose face list is not a closed surface are not returned; one
- * warning per input says how many were skipped and why.
+ * sorted by their tetrahedra (GetNumberOfSplitCells()), with one warning.  Other cells (vertices,
+ * lines, polygons, higher-order cells), cells whose point ids are out of range, cells with no
+ * geometry (NaN or infinite coordinates, zero volume) and polyhedra whose face list is not a closed
+ * surface are not returned; one warning per input says how many were skipped and why.
  *
  * The paper sorts in three stages: (1) every vertex is taken to screen space by the whole
  * viewing transformation with a perspective-corrected Z; (2) the cells are roughly sorted

@@ -77,6 +77,18 @@ set_tests_properties(NNSVolume.Determinism.SameOrderEveryRun PROPERTIES
   FIXTURES_REQUIRED NNSVolumeFingerprints
   LABELS "NNSVolume;GTest")
 
+# The sources laid out as .clang-format says (VTK's layout; clang-format-14 is installed
+# with the other dependencies).
+find_program(NNSVOLUME_CLANG_FORMAT NAMES clang-format-14 DOC "clang-format for NNSVolume.Format")
+if (NNSVOLUME_CLANG_FORMAT)
+  add_test(NAME NNSVolume.Format
+    COMMAND "${CMAKE_COMMAND}" "-DCLANG_FORMAT=${NNSVOLUME_CLANG_FORMAT}"
+      "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckFormat.cmake")
+  set_tests_properties(NNSVolume.Format PROPERTIES LABELS "NNSVolume")
+else ()
+  message(WARNING "clang-format-14 not found: the NNSVolume.Format test is left out")
+endif ()
+
 add_subdirectory(Benchmarks)
 
 # find_package(NNSVolume) from another project, against an install of this build.

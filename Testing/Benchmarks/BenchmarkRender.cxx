@@ -20,8 +20,8 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkRTAnalyticSource.h"
 #include "vtkRenderWindow.h"
-#include "vtkRendererCollection.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
@@ -29,9 +29,9 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 namespace
@@ -63,8 +63,8 @@ double Now()
   return vtkTimerLog::GetUniversalTime();
 }
 
-double MedianFrame(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, int frames,
-  int size)
+double MedianFrame(
+  vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, int frames, int size)
 {
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(37, 0.1, 0.2, 0.8);

@@ -155,7 +155,7 @@ int main(int argc, char* argv[])
     close(channel[0]);
     int status = 0;
     waitpid(child, &status, 0);
-    const char* name = method < 0 ? "vtkCellCenterDepthSort"
+    const char* name = method < 0             ? "vtkCellCenterDepthSort"
       : method == vtkNNSVisibilitySort::ROUGH ? "vtkNNSVisibilitySort ROUGH"
                                               : "vtkNNSVisibilitySort EXACT";
     if (got != sizeof(figures) || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
@@ -173,8 +173,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::printf("| %s | %.1f | %.1f | %.1f |\n", name, figures.Kept / cells,
-        figures.Peak / cells, figures.Reported / cells);
+      std::printf("| %s | %.1f | %.1f | %.1f |\n", name, figures.Kept / cells, figures.Peak / cells,
+        figures.Reported / cells);
     }
     std::fflush(stdout);
   }

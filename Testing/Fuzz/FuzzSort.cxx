@@ -59,7 +59,7 @@ namespace
 // Small enough that each input sorts in milliseconds: NNS_LIST is quadratic or worse.
 constexpr vtkIdType MaxSoupPoints = 64;
 constexpr vtkIdType MaxSoupCells = 48;
-constexpr vtkIdType MaxListCells = 48;  // NNS_LIST only up to this many cells
+constexpr vtkIdType MaxListCells = 48;   // NNS_LIST only up to this many cells
 constexpr vtkIdType MaxSortCells = 4096; // .vtu grids larger than this are not sorted
 
 // NNSVOLUME_FUZZ_VERBOSE=1: one line per method and input (to check what seeds reach).
@@ -109,8 +109,7 @@ public:
     static const double special[] = { std::numeric_limits<double>::quiet_NaN(),
       std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 1e30,
       -1e30, 1e-30, -1e-30, std::numeric_limits<double>::denorm_min(),
-      std::numeric_limits<double>::max(), -0.0, 1e15, -1e15, 1e-15, 1.0 + 1e-15, 1e300,
-      -1e300 };
+      std::numeric_limits<double>::max(), -0.0, 1e15, -1e15, 1e-15, 1.0 + 1e-15, 1e300, -1e300 };
     const std::uint8_t tag = this->Byte();
     if (tag < 128)
     {
@@ -133,8 +132,8 @@ public:
 
   std::string Rest()
   {
-    std::string rest(reinterpret_cast<const char*>(this->Data) + this->Position,
-      this->Size - this->Position);
+    std::string rest(
+      reinterpret_cast<const char*>(this->Data) + this->Position, this->Size - this->Position);
     this->Position = this->Size;
     return rest;
   }
@@ -284,8 +283,8 @@ int NaturalPoints(int type)
 // wedge (each face list closed when the cell has that many distinct points).
 const std::vector<std::vector<int>> TetraTemplate = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 },
   { 0, 3, 2 } };
-const std::vector<std::vector<int>> HexTemplate = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 },
-  { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } };
+const std::vector<std::vector<int>> HexTemplate = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 },
+  { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } };
 const std::vector<std::vector<int>> WedgeTemplate = { { 0, 1, 2 }, { 3, 5, 4 }, { 0, 3, 4, 1 },
   { 1, 4, 5, 2 }, { 2, 5, 3, 0 } };
 
@@ -378,7 +377,8 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadSoup(ByteReader& in)
       continue;
     }
     // A local index into this cell's points, or (byte >= 240) any point id.
-    auto vertex = [&](std::uint8_t b) -> vtkIdType {
+    auto vertex = [&](std::uint8_t b) -> vtkIdType
+    {
       if (b >= 240 || npts == 0)
       {
         return ReadPointId(in, numberOfPoints);
@@ -530,8 +530,9 @@ bool WellFormed(vtkUnstructuredGrid* grid)
 // points and form a closed surface (every edge in exactly two faces, no edge from a point
 // to itself).  Of those it skips cells with bad geometry (NaN/Inf or huge coordinates, zero
 // volume) and sorts those whose faces fold over by their tetrahedra; where those lines lie
-// is the sort's own choice, so the harness only insists on cells plainly good: tetrahedra of clearly non-zero volume and
-// hexahedra and voxels that are boxes, with moderate finite coordinates.
+// is the sort's own choice, so the harness only insists on cells plainly good: tetrahedra of
+// clearly non-zero volume and hexahedra and voxels that are boxes, with moderate finite
+// coordinates.
 enum class Verdict
 {
   Never,
@@ -540,8 +541,8 @@ enum class Verdict
 };
 
 // Moderate finite coordinates, their extent not tiny (lo, hi: the bounding box).
-bool Moderate(vtkUnstructuredGrid* grid, const vtkIdType* pts, vtkIdType npts, double lo[3],
-  double hi[3])
+bool Moderate(
+  vtkUnstructuredGrid* grid, const vtkIdType* pts, vtkIdType npts, double lo[3], double hi[3])
 {
   for (vtkIdType k = 0; k < npts; ++k)
   {
@@ -700,8 +701,8 @@ Verdict Sortable(vtkUnstructuredGrid* grid, vtkIdType cellId)
     }
     at += nv;
   }
-  return std::all_of(edgeUses.begin(), edgeUses.end(),
-           [](const auto& use) { return use.second == 2; })
+  return std::all_of(
+           edgeUses.begin(), edgeUses.end(), [](const auto& use) { return use.second == 2; })
     ? Verdict::May
     : Verdict::Never;
 }
@@ -920,9 +921,8 @@ std::vector<vtkIdType> Traverse(vtkNNSVisibilitySort* sort)
 
 // The order holds each cell at most once, only cells that may be sorted, every cell that
 // must be, and as many as the sort says it sorted (the cells less those it skipped).
-void CheckOrder(const char* method, vtkUnstructuredGrid* grid,
-  const std::vector<Verdict>& verdicts, const std::vector<vtkIdType>& order,
-  vtkNNSVisibilitySort* sort)
+void CheckOrder(const char* method, vtkUnstructuredGrid* grid, const std::vector<Verdict>& verdicts,
+  const std::vector<vtkIdType>& order, vtkNNSVisibilitySort* sort)
 {
   const vtkIdType n = grid->GetNumberOfCells();
   std::vector<bool> seen(n, false);
@@ -930,7 +930,8 @@ void CheckOrder(const char* method, vtkUnstructuredGrid* grid,
   {
     if (id < 0 || id >= n)
     {
-      Fail(method, "cell id " + std::to_string(id) + " out of range [0, " + std::to_string(n) + ")");
+      Fail(
+        method, "cell id " + std::to_string(id) + " out of range [0, " + std::to_string(n) + ")");
     }
     if (seen[id])
     {
@@ -957,9 +958,9 @@ void CheckOrder(const char* method, vtkUnstructuredGrid* grid,
   if (sort->GetNumberOfSortedCells() != sorted || sort->GetNumberOfSkippedCells() != n - sorted)
   {
     Fail(method,
-      std::to_string(sorted) + " cells returned, " + std::to_string(sort->GetNumberOfSortedCells()) +
-        " sorted and " + std::to_string(sort->GetNumberOfSkippedCells()) + " skipped of " +
-        std::to_string(n));
+      std::to_string(sorted) + " cells returned, " +
+        std::to_string(sort->GetNumberOfSortedCells()) + " sorted and " +
+        std::to_string(sort->GetNumberOfSkippedCells()) + " skipped of " + std::to_string(n));
   }
 }
 
@@ -983,17 +984,18 @@ void CheckStatistics(const char* method, int m, vtkNNSVisibilitySort* sort, vtkI
   {
     if (decided(t) < 0 || decided(t) > reached(t))
     {
-      Fail(method, "test " + std::to_string(t) + " decided " + std::to_string(decided(t)) +
-          " of " + std::to_string(reached(t)) + " pairs");
+      Fail(method,
+        "test " + std::to_string(t) + " decided " + std::to_string(decided(t)) + " of " +
+          std::to_string(reached(t)) + " pairs");
     }
   }
   for (int t = 2; t <= 6; ++t)
   {
     if (reached(t) > reached(t - 1))
     {
-      Fail(method, "more pairs reached test " + std::to_string(t) + " (" +
-          std::to_string(reached(t)) + ") than test " + std::to_string(t - 1) + " (" +
-          std::to_string(reached(t - 1)) + ")");
+      Fail(method,
+        "more pairs reached test " + std::to_string(t) + " (" + std::to_string(reached(t)) +
+          ") than test " + std::to_string(t - 1) + " (" + std::to_string(reached(t - 1)) + ")");
     }
   }
   if (reached(7) > (m == vtkNNSVisibilitySort::EXACT ? reached(2) : 0))
@@ -1009,7 +1011,8 @@ void CheckStatistics(const char* method, int m, vtkNNSVisibilitySort* sort, vtkI
       bound = cells * (cells - 1) / 2;
       if (sort->GetNumberOfCandidatePairs() > bound)
       {
-        Fail(method, std::to_string(sort->GetNumberOfCandidatePairs()) + " candidate pairs of " +
+        Fail(method,
+          std::to_string(sort->GetNumberOfCandidatePairs()) + " candidate pairs of " +
             std::to_string(cells) + " cells");
       }
       break;
@@ -1026,8 +1029,9 @@ void CheckStatistics(const char* method, int m, vtkNNSVisibilitySort* sort, vtkI
   }
   if (reached(1) > bound)
   {
-    Fail(method, std::to_string(reached(1)) + " pairs tested, at most " + std::to_string(bound) +
-        " for " + std::to_string(cells) + " cells");
+    Fail(method,
+      std::to_string(reached(1)) + " pairs tested, at most " + std::to_string(bound) + " for " +
+        std::to_string(cells) + " cells");
   }
   if (sort->GetNumberOfCyclesBroken() < 0 || sort->GetNumberOfCyclesBroken() > cells)
   {
@@ -1073,8 +1077,8 @@ void SortAndCheck(vtkUnstructuredGrid* grid, const View& view)
 
   // One sort object for all methods, in an order picked by the input: switching methods
   // on a prepared input (planes for all cells or the boundary only) is exercised too.
-  static const int orders[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
-    { 2, 0, 1 }, { 2, 1, 0 } };
+  static const int orders[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+    { 2, 1, 0 } };
   const int* methods = orders[view.Select[4] % 6];
   for (int k = 0; k < 3; ++k)
   {
@@ -1102,9 +1106,10 @@ void SortAndCheck(vtkUnstructuredGrid* grid, const View& view)
     }
     if (Verbose())
     {
-      std::fprintf(stderr, "%s: %lld cells, %lld sorted, %lld skipped, %lld pairs tested, "
-        "%lld cycles broken\n", name, static_cast<long long>(n),
-        static_cast<long long>(order.size()),
+      std::fprintf(stderr,
+        "%s: %lld cells, %lld sorted, %lld skipped, %lld pairs tested, "
+        "%lld cycles broken\n",
+        name, static_cast<long long>(n), static_cast<long long>(order.size()),
         static_cast<long long>(sort->GetNumberOfSkippedCells()),
         static_cast<long long>(sort->GetNumberOfPairsTested(1)),
         static_cast<long long>(sort->GetNumberOfCyclesBroken()));
@@ -1121,7 +1126,8 @@ void SortAndCheck(vtkUnstructuredGrid* grid, const View& view)
 //------------------------------------------------------------------------------
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size)
 {
-  static const bool quiet = []() {
+  static const bool quiet = []()
+  {
     // Skipped cells and unreadable .vtu bytes are the point of most inputs: no output.
     vtkObject::GlobalWarningDisplayOff();
     return true;

@@ -808,8 +808,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> InterlockingSticks(int sticks = 3)
   detail::Builder builder;
   sticks = std::max(3, sticks);
   const double side = 2.0 * std::sin(vtkMath::Pi() / sticks);
-  const double extension = 0.25;                   // past each corner, as a fraction of the side
-  const double rise = 0.6 / std::sqrt(3.0) * side;  // height gained over one side
+  const double extension = 0.25;                     // past each corner, as a fraction of the side
+  const double rise = 0.6 / std::sqrt(3.0) * side;   // height gained over one side
   const double width = 0.12 / std::sqrt(3.0) * side; // square cross-section
   std::vector<std::array<double, 2>> corners(sticks);
   for (int c = 0; c < sticks; ++c)
@@ -875,8 +875,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> LargePolyhedra(int sides = 72, int h
       for (int k = 0; k < sides; ++k)
       {
         const double angle = 2.0 * vtkMath::Pi() * (k) / sides;
-        rings[level].push_back(builder.AddPoint(column[0] + std::cos(angle),
-          column[1] + std::sin(angle), column[2] + 0.8 * level));
+        rings[level].push_back(builder.AddPoint(
+          column[0] + std::cos(angle), column[1] + std::sin(angle), column[2] + 0.8 * level));
       }
     }
     for (int level = 0; level < height; ++level)
@@ -896,8 +896,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> LargePolyhedra(int sides = 72, int h
         const int next = (k + 1) % sides;
         stream.insert(stream.end(), { 4, bottom[k], bottom[next], top[next], top[k] });
       }
-      builder.AddPolyhedron(static_cast<vtkIdType>(points.size()), points.data(), sides + 2,
-        stream.data());
+      builder.AddPolyhedron(
+        static_cast<vtkIdType>(points.size()), points.data(), sides + 2, stream.data());
     }
   }
   return builder.Finish();

@@ -47,8 +47,8 @@ struct Sorted
   long long Cycles = 0;
   long long CycleCells = 0;
   long long Skipped = 0;
-  long long Split = 0;  // cells sorted by their tetrahedra
-  long long Sorted = 0; // GetNumberOfSortedCells()
+  long long Split = 0;                                  // cells sorted by their tetrahedra
+  long long Sorted = 0;                                 // GetNumberOfSortedCells()
   std::vector<std::pair<vtkIdType, vtkIdType>> Entries; // (cell, piece) as returned
 };
 
@@ -59,11 +59,13 @@ Sorted Sort(vtkUnstructuredGrid* grid, vtkCamera* camera, int method)
   Sorted result;
   vtkNew<vtkCallbackCommand> catcher;
   catcher->SetClientData(&result);
-  catcher->SetCallback([](vtkObject*, unsigned long event, void* data, void* text) {
-    auto* r = static_cast<Sorted*>(data);
-    (event == vtkCommand::ErrorEvent ? r->Errors : r->Warnings)
-      .emplace_back(text ? static_cast<const char*>(text) : "");
-  });
+  catcher->SetCallback(
+    [](vtkObject*, unsigned long event, void* data, void* text)
+    {
+      auto* r = static_cast<Sorted*>(data);
+      (event == vtkCommand::ErrorEvent ? r->Errors : r->Warnings)
+        .emplace_back(text ? static_cast<const char*>(text) : "");
+    });
   sort->AddObserver(vtkCommand::WarningEvent, catcher);
   sort->AddObserver(vtkCommand::ErrorEvent, catcher);
   sort->SetInput(grid);
@@ -165,8 +167,8 @@ void ExpectWithinBound(const Sorted& s, vtkIdType n, int method)
 }
 
 // Violations summed over a few views (perspective and parallel), with `method`.
-long long Violations(vtkUnstructuredGrid* grid, int method,
-  const std::vector<vtkSmartPointer<vtkCamera>>& cameras)
+long long Violations(
+  vtkUnstructuredGrid* grid, int method, const std::vector<vtkSmartPointer<vtkCamera>>& cameras)
 {
   long long violations = 0;
   for (const auto& camera : cameras)
@@ -191,7 +193,8 @@ TEST(BadInput, BadCellsAreSkippedWithTheirReason)
   const double inf = std::numeric_limits<double>::infinity();
   const vtkIdType o = add(0.2, 0.2, 0.2), a = add(0.8, 0.2, 0.2), b = add(0.2, 0.8, 0.2),
                   c = add(0.2, 0.2, 0.8), d = add(0.8, 0.8, 0.2);
-  auto tetra = [&](vtkIdType p0, vtkIdType p1, vtkIdType p2, vtkIdType p3) {
+  auto tetra = [&](vtkIdType p0, vtkIdType p1, vtkIdType p2, vtkIdType p3)
+  {
     const vtkIdType ids[4] = { p0, p1, p2, p3 };
     grid->InsertNextCell(VTK_TETRA, 4, ids);
   };
@@ -258,8 +261,7 @@ TEST(BadInput, BadCellsAreSkippedWithTheirReason)
     EXPECT_TRUE(s.Errors.empty());
     ASSERT_EQ(s.Warnings.size(), 2u);
     const std::string& w = s.Warnings[0];
-    const std::string skipped =
-      "Skipped 21 of " + std::to_string(good + bad) + " cells: ";
+    const std::string skipped = "Skipped 21 of " + std::to_string(good + bad) + " cells: ";
     for (const std::string& reason : { skipped, std::string("6 not linear 3-D cells"),
            std::string("3 with point ids out of range"),
            std::string("6 polyhedra with a bad face list"),
@@ -333,7 +335,8 @@ TEST(BadInput, CollapsedInvertedAndMixedOrientationCellsAreKept)
 {
   nnsscenes::detail::Builder builder;
   // A column of cells along z: each a unit cell at height k.
-  auto corner = [&](int k) {
+  auto corner = [&](int k)
+  {
     std::array<vtkIdType, 8> ids;
     for (int c = 0; c < 8; ++c)
     {
@@ -462,8 +465,8 @@ TEST(BadInput, NonConvexCellsArePiecesInOrder)
     const vtkIdType n = test.Grid->GetNumberOfCells();
     double bounds[6];
     test.Grid->GetBounds(bounds);
-    const std::array<double, 3> centre = { (bounds[0] + bounds[1]) / 2,
-      (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2 };
+    const std::array<double, 3> centre = { (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+      (bounds[4] + bounds[5]) / 2 };
     const std::array<double, 3> eyes[] = { { 8, -7, 5 }, { -6, 5, 9 }, { 1.4, 1.6, -9 },
       { 9, 9, 1.4 } };
     long long roughViolations = 0;
@@ -618,8 +621,8 @@ TEST(BadInput, EyeInsideOnAFacePlaneAndEdgeOnViews)
     const vtkIdType n = grid->GetNumberOfCells();
     double bounds[6];
     grid->GetBounds(bounds);
-    const std::array<double, 3> centre = { (bounds[0] + bounds[1]) / 2,
-      (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2 };
+    const std::array<double, 3> centre = { (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+      (bounds[4] + bounds[5]) / 2 };
     const double size = bounds[1] - bounds[0];
     // Inside, off every face plane, looking two ways.
     std::vector<vtkSmartPointer<vtkCamera>> inside;
@@ -672,8 +675,7 @@ TEST(BadInput, HugeAndTinyCoordinatesGiveTheSameOrder)
     (bounds[4] + bounds[5]) / 2 };
   for (bool parallel : { false, true })
   {
-    const auto camera = Camera(
-      { centre[0] + 13, centre[1] - 17, centre[2] + 9 }, centre, parallel);
+    const auto camera = Camera({ centre[0] + 13, centre[1] - 17, centre[2] + 9 }, centre, parallel);
     for (double scale : { std::ldexp(1.0, 100), std::ldexp(1.0, -100) })
     {
       auto scaled = nnstest::ScaledGrid(grid, scale);

@@ -42,7 +42,8 @@ std::vector<vtkSmartPointer<vtkCamera>> Views(vtkUnstructuredGrid* grid, bool pa
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   std::vector<vtkSmartPointer<vtkCamera>> views;
-  auto add = [&](double dx, double dy, double dz, double ux, double uy, double uz) {
+  auto add = [&](double dx, double dy, double dz, double ux, double uy, double uz)
+  {
     auto camera = vtkSmartPointer<vtkCamera>::New();
     camera->SetFocalPoint(centre);
     camera->SetPosition(
@@ -72,7 +73,8 @@ std::vector<vtkSmartPointer<vtkCamera>> Views(vtkUnstructuredGrid* grid, bool pa
   return views;
 }
 
-std::vector<vtkIdType> Traverse(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* camera)
+std::vector<vtkIdType> Traverse(
+  vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* camera)
 {
   sort->SetInput(grid);
   sort->SetCamera(camera);
@@ -116,7 +118,8 @@ Counts Check(const std::string& name, vtkUnstructuredGrid* grid, int oblique, bo
         continue;
       }
       const auto& camera = views[v];
-      const auto e = nnsoracle::CountViolations(grid, camera, nullptr, Traverse(exact, grid, camera), rays, rays);
+      const auto e = nnsoracle::CountViolations(
+        grid, camera, nullptr, Traverse(exact, grid, camera), rays, rays);
       counts.Exact += e.Violations;
       counts.Pairs += e.PairsChecked;
       for (const auto& example : e.Examples)
@@ -126,13 +129,13 @@ Counts Check(const std::string& name, vtkUnstructuredGrid* grid, int oblique, bo
       }
       if (withList)
       {
-        counts.List +=
-          nnsoracle::CountViolations(grid, camera, nullptr, Traverse(list, grid, camera), rays, rays)
-            .Violations;
+        counts.List += nnsoracle::CountViolations(
+          grid, camera, nullptr, Traverse(list, grid, camera), rays, rays)
+                         .Violations;
       }
-      counts.Centre +=
-        nnsoracle::CountViolations(grid, camera, nullptr, Traverse(centre, grid, camera), rays, rays)
-          .Violations;
+      counts.Centre += nnsoracle::CountViolations(
+        grid, camera, nullptr, Traverse(centre, grid, camera), rays, rays)
+                         .Violations;
       ++counts.Views;
     }
   }
@@ -277,8 +280,8 @@ TEST(ExactSort, HonoursTheModelTransform)
   for (int k = 0; k < 8; ++k)
   {
     camera->Azimuth(45);
-    violations += nnsoracle::CountViolations(grid, camera, model->GetMatrix(),
-      Traverse(exact, grid, camera), 64, 64)
+    violations += nnsoracle::CountViolations(
+      grid, camera, model->GetMatrix(), Traverse(exact, grid, camera), 64, 64)
                     .Violations;
   }
   EXPECT_EQ(violations, 0);

@@ -84,8 +84,8 @@ vtkSmartPointer<vtkUnstructuredGrid> Tetrahedra(const std::vector<std::array<dou
 }
 
 // A camera at `eye` looking at `focus`.
-vtkSmartPointer<vtkCamera> Camera(
-  std::array<double, 3> eye, std::array<double, 3> focus, bool parallel, std::array<double, 3> up = { 0, 1, 0 })
+vtkSmartPointer<vtkCamera> Camera(std::array<double, 3> eye, std::array<double, 3> focus,
+  bool parallel, std::array<double, 3> up = { 0, 1, 0 })
 {
   auto camera = vtkSmartPointer<vtkCamera>::New();
   camera->SetPosition(eye.data());
@@ -218,10 +218,11 @@ TEST_P(PairTests, DeltaAbsorbsNonPlanarFaces)
   for (int i = 0; i < scene.Cells.NumberOfPoints(0); ++i)
   {
     const double* x = scene.View.ModelPoint(scene.Cells.Points(0)[i]);
-    lowest = std::min(lowest, bottom->N[0] * x[0] + bottom->N[1] * x[1] + bottom->N[2] * x[2] + bottom->D);
+    lowest =
+      std::min(lowest, bottom->N[0] * x[0] + bottom->N[1] * x[1] + bottom->N[2] * x[2] + bottom->D);
   }
-  EXPECT_LT(lowest, -1e-4);           // on the wrong side of the average plane...
-  EXPECT_GE(lowest, -bottom->Delta);  // ...by no more than the face's delta
+  EXPECT_LT(lowest, -1e-4);          // on the wrong side of the average plane...
+  EXPECT_GE(lowest, -bottom->Delta); // ...by no more than the face's delta
   EXPECT_LT(bottom->Delta, 0.02);
 
   // The separating-plane tests themselves succeed (not only test 5 behind them).
@@ -264,8 +265,8 @@ TEST_P(PairTests, EdgeIntersectionFindsTheNearerCell)
 // brick in front is found (the paper by the brick's back face, test 3).
 TEST_P(PairTests, NoEdgeIntersection)
 {
-  auto grid = Tetrahedra({ { 0, 0, -5, 1, 0, -5, 0, 1, -5, 0, 0, -4 },
-    { 3, 0, 0, 4, 0, 0, 3, 1, 0, 3, 0, 1 } });
+  auto grid = Tetrahedra(
+    { { 0, 0, -5, 1, 0, -5, 0, 1, -5, 0, 0, -4 }, { 3, 0, 0, 4, 0, 0, 3, 1, 0, 3, 0, 1 } });
   Scene apart(grid, Camera({ 2, 0.5, 10 }, { 2, 0.5, 0 }, GetParam()));
   EXPECT_EQ(EdgeIntersection(apart.Cells, apart.View, 0, 1), 0);
   EXPECT_EQ(apart.Compare(0, 1), Order::None);
@@ -314,7 +315,8 @@ TEST_P(PairTests, EdgeOnView)
 }
 
 INSTANTIATE_TEST_SUITE_P(Projections, PairTests, ::testing::Values(false, true),
-  [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "Parallel" : "Perspective"; });
+  [](const ::testing::TestParamInfo<bool>& info)
+  { return info.param ? "Parallel" : "Perspective"; });
 
 // The convex-cell preparation: faces two cells share are found, the rest are boundary.
 TEST(ConvexCells, SharedAndBoundaryFaces)

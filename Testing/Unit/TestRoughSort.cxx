@@ -23,7 +23,8 @@ namespace
 {
 // A grid of tetrahedra, each given by its z range at x = y = 0 (the tetra spans
 // [zmin, zmax] along z and is 1 wide in x and y).
-vtkSmartPointer<vtkUnstructuredGrid> MakeTetraColumn(const std::vector<std::pair<double, double>>& z)
+vtkSmartPointer<vtkUnstructuredGrid> MakeTetraColumn(
+  const std::vector<std::pair<double, double>>& z)
 {
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> points;
@@ -54,7 +55,8 @@ vtkSmartPointer<vtkCamera> MakeCamera(bool parallel, double distance = 20.0)
   return camera;
 }
 
-std::vector<vtkIdType> Traverse(vtkNNSVisibilitySort* sort, std::vector<vtkIdType>* batches = nullptr)
+std::vector<vtkIdType> Traverse(
+  vtkNNSVisibilitySort* sort, std::vector<vtkIdType>* batches = nullptr)
 {
   std::vector<vtkIdType> order;
   sort->InitTraversal();
@@ -163,7 +165,8 @@ TEST_P(RoughSort, ReturnsBatchesOfMaxCellsReturned)
 }
 
 INSTANTIATE_TEST_SUITE_P(Projections, RoughSort, ::testing::Values(false, true),
-  [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "Parallel" : "Perspective"; });
+  [](const ::testing::TestParamInfo<bool>& info)
+  { return info.param ? "Parallel" : "Perspective"; });
 
 // Under perspective a vertex behind the eye is nearer than everything in front of it: the
 // cell lying wholly behind the eye comes last, the one straddling the eye plane is placed
@@ -194,7 +197,8 @@ TEST(RoughSortInput, SkipsCellsItCannotSort)
   int warnings = 0;
   vtkNew<vtkCallbackCommand> counter;
   counter->SetClientData(&warnings);
-  counter->SetCallback([](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  counter->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
   sort->AddObserver(vtkCommand::WarningEvent, counter);
   sort->SetInput(grid);
   sort->SetCamera(MakeCamera(true));
@@ -214,7 +218,8 @@ TEST(RoughSortInput, NothingToSortWithoutInputOrCamera)
   int errors = 0;
   vtkNew<vtkCallbackCommand> counter;
   counter->SetClientData(&errors);
-  counter->SetCallback([](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  counter->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
   sort->AddObserver(vtkCommand::ErrorEvent, counter);
   EXPECT_TRUE(Traverse(sort).empty());
   sort->SetInput(MakeTetraColumn({ { -1, 0 } }));

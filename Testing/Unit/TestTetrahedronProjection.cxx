@@ -133,7 +133,8 @@ TEST(TetrahedronProjection, PerspectiveCorrectBackPoint)
   // The base's corners at different w: A1 is found in space, not on screen.  The base
   // triangle at eye z = -2, -4, -4 with clip (x, y, ., w = -z) and the apex in front at the
   // point whose projection is the base's centroid on screen.
-  auto perspective = [](double x, double y, double z) {
+  auto perspective = [](double x, double y, double z)
+  {
     ProjectedCorner c = At(x, y, z);
     c.Clip[0] = x;
     c.Clip[1] = y;

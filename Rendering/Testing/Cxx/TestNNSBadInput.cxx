@@ -68,13 +68,15 @@ struct Messages
   explicit Messages(vtkNNSProjectedTetrahedraMapper* mapper)
   {
     this->Catch->SetClientData(this);
-    this->Catch->SetCallback([](vtkObject*, unsigned long event, void* self, void* text) {
-      auto* messages = static_cast<Messages*>(self);
-      (event == vtkCommand::ErrorEvent ? messages->Errors : messages->Warnings)
-        .emplace_back(text ? static_cast<const char*>(text) : "");
-    });
-    for (vtkObject* object : { static_cast<vtkObject*>(mapper),
-           static_cast<vtkObject*>(mapper->GetVisibilitySort()) })
+    this->Catch->SetCallback(
+      [](vtkObject*, unsigned long event, void* self, void* text)
+      {
+        auto* messages = static_cast<Messages*>(self);
+        (event == vtkCommand::ErrorEvent ? messages->Errors : messages->Warnings)
+          .emplace_back(text ? static_cast<const char*>(text) : "");
+      });
+    for (vtkObject* object :
+      { static_cast<vtkObject*>(mapper), static_cast<vtkObject*>(mapper->GetVisibilitySort()) })
     {
       object->AddObserver(vtkCommand::ErrorEvent, this->Catch);
       object->AddObserver(vtkCommand::WarningEvent, this->Catch);
@@ -170,8 +172,8 @@ int TestNNSBadInput(int, char*[])
   auto camera = nnsrenderscenes::SceneCamera(grid, 25, 20, false);
   auto property = Property();
   const Result clean = Render(grid, camera, property);
-  std::printf("clean grid: %lld cells, covers %.3f of the picture\n",
-    static_cast<long long>(cells), Covered(clean.Picture));
+  std::printf("clean grid: %lld cells, covers %.3f of the picture\n", static_cast<long long>(cells),
+    Covered(clean.Picture));
   Check(Covered(clean.Picture) > 0.2, "the clean grid is drawn");
   Check(clean.Errors.empty() && clean.Warnings.empty(), "the clean grid draws without messages");
 
@@ -207,7 +209,8 @@ int TestNNSBadInput(int, char*[])
         "no 3-D cells to render: all its 4 cells are left out (4 not linear 3-D cells)", nullptr },
       { "no scalars", noScalars, "without scalars", nullptr },
       { "a missing named array", grid, "No point array named 'Nope'",
-        [](vtkNNSProjectedTetrahedraMapper* mapper) {
+        [](vtkNNSProjectedTetrahedraMapper* mapper)
+        {
           mapper->SetScalarModeToUsePointFieldData();
           mapper->SelectScalarArray("Nope");
         } },
@@ -215,8 +218,8 @@ int TestNNSBadInput(int, char*[])
     for (const Case& c : cases)
     {
       const Result r = Render(c.Grid, camera, property, c.SetUp);
-      std::printf("%s: %zu error(s)%s%s\n", c.Name, r.Errors.size(),
-        r.Errors.empty() ? "" : ": ", r.Errors.empty() ? "" : r.Errors[0].c_str());
+      std::printf("%s: %zu error(s)%s%s\n", c.Name, r.Errors.size(), r.Errors.empty() ? "" : ": ",
+        r.Errors.empty() ? "" : r.Errors[0].c_str());
       Check(r.Errors.size() == 1 && Messages::Has(r.Errors, c.Error),
         std::string(c.Name) + ": one error saying '" + c.Error + "'");
       Check(RMS(r.Picture, blank) == 0, std::string(c.Name) + ": a blank picture");
@@ -235,26 +238,28 @@ int TestNNSBadInput(int, char*[])
     const double c = 1.5; // the grid is [0, 3]^3
     const std::vector<Case> cases = {
       { "2-D cells, a line and a polyvertex",
-        { {}, { { VTK_TRIANGLE, { 0, 1, 5 } }, { VTK_QUAD, { 0, 1, 5, 4 } },
-                { VTK_LINE, { 0, 21 } }, { VTK_POLY_VERTEX, { 0, 5, 21 } } } },
+        { {},
+          { { VTK_TRIANGLE, { 0, 1, 5 } }, { VTK_QUAD, { 0, 1, 5, 4 } }, { VTK_LINE, { 0, 21 } },
+            { VTK_POLY_VERTEX, { 0, 5, 21 } } } },
         "4 not linear 3-D cells" },
-      { "a tetrahedron with a repeated point",
-        { {}, { { VTK_TETRA, { 0, 5, 5, 21 } } } }, "1 of zero volume" },
+      { "a tetrahedron with a repeated point", { {}, { { VTK_TETRA, { 0, 5, 5, 21 } } } },
+        "1 of zero volume" },
       { "a flat tetrahedron (coplanar points)",
         { { { 0, 0, c }, { 3, 0, c }, { 0, 3, c }, { 3, 3, c } },
           { { VTK_TETRA, { P(0), P(1), P(2), P(3) } } } },
         "1 of zero volume" },
       { "point ids out of range",
-        { {}, { { VTK_TETRA, { 0, 1, 5, 1000000 } }, { VTK_TETRA, { 0, 1, 5, -3 } },
-                { VTK_HEXAHEDRON, { 0, 1, 5, 4, 16, 17, 21, 20000 } } } },
+        { {},
+          { { VTK_TETRA, { 0, 1, 5, 1000000 } }, { VTK_TETRA, { 0, 1, 5, -3 } },
+            { VTK_HEXAHEDRON, { 0, 1, 5, 4, 16, 17, 21, 20000 } } } },
         "3 with point ids out of range" },
       { "NaN and infinite coordinates",
         { { { NaN, c, c }, { c, Inf, c }, { c, c, -Inf } },
           { { VTK_TETRA, { 0, 1, 5, P(0) } }, { VTK_TETRA, { 0, 1, 5, P(1) } },
             { VTK_TETRA, { 0, 1, 5, P(2) } } } },
         "3 with NaN or infinite coordinates" },
-      { "coordinates beyond 1e100",
-        { { { c, c, 1e200 } }, { { VTK_TETRA, { 0, 1, 5, P(0) } } } }, "beyond 1e100" },
+      { "coordinates beyond 1e100", { { { c, c, 1e200 } }, { { VTK_TETRA, { 0, 1, 5, P(0) } } } },
+        "beyond 1e100" },
       { "a polyhedron with a bad face list",
         { {}, { { VTK_POLYHEDRON, { 4, 3, 0, 1, 5, 3, 0, 1, 21, 3, 1, 5, 21, 3, 0, 5, 22 } } } },
         "1 polyhedra with a bad face list" },
@@ -308,8 +313,8 @@ int TestNNSBadInput(int, char*[])
             }
             i += n + 1;
           }
-          bad->InsertNextCell(VTK_POLYHEDRON, static_cast<vtkIdType>(points.size()),
-            points.data(), ids[0], ids.data() + 1);
+          bad->InsertNextCell(VTK_POLYHEDRON, static_cast<vtkIdType>(points.size()), points.data(),
+            ids[0], ids.data() + 1);
         }
         else
         {
@@ -332,20 +337,21 @@ int TestNNSBadInput(int, char*[])
   // A cell that is not convex (a bow-tie hexahedron: faces that fold over) is not dropped:
   // drawn by its tetrahedra, the sort ordering them, with one warning saying so.
   {
-    auto bowTie = WithPoints(grid, { { 0.5, 0.5, 0.5 }, { 2.5, 0.5, 0.5 }, { 2.5, 2.5, 0.5 },
-      { 0.5, 2.5, 0.5 }, { 0.5, 0.5, 2.5 }, { 2.5, 0.5, 2.5 }, { 2.5, 2.5, 2.5 },
-      { 0.5, 2.5, 2.5 } });
+    auto bowTie = WithPoints(grid,
+      { { 0.5, 0.5, 0.5 }, { 2.5, 0.5, 0.5 }, { 2.5, 2.5, 0.5 }, { 0.5, 2.5, 0.5 },
+        { 0.5, 0.5, 2.5 }, { 2.5, 0.5, 2.5 }, { 2.5, 2.5, 2.5 }, { 0.5, 2.5, 2.5 } });
     const vtkIdType n = grid->GetNumberOfPoints();
     const vtkIdType ids[8] = { n, n + 1, n + 3, n + 2, n + 4, n + 5, n + 6, n + 7 };
     bowTie->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
     const Result r = Render(bowTie, camera, property);
     const double rms = RMS(r.Picture, clean.Picture);
-    std::printf("a bow-tie hexahedron: RMS %.3f against the clean grid, %zu warning(s)%s%s\n",
-      rms, r.Warnings.size(), r.Warnings.empty() ? "" : ": ",
+    std::printf("a bow-tie hexahedron: RMS %.3f against the clean grid, %zu warning(s)%s%s\n", rms,
+      r.Warnings.size(), r.Warnings.empty() ? "" : ": ",
       r.Warnings.empty() ? "" : r.Warnings[0].c_str());
     Check(r.Errors.empty(), "a bow-tie hexahedron: no error");
     Check(r.Warnings.size() == 1 &&
-        Messages::Has(r.Warnings, "1 of " + std::to_string(cells + 1) +
+        Messages::Has(r.Warnings,
+          "1 of " + std::to_string(cells + 1) +
             " cells are not convex (faces fold over): they are sorted and drawn by their "
             "tetrahedra"),
       "a bow-tie hexahedron: one warning saying it is drawn by its tetrahedra");

@@ -11,8 +11,8 @@
 #include "vtkNNSPistonSource.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
-#include "NNSReferenceImage.h"
 #include "NNSMapperPicture.h"
+#include "NNSReferenceImage.h"
 #include "NNSRenderScenes.h"
 #include "NNSTestCheck.h"
 
@@ -104,9 +104,9 @@ vtkSmartPointer<vtkCamera> AlongCamera(vtkDataSet* grid, const double direction[
 
 struct Outcome
 {
-  double Max = 0;    // the largest difference, 8-bit units
-  int Over = 0;      // pixels over the tolerance
-  int Cluster = 0;   // the largest 8-connected set of them
+  double Max = 0;  // the largest difference, 8-bit units
+  int Over = 0;    // pixels over the tolerance
+  int Cluster = 0; // the largest 8-connected set of them
 };
 
 // Differences of the window's picture from the reference over its footprint.
@@ -170,8 +170,7 @@ Outcome Compare(vtkImageData* image, const nnsreference::ReferenceImage& referen
 Outcome Render(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
   const Scene& scene, vtkCamera* camera, const nnsreference::ReferenceImage& reference)
 {
-  return Compare(
-    nnsmapperpicture::Draw(mapper, grid, scene.Property, camera, Size), reference);
+  return Compare(nnsmapperpicture::Draw(mapper, grid, scene.Property, camera, Size), reference);
 }
 }
 
@@ -188,8 +187,8 @@ int TestNNSEdgeOn(int, char*[])
   }
   {
     auto hexahedra = HexahedralWavelet();
-    scenes.push_back(
-      { "hexahedral wavelet", hexahedra, nnsmapperpicture::MapperTetrahedra(hexahedra), PropertyFor(hexahedra) });
+    scenes.push_back({ "hexahedral wavelet", hexahedra,
+      nnsmapperpicture::MapperTetrahedra(hexahedra), PropertyFor(hexahedra) });
   }
   {
     vtkNew<vtkNNSPistonSource> piston;
@@ -197,7 +196,8 @@ int TestNNSEdgeOn(int, char*[])
     auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
     grid->ShallowCopy(piston->GetOutput());
     grid->GetPointData()->SetActiveScalars("Temperature");
-    scenes.push_back({ "piston", grid, nnsmapperpicture::MapperTetrahedra(grid), PropertyFor(grid) });
+    scenes.push_back(
+      { "piston", grid, nnsmapperpicture::MapperTetrahedra(grid), PropertyFor(grid) });
   }
   // The six axis directions, then directions in face planes: (-0.3, 0.8, 0.5) lies in the
   // planes x + y - z = c of vtkDataSetTriangleFilter's tetrahedra, the diagonals in the
@@ -217,9 +217,8 @@ int TestNNSEdgeOn(int, char*[])
       for (int parallel = 0; parallel < 2; ++parallel)
       {
         auto camera = AlongCamera(scene.Grid, direction, parallel != 0);
-        const auto reference =
-          nnsreference::Render(scene.Tetrahedral, nullptr, scene.Property, camera, nullptr, Size,
-            Size, background);
+        const auto reference = nnsreference::Render(
+          scene.Tetrahedral, nullptr, scene.Property, camera, nullptr, Size, Size, background);
         vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
         // VTK's mapper draws tetrahedra only.
         const Outcome s = Render(stock, scene.Tetrahedral, scene, camera, reference);

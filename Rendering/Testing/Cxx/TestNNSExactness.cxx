@@ -10,8 +10,8 @@
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
-#include "NNSReferenceImage.h"
 #include "NNSMapperPicture.h"
+#include "NNSReferenceImage.h"
 #include "NNSRenderScenes.h"
 #include "NNSTestCheck.h"
 #include "NNSTestScenes.h"
@@ -74,11 +74,10 @@ void SplitCells(const std::string& name, vtkUnstructuredGrid* grid, const double
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
     const double error = Error(mapper, grid, property, camera, reference);
     std::printf("%s (%lld cells, %lld tetrahedra), %s: RMS %.2f\n", name.c_str(),
-      static_cast<long long>(grid->GetNumberOfCells()),
-      static_cast<long long>(pieces),
+      static_cast<long long>(grid->GetNumberOfCells()), static_cast<long long>(pieces),
       parallel ? "parallel" : "perspective", error);
-    Check(pieces > 0 && error <= 1.5,
-      name + " within 1.5/255 of the reference on the same tetrahedra");
+    Check(
+      pieces > 0 && error <= 1.5, name + " within 1.5/255 of the reference on the same tetrahedra");
   }
 }
 
@@ -132,8 +131,10 @@ int TestNNSExactness(int, char*[])
           double bounds[6];
           scene.Grid->GetBounds(bounds);
           const double size = bounds[1] - bounds[0];
-          camera->SetPosition(bounds[0] + 0.33 * size, bounds[2] + 0.18 * size, bounds[4] + 0.52 * size);
-          camera->SetFocalPoint(bounds[0] + 0.9 * size, bounds[2] + 0.8 * size, bounds[4] + 0.6 * size);
+          camera->SetPosition(
+            bounds[0] + 0.33 * size, bounds[2] + 0.18 * size, bounds[4] + 0.52 * size);
+          camera->SetFocalPoint(
+            bounds[0] + 0.9 * size, bounds[2] + 0.8 * size, bounds[4] + 0.6 * size);
           camera->SetViewUp(0, 0, 1);
           camera->SetViewAngle(70);
           camera->SetClippingRange(0.01 * size, 3 * size);
@@ -153,11 +154,11 @@ int TestNNSExactness(int, char*[])
             errors[o][c] = Error(mapper, scene.Grid, scene.Property, camera, reference);
           }
         }
-        const std::string label = scene.Name + (parallel ? " parallel" : " perspective") +
-          " view " + std::to_string(view);
+        const std::string label =
+          scene.Name + (parallel ? " parallel" : " perspective") + " view " + std::to_string(view);
         std::printf("| %s | %s %s | %.2f | ", scene.Name.c_str(),
-          parallel ? "parallel" : "perspective", view == 2 ? "inside" : std::to_string(view).c_str(),
-          stockError);
+          parallel ? "parallel" : "perspective",
+          view == 2 ? "inside" : std::to_string(view).c_str(), stockError);
         for (int o = 0; o < 3; ++o)
         {
           for (int c = 0; c < 3; ++c)

@@ -48,8 +48,8 @@ int TestNNSFigure7(int argc, char* argv[])
   if (which == "a" || which == "b")
   {
     grid = nnsrenderscenes::TriangularPrism();
-    property = nnsrenderscenes::MakeProperty(nnsrenderscenes::TriangularPrismColors(),
-      nnsrenderscenes::TriangularPrismOpacity(1.0), 0.15);
+    property = nnsrenderscenes::MakeProperty(
+      nnsrenderscenes::TriangularPrismColors(), nnsrenderscenes::TriangularPrismOpacity(1.0), 0.15);
     camera = nnsrenderscenes::TriangularPrismCamera(false);
     mapper->SetColorMethod(which == "a" ? vtkNNSProjectedTetrahedraMapper::AVERAGE_COLOR
                                         : vtkNNSProjectedTetrahedraMapper::WILLIAMS_MAX_COLOR);

@@ -68,8 +68,8 @@ GLSettings ReadBack()
   return s;
 }
 
-void Compare(const GLSettings& want, const GLSettings& got, vtkOpenGLState* state,
-  const std::string& label)
+void Compare(
+  const GLSettings& want, const GLSettings& got, vtkOpenGLState* state, const std::string& label)
 {
   Check(got.DepthTest == want.DepthTest, label + ": depth test as before");
   Check(got.DepthMask == want.DepthMask, label + ": depth mask as before");
@@ -146,8 +146,8 @@ int TestNNSGLState(int, char*[])
         mapper->Render(renderer, volume);
         drawn += mapper->GetNumberOfRenderedTetrahedra() > 0 ? 1 : 0;
         const GLenum error = glGetError();
-        Check(error == GL_NO_ERROR,
-          label + ": no OpenGL error (got " + std::to_string(error) + ")");
+        Check(
+          error == GL_NO_ERROR, label + ": no OpenGL error (got " + std::to_string(error) + ")");
         GLint drawAfter = 0, readAfter = 0;
         glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawAfter);
         glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readAfter);

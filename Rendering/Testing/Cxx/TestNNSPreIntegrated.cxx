@@ -12,8 +12,8 @@
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
-#include "NNSReferenceImage.h"
 #include "NNSMapperPicture.h"
+#include "NNSReferenceImage.h"
 #include "NNSRenderScenes.h"
 #include "NNSTestCheck.h"
 
@@ -36,9 +36,9 @@
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkVolumeCollection.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#include "vtkVolumeCollection.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <cmath>
@@ -106,8 +106,8 @@ double Error(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid,
   return nnsreference::RMSError(Draw(mapper, grid, property, camera, model), reference);
 }
 
-double PreIntegratedError(vtkUnstructuredGrid* grid, vtkVolumeProperty* property,
-  vtkCamera* camera, const nnsreference::ReferenceImage& reference, vtkMatrix4x4* model = nullptr)
+double PreIntegratedError(vtkUnstructuredGrid* grid, vtkVolumeProperty* property, vtkCamera* camera,
+  const nnsreference::ReferenceImage& reference, vtkMatrix4x4* model = nullptr)
 {
   vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
   mapper->SetColorMethodToPreIntegrated();
@@ -159,8 +159,8 @@ struct Fallback
 };
 
 template <typename Configure>
-Fallback DrawFallback(vtkUnstructuredGrid* grid, vtkVolumeProperty* property, vtkCamera* camera,
-  Configure configure)
+Fallback DrawFallback(
+  vtkUnstructuredGrid* grid, vtkVolumeProperty* property, vtkCamera* camera, Configure configure)
 {
   Fallback fallback;
   vtkNew<vtkCallbackCommand> counter;
@@ -273,8 +273,8 @@ int TestNNSPreIntegrated(int, char*[])
   auto tent = nnsrenderscenes::MakeProperty(color, cases[0].Opacity, unit);
   {
     auto camera = InsideCamera(grid);
-    const auto reference = nnsreference::Render(
-      grid, nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
+    const auto reference =
+      nnsreference::Render(grid, nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
     const double error = PreIntegratedError(grid, tent, camera, reference);
     std::printf("camera inside the grid (near plane cuts cells): %.2f\n", error);
     Check(error <= 1.5, "camera inside: pre-integrated within 1.5/255");
@@ -290,8 +290,8 @@ int TestNNSPreIntegrated(int, char*[])
     camera->SetFocalPoint(0, 0, 0);
     camera->SetPosition(0, -20, 6);
     camera->SetClippingRange(5, 40);
-    const auto reference = nnsreference::Render(
-      grid, nullptr, tent, camera, model, Size, Size, Background, 1, true);
+    const auto reference =
+      nnsreference::Render(grid, nullptr, tent, camera, model, Size, Size, Background, 1, true);
     const double error = PreIntegratedError(grid, tent, camera, reference, model);
     std::printf("model transform: %.2f\n", error);
     Check(error <= 1.5, "model transform: pre-integrated within 1.5/255");
@@ -317,8 +317,8 @@ int TestNNSPreIntegrated(int, char*[])
   {
     auto hexahedra = Wavelet(false);
     auto camera = nnsrenderscenes::SceneCamera(hexahedra, 30, 20, false);
-    const auto reference = nnsreference::Render(
-      nnsmapperpicture::MapperTetrahedra(hexahedra), nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
+    const auto reference = nnsreference::Render(nnsmapperpicture::MapperTetrahedra(hexahedra),
+      nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
     const double error = PreIntegratedError(hexahedra, tent, camera, reference);
     std::printf("hexahedral cells: %.2f\n", error);
     Check(error <= 1.5, "hexahedral cells: pre-integrated within 1.5/255");
@@ -339,8 +339,8 @@ int TestNNSPreIntegrated(int, char*[])
     withVectors->ShallowCopy(grid);
     withVectors->GetPointData()->AddArray(vectors);
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
-    const auto reference = nnsreference::Render(
-      grid, nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
+    const auto reference =
+      nnsreference::Render(grid, nullptr, tent, camera, nullptr, Size, Size, Background, 1, true);
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
     mapper->SetColorMethodToPreIntegrated();
     mapper->SetScalarModeToUsePointFieldData();
@@ -363,8 +363,9 @@ int TestNNSPreIntegrated(int, char*[])
     cells->ShallowCopy(grid);
     cells->GetCellData()->AddArray(cellScalars);
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
-    const Fallback fallback =
-      DrawFallback(cells, tent, camera, [](vtkNNSProjectedTetrahedraMapper* mapper) {
+    const Fallback fallback = DrawFallback(cells, tent, camera,
+      [](vtkNNSProjectedTetrahedraMapper* mapper)
+      {
         mapper->SetScalarModeToUseCellFieldData();
         mapper->SelectScalarArray("cellScalar");
       });

@@ -25,8 +25,8 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
-#include "vtkRendererCollection.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTransform.h"
@@ -257,7 +257,8 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   }
   // Opaque geometry: a white sphere in front of the volume stays white where it is drawn.
   {
-    auto addSphere = [](PictureScene& scene) {
+    auto addSphere = [](PictureScene& scene)
+    {
       vtkNew<vtkSphereSource> sphere;
       sphere->SetCenter(0, -2.5, 1.7);
       sphere->SetRadius(0.5);
@@ -270,7 +271,8 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
       actor->GetProperty()->SetDiffuse(0);
       scene.Renderer->AddActor(actor);
     };
-    auto view = [](PictureScene& scene) {
+    auto view = [](PictureScene& scene)
+    {
       vtkCamera* camera = scene.Renderer->GetActiveCamera();
       camera->SetFocalPoint(0, 0, 1.7);
       camera->SetPosition(0, -9, 3);
@@ -300,7 +302,8 @@ int TestNNSProjectedTetrahedraFeatures(int, char*[])
   }
   // Several volumes; progress events; ReleaseGraphicsResources.
   {
-    auto view = [](PictureScene& scene) {
+    auto view = [](PictureScene& scene)
+    {
       vtkCamera* camera = scene.Renderer->GetActiveCamera();
       camera->SetFocalPoint(1.75, 0, 1.7);
       camera->SetPosition(1.75, -14, 5);

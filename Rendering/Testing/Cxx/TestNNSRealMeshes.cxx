@@ -13,15 +13,15 @@
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
 
-#include "NNSReferenceImage.h"
 #include "NNSMapperPicture.h"
+#include "NNSReferenceImage.h"
 #include "NNSRenderScenes.h"
 #include "NNSSortedPieces.h"
 #include "NNSTestCheck.h"
 
 #include "vtkCamera.h"
-#include "vtkCellCenterDepthSort.h"
 #include "vtkCellArray.h"
+#include "vtkCellCenterDepthSort.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -132,8 +132,8 @@ void Mesh(const char* file)
     std::vector<vtkIdType> centreOrder;
     for (vtkIdTypeArray* ids = centre->GetNextCells(); ids; ids = centre->GetNextCells())
     {
-      centreOrder.insert(centreOrder.end(), ids->GetPointer(0),
-        ids->GetPointer(0) + ids->GetNumberOfTuples());
+      centreOrder.insert(
+        centreOrder.end(), ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfTuples());
     }
     const auto centreViolations =
       nnsoracle::CountViolations(grid, camera, nullptr, centreOrder, 40, 40).Violations;
@@ -142,8 +142,8 @@ void Mesh(const char* file)
       file, view, static_cast<long long>(grid->GetNumberOfCells()),
       static_cast<long long>(sort->GetNumberOfSplitCells()),
       static_cast<long long>(sort->GetNumberOfSkippedCells()),
-      static_cast<long long>(sort->GetNumberOfCyclesBroken()), order.Violations,
-      order.PairsChecked, centreViolations, stock.RMS, stock.Off, nns.RMS, nns.Off);
+      static_cast<long long>(sort->GetNumberOfCyclesBroken()), order.Violations, order.PairsChecked,
+      centreViolations, stock.RMS, stock.Off, nns.RMS, nns.Off);
     std::fflush(stdout);
     const std::string label = std::string(file) + " view " + std::to_string(view);
     Check(sort->GetNumberOfSkippedCells() == 0, label + ": no cell skipped");

@@ -75,12 +75,13 @@ int TestNNSPistonSource(int, char*[])
       grid->GetPoint(ids[i], p[i]);
     }
     // Positive volume: the five-tetrahedra split of a correctly ordered hexahedron.
-    const double volume = TetraVolume(p[0], p[1], p[3], p[4]) + TetraVolume(p[1], p[2], p[3], p[6]) +
-      TetraVolume(p[1], p[3], p[4], p[6]) + TetraVolume(p[1], p[4], p[5], p[6]) +
-      TetraVolume(p[3], p[4], p[6], p[7]);
+    const double volume = TetraVolume(p[0], p[1], p[3], p[4]) +
+      TetraVolume(p[1], p[2], p[3], p[6]) + TetraVolume(p[1], p[3], p[4], p[6]) +
+      TetraVolume(p[1], p[4], p[5], p[6]) + TetraVolume(p[3], p[4], p[6], p[7]);
     Check(volume > 1e-6, "positive hexahedron volume");
     // Planar faces: every vertical quad's 4th corner lies on the plane of the other three.
-    static const int sides[4][4] = { { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 0, 4, 7 } };
+    static const int sides[4][4] = { { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 },
+      { 3, 0, 4, 7 } };
     for (const auto& f : sides)
     {
       Check(std::abs(TetraVolume(p[f[0]], p[f[1]], p[f[2]], p[f[3]])) < 1e-12, "planar side face");

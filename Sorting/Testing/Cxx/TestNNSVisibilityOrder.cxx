@@ -134,7 +134,8 @@ int TestNNSVisibilityOrder(int, char*[])
   const vtkIdType firstBefore = ids->GetValue(0);
   camera->SetPosition(-5, 7, -2);
   order->Update();
-  rank = vtkIdTypeArray::SafeDownCast(order->GetOutput()->GetCellData()->GetArray("VisibilityRank"));
+  rank =
+    vtkIdTypeArray::SafeDownCast(order->GetOutput()->GetCellData()->GetArray("VisibilityRank"));
   Check(rank && rank->GetValue(firstBefore) > hexahedra / 2,
     "from the other side the first cell is drawn late");
   // The filter keeps its sort: a new camera re-sorts without preparing the cells again (and

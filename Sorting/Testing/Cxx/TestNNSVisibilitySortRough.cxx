@@ -21,7 +21,8 @@ namespace
 {
 // Depth of the rearmost vertex of every cell: distance in front of the eye along the view
 // direction, after the model transform.
-std::vector<double> RearmostDepths(vtkUnstructuredGrid* grid, vtkCamera* camera, vtkMatrix4x4* model)
+std::vector<double> RearmostDepths(
+  vtkUnstructuredGrid* grid, vtkCamera* camera, vtkMatrix4x4* model)
 {
   vtkNew<vtkMatrix4x4> toEye;
   vtkMatrix4x4::Multiply4x4(camera->GetViewTransformMatrix(), model, toEye);
@@ -55,7 +56,8 @@ int CheckView(vtkNNSVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* 
   {
     if (ids->GetNumberOfTuples() > sort->GetMaxCellsReturned())
     {
-      std::printf("%s: batch of %lld cells\n", label, static_cast<long long>(ids->GetNumberOfTuples()));
+      std::printf(
+        "%s: batch of %lld cells\n", label, static_cast<long long>(ids->GetNumberOfTuples()));
       return 1;
     }
     for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)

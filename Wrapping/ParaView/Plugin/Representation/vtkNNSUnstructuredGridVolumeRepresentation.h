@@ -3,10 +3,11 @@
  * @class   vtkNNSUnstructuredGridVolumeRepresentation
  * @brief   ParaView's unstructured volume representation with the NNS mapper.
  *
- * The volume representation of ParaView's "NNS Volume" mode: vtkUnstructuredGridVolumeRepresentation
- * with vtkNNSProjectedTetrahedraMapper registered as the first volume mapper (the default) and
- * its sort, opacity and colour methods as properties.  GetVolumeMapperNames() lists it and the
- * mappers this ParaView registers, so that the server-manager XML names none of them.
+ * The volume representation of ParaView's "NNS Volume" mode:
+ * vtkUnstructuredGridVolumeRepresentation with vtkNNSProjectedTetrahedraMapper registered as the
+ * first volume mapper (the default) and its sort, opacity and colour methods as properties.
+ * GetVolumeMapperNames() lists it and the mappers this ParaView registers, so that the
+ * server-manager XML names none of them.
  *
  * ParaView's representation splits every cell into tetrahedra before its mapper
  * (vtkVolumeRepresentationPreprocessor).  With the NNS mapper active this one gives the mapper
@@ -21,8 +22,8 @@
 #define vtkNNSUnstructuredGridVolumeRepresentation_h
 
 #include "NNSVolumeParaViewModule.h" // For export macro
-#include "vtkNew.h"          // For vtkNew
-#include "vtkSmartPointer.h" // For vtkSmartPointer
+#include "vtkNew.h"                  // For vtkNew
+#include "vtkSmartPointer.h"         // For vtkSmartPointer
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
 class vtkAbstractVolumeMapper;
