@@ -18,7 +18,7 @@ namespace nnsvolume
 {
 
 //------------------------------------------------------------------------------
-void CellTetrahedra::Build(vtkDataSet* input)
+void CellTetrahedra::Build(vtkDataSet* input, const unsigned char* knownDefects)
 {
   const vtkIdType cells = input->GetNumberOfCells();
   this->Offsets.assign(1, 0);
@@ -35,7 +35,12 @@ void CellTetrahedra::Build(vtkDataSet* input)
     // The cells the sort leaves out (CellChecker) are not split either: nothing of them is
     // drawn, and nothing of them (an edge length, say) affects how the rest is drawn.  Cells
     // that are not convex are split as the rest: the sort orders their tetrahedra.
-    const CellDefect defect = checker.Check(c);
+    CellDefect defect = knownDefects ? static_cast<CellDefect>(knownDefects[c]) : checker.Check(c);
+    if (knownDefects && (defect == CellDefect::None || defect == CellDefect::NonConvex) &&
+      checker.Check(c, false) != CellDefect::None)
+    {
+      defect = CellDefect::BadIds; // cannot happen: the sort has read the same cell
+    }
     const vtkIdType firstTetrahedron = static_cast<vtkIdType>(this->Tetrahedra.size());
     if (defect == CellDefect::None || defect == CellDefect::NonConvex)
     {

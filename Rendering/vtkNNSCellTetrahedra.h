@@ -34,8 +34,10 @@ class CellTetrahedra
 {
 public:
   /// Split every cell of input that the sort takes (CellChecker: those it sorts whole and
-  /// those it sorts by their tetrahedra, SplitCell); others get no tetrahedra.
-  void Build(vtkDataSet* input);
+  /// those it sorts by their tetrahedra, SplitCell); others get no tetrahedra.  `defects`,
+  /// when given, is what vtkNNSVisibilitySort's checks found (GetCellDefects()): the cells'
+  /// geometry is not checked again.
+  void Build(vtkDataSet* input, const unsigned char* defects = nullptr);
 
   /// The cells left out by the last Build, in words ("2 not linear 3-D cells, ..."), or "".
   const std::string& GetSkipReason() const { return this->SkipReason; }

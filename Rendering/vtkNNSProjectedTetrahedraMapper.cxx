@@ -53,6 +53,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <vector>
@@ -1095,7 +1097,16 @@ void vtkNNSProjectedTetrahedraMapper::AnalyzeInput()
   {
     return;
   }
-  internals.Tetrahedra.Build(input);
+  // With the NNS sort, its checks of the cells serve the split too (they are the same).
+  auto* nnsSort = vtkNNSVisibilitySort::SafeDownCast(this->VisibilitySort);
+  const unsigned char* defects = nnsSort ? nnsSort->GetCellDefects(input) : nullptr;
+  const double start = vtkTimerLog::GetUniversalTime();
+  internals.Tetrahedra.Build(input, defects);
+  if (std::getenv("NNSVOLUME_PROFILE"))
+  {
+    std::fprintf(
+      stderr, "NNSVOLUME_PROFILE mapper-split %.6f\n", vtkTimerLog::GetUniversalTime() - start);
+  }
   const vtkIdType n = input->GetNumberOfPoints();
   internals.NumberOfPoints = n;
   auto* pointSet = vtkPointSet::SafeDownCast(input);

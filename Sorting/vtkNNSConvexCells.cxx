@@ -589,7 +589,7 @@ CellChecker::CellChecker(vtkDataSet* input)
 }
 
 //------------------------------------------------------------------------------
-CellDefect CellChecker::Check(vtkIdType cellId)
+CellDefect CellChecker::Check(vtkIdType cellId, bool geometry)
 {
   this->Shape = nullptr;
   this->NumberOfPoints = 0;
@@ -631,6 +631,10 @@ CellDefect CellChecker::Check(vtkIdType cellId)
     }
   }
 
+  if (!geometry)
+  {
+    return CellDefect::None;
+  }
   // The geometry, read now that the ids are known to be good.
   this->Points.resize(npts);
   for (vtkIdType k = 0; k < npts; ++k)
@@ -752,6 +756,7 @@ void ConvexCells::AddCell(vtkIdType cellId, const CellShape* shape, const vtkIdT
     this->PolyIndex.resize(this->CellIds.size(), -1);
     this->PolyIndex.push_back(static_cast<std::int32_t>(this->PolyShapes.size()));
     this->PolyShapes.push_back(std::move(*poly));
+    std::vector<vtkIdType>().swap(this->PolyShapes.back().Stream); // read: not kept
   }
   if (piece >= 0 || !this->Pieces.empty())
   {
@@ -795,9 +800,11 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   CellChecker checker(input);
   std::vector<std::array<vtkIdType, 4>> tetrahedra;
   const CellShape* tetra = CellShape::ForType(VTK_TETRA);
+  this->Defects.resize(numberOfCells);
   for (vtkIdType cellId = 0; cellId < numberOfCells; ++cellId)
   {
     const CellDefect defect = checker.Check(cellId);
+    this->Defects[cellId] = static_cast<std::uint8_t>(defect);
     if (defect == CellDefect::NonConvex)
     {
       // No plane test holds for the cell whole: its tetrahedra (the ones the mapper draws)
@@ -1115,7 +1122,7 @@ size_t ConvexCells::GetMemorySize() const
     this->Pieces.capacity() * sizeof(std::int32_t) +
     this->SharedFaces.capacity() * sizeof(SharedFace) +
     this->PlaneOffsets.capacity() * sizeof(vtkIdType) +
-    this->PlaneStore.capacity() * sizeof(FacePlane);
+    this->PlaneStore.capacity() * sizeof(FacePlane) + this->Defects.capacity();
   for (const PolyShape& poly : this->PolyShapes)
   {
     bytes += (poly.FaceOffsets.capacity() + poly.FaceVertices.capacity() + poly.Edges.capacity()) *

@@ -142,7 +142,9 @@ class NNSVOLUMESORTING_EXPORT CellChecker
 {
 public:
   explicit CellChecker(vtkDataSet* input);
-  CellDefect Check(vtkIdType cellId);
+  /// The checks in order; without geometry, only those before the points are read (the ids,
+  /// the polyhedron's faces), for a cell whose geometry was checked already.
+  CellDefect Check(vtkIdType cellId, bool geometry = true);
 
   // After Check: the cell's shape (nullptr for a polyhedron, whose faces are in Poly), its
   // point ids, and (when it passed) the largest face non-planarity over the cell's size.
@@ -204,6 +206,8 @@ public:
   void ComputePlanes(vtkDataSet* input, bool allCells, double deltaFloor);
 
   vtkIdType GetNumberOfCells() const { return static_cast<vtkIdType>(this->CellIds.size()); }
+  /// What CellChecker found for each input cell (a CellDefect each), empty before Build.
+  const std::vector<std::uint8_t>& GetDefects() const { return this->Defects; }
   vtkIdType GetNumberOfSkipped() const { return this->NumberOfSkipped; }
   const std::string& GetSkipReason() const { return this->SkipReason; }
 
@@ -283,6 +287,7 @@ private:
   void AddCell(vtkIdType cellId, const CellShape* shape, const vtkIdType* pts, vtkIdType npts,
     PolyShape* poly, int piece);
 
+  std::vector<std::uint8_t> Defects; // per input cell
   vtkIdType NumberOfSkipped = 0;
   std::string SkipReason;
   vtkIdType NumberOfInputCells = 0;

@@ -37,6 +37,7 @@ struct vtkNNSVisibilitySort::vtkInternals
   bool HaveOrder = false;
   nnsvolume::OrderingStatistics Statistics;
   double PreparationTime = 0, TransformTime = 0, RoughTime = 0, FineTime = 0;
+  double PendingPreparationTime = 0; // cells prepared for GetCellDefects, before a sort
 
   // Traversal.
   vtkNew<vtkIdTypeArray> Batch;
@@ -208,6 +209,58 @@ bool vtkNNSVisibilitySort::NeedsSort()
 }
 
 //------------------------------------------------------------------------------
+bool vtkNNSVisibilitySort::PrepareCells()
+{
+  vtkInternals& internals = *this->Internals;
+  if (internals.PreparedInput == this->Input && internals.PreparedTime >= this->Input->GetMTime())
+  {
+    return false;
+  }
+  const double start = vtkTimerLog::GetUniversalTime();
+  internals.Cells.Build(this->Input);
+  internals.HavePlanes = false;
+  if (internals.Cells.GetNumberOfSkipped() > 0)
+  {
+    vtkWarningMacro(<< "Skipped " << internals.Cells.GetNumberOfSkipped() << " of "
+                    << this->Input->GetNumberOfCells()
+                    << " cells: " << internals.Cells.GetSkipReason() << ".");
+  }
+  const vtkIdType nonConvex = internals.Cells.GetNumberOfNonConvex();
+  if (nonConvex > 0)
+  {
+    vtkWarningMacro(<< nonConvex << " of " << this->Input->GetNumberOfCells()
+                    << " cells are not convex (faces fold over): they are sorted and drawn "
+                       "by their tetrahedra.");
+  }
+  if (internals.Cells.GetNumberOfWarped() > 0)
+  {
+    vtkWarningMacro(<< internals.Cells.GetNumberOfWarped()
+                    << " cells have faces far from planar (up to "
+                    << std::round(100 * internals.Cells.GetLargestWarp())
+                    << "% of the cell's size off their plane): they are sorted with a "
+                       "tolerance that large and their order may be approximate.");
+  }
+  internals.PreparedInput = this->Input;
+  internals.PreparedTime.Modified();
+  internals.PendingPreparationTime += vtkTimerLog::GetUniversalTime() - start;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const unsigned char* vtkNNSVisibilitySort::GetCellDefects(vtkDataSet* input)
+{
+  if (!input)
+  {
+    return nullptr;
+  }
+  this->SetInput(input);
+  this->PrepareCells();
+  const std::vector<std::uint8_t>& defects = this->Internals->Cells.GetDefects();
+  return static_cast<vtkIdType>(defects.size()) == input->GetNumberOfCells() ? defects.data()
+                                                                             : nullptr;
+}
+
+//------------------------------------------------------------------------------
 void vtkNNSVisibilitySort::InitTraversal()
 {
   vtkInternals& internals = *this->Internals;
@@ -238,50 +291,25 @@ void vtkNNSVisibilitySort::InitTraversal()
   internals.RoughTime = internals.FineTime = 0;
   double start = vtkTimerLog::GetUniversalTime();
 
-  // Preparation, when the input changed.
-  bool prepared = false;
-  if (internals.PreparedInput != this->Input || internals.PreparedTime < this->Input->GetMTime())
-  {
-    prepared = true;
-    internals.Cells.Build(this->Input);
-    internals.HavePlanes = false;
-    if (internals.Cells.GetNumberOfSkipped() > 0)
-    {
-      vtkWarningMacro(<< "Skipped " << internals.Cells.GetNumberOfSkipped() << " of "
-                      << this->Input->GetNumberOfCells()
-                      << " cells: " << internals.Cells.GetSkipReason() << ".");
-    }
-    const vtkIdType nonConvex = internals.Cells.GetNumberOfNonConvex();
-    if (nonConvex > 0)
-    {
-      vtkWarningMacro(<< nonConvex << " of " << this->Input->GetNumberOfCells()
-                      << " cells are not convex (faces fold over): they are sorted and drawn "
-                         "by their tetrahedra.");
-    }
-    if (internals.Cells.GetNumberOfWarped() > 0)
-    {
-      vtkWarningMacro(<< internals.Cells.GetNumberOfWarped()
-                      << " cells have faces far from planar (up to "
-                      << std::round(100 * internals.Cells.GetLargestWarp())
-                      << "% of the cell's size off their plane): they are sorted with a "
-                         "tolerance that large and their order may be approximate.");
-    }
-    internals.PreparedInput = this->Input;
-    internals.PreparedTime.Modified();
-  }
+  // Preparation, when the input changed (or done already for GetCellDefects()), then the
+  // planes the method needs.
+  this->PrepareCells();
+  double preparation = internals.PendingPreparationTime;
+  internals.PendingPreparationTime = 0;
   const bool planesForAll = this->Method == NNS_LIST;
   if (this->Method != ROUGH &&
     (!internals.HavePlanes || (planesForAll && !internals.PlanesForAll) ||
       internals.PlanesFloor != this->ToleranceFloor))
   {
+    const double planesStart = vtkTimerLog::GetUniversalTime();
     internals.Cells.ComputePlanes(this->Input, planesForAll, this->ToleranceFloor);
-    prepared = true;
+    preparation += vtkTimerLog::GetUniversalTime() - planesStart;
     internals.HavePlanes = true;
     internals.PlanesForAll = planesForAll;
     internals.PlanesFloor = this->ToleranceFloor;
   }
+  internals.PreparationTime = preparation; // exactly 0 when nothing was prepared
   double now = vtkTimerLog::GetUniversalTime();
-  internals.PreparationTime = prepared ? now - start : 0; // exactly 0 when nothing was prepared
   start = now;
 
   if (internals.Cells.GetNumberOfCells() > 0)

@@ -57,6 +57,7 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkDataSet;
 class vtkIdTypeArray;
 
 class NNSVOLUMESORTING_EXPORT vtkNNSVisibilitySort : public vtkVisibilitySort
@@ -190,6 +191,18 @@ public:
    */
   size_t GetMemorySize() const;
 
+#ifndef __VTK_WRAP__
+  /**
+   * For vtkNNSProjectedTetrahedraMapper, which draws the cells this sort takes: sets the
+   * input, prepares its cells now if they are not (as InitTraversal() would: the same
+   * warnings, once) and returns what the checks found for each input cell, one byte per
+   * cell (0: sorted whole; the other values are private), so that the mapper need not check
+   * the cells again.  nullptr when there is nothing to share (a grid too large to sort).
+   * Valid until the input changes.
+   */
+  const unsigned char* GetCellDefects(vtkDataSet* input);
+#endif
+
 protected:
   vtkNNSVisibilitySort();
   ~vtkNNSVisibilitySort() override;
@@ -198,6 +211,11 @@ protected:
    * True when the order must be computed again for this view.
    */
   bool NeedsSort();
+
+  /**
+   * Prepare the input's cells if the input changed since they were: true if it did.
+   */
+  bool PrepareCells();
 
   int Method = EXACT;
   double ToleranceFloor = 1e-6;

@@ -7,6 +7,7 @@
 #include "NNSTestCheck.h"
 #include "NNSTestGeometry.h"
 
+#include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
 
@@ -159,6 +160,30 @@ std::function<void(vtkNNSProjectedTetrahedraMapper*)> WithColorMethod(int method
 }
 
 // Extra point k, as a point id in Extra::Cells.
+// The mapper's split with the sort's checks of the cells (what the mapper does with the NNS
+// sort: vtkNNSVisibilitySort::GetCellDefects) is the split with its own checks: the same
+// tetrahedra for every cell and the same cells left out.
+bool SplitWithSortChecksIsTheSame(vtkUnstructuredGrid* grid)
+{
+  nnsvolume::CellTetrahedra own, shared;
+  own.Build(grid);
+  vtkNew<vtkNNSVisibilitySort> sort;
+  sort->AddObserver(vtkCommand::WarningEvent, vtkNew<vtkCallbackCommand>().GetPointer());
+  const unsigned char* defects = sort->GetCellDefects(grid);
+  shared.Build(grid, defects);
+  bool same = defects != nullptr && own.GetSkipReason() == shared.GetSkipReason() &&
+    own.GetNumberOfTetrahedra() == shared.GetNumberOfTetrahedra();
+  for (vtkIdType c = 0; same && c <= grid->GetNumberOfCells(); ++c)
+  {
+    same = own.First(c) == shared.First(c);
+  }
+  for (vtkIdType t = 0; same && t < own.GetNumberOfTetrahedra(); ++t)
+  {
+    same = own.Tetrahedron(t) == shared.Tetrahedron(t);
+  }
+  return same;
+}
+
 constexpr vtkIdType P(int k)
 {
   return -1000 - k;
@@ -331,6 +356,8 @@ int TestNNSBadInput(int, char*[])
         std::string(k.Name) + ": one warning saying '" + k.Warning + "'");
       Check(r.Sorted == cells, std::string(k.Name) + ": every good cell is sorted");
       Check(rms == 0, std::string(k.Name) + ": the rest is drawn as without the bad cells");
+      Check(SplitWithSortChecksIsTheSame(bad),
+        std::string(k.Name) + ": the split with the sort's checks is the split with the mapper's");
     }
   }
 
@@ -357,6 +384,8 @@ int TestNNSBadInput(int, char*[])
       "a bow-tie hexahedron: one warning saying it is drawn by its tetrahedra");
     Check(r.Sorted == cells + 1, "a bow-tie hexahedron: sorted with the rest");
     Check(rms > 0, "a bow-tie hexahedron: drawn");
+    Check(SplitWithSortChecksIsTheSame(bowTie),
+      "a bow-tie hexahedron: the split with the sort's checks is the split with the mapper's");
   }
 
   // Inverted cells (negative orientation) draw as the positive ones.

@@ -574,9 +574,8 @@ def _render(args):
         raise UserError(f"{args.input or 'the grid'}: no 3-D cells to volume-render")
     kind, name = _choose_array(grid, args.array)
     mapper = vtkNNSProjectedTetrahedraMapper()
-    prop = _build_property(args, grid, kind, name, mapper)
-    mapper.SetOpacityMethod(OPACITY_METHODS[args.opacity_method])
-    mapper.SetColorMethod(COLOR_METHODS[args.color_method])
+    # The sort first: the mapper's first look at the grid (GetBounds, in _build_property)
+    # has the sort check the cells, and warn.
     sort = vtkNNSVisibilitySort()
     sort.SetMethod(SORTS[args.sort])
     mapper.SetVisibilitySort(sort)
@@ -586,6 +585,9 @@ def _render(args):
     for source in (sort, mapper):
         source.AddObserver(vtkCommand.WarningEvent, warnings)
         source.AddObserver(vtkCommand.ErrorEvent, errors)
+    prop = _build_property(args, grid, kind, name, mapper)
+    mapper.SetOpacityMethod(OPACITY_METHODS[args.opacity_method])
+    mapper.SetColorMethod(COLOR_METHODS[args.color_method])
     progress = _Progress("rendering", not args.quiet)
     statistics = []
     pixels, camera = _render_with(
