@@ -55,6 +55,10 @@ enable=""
 for module in $modules; do
   enable="$enable -DVTK_MODULE_ENABLE_VTK_$module=YES"
 done
+# Every other module only where one of those needs it.
+for group in Imaging MPI Qt Rendering StandAlone Views Web; do
+  enable="$enable -DVTK_GROUP_ENABLE_$group=DONT_WANT"
+done
 
 if [ "${SKIP_VTK:-0}" != 1 ]; then
   # shellcheck disable=SC2086
@@ -65,13 +69,6 @@ if [ "${SKIP_VTK:-0}" != 1 ]; then
     -DVTK_BUILD_TESTING=OFF \
     -DVTK_BUILD_EXAMPLES=OFF \
     -DVTK_BUILD_DOCUMENTATION=OFF \
-    -DVTK_GROUP_ENABLE_Imaging=DONT_WANT \
-    -DVTK_GROUP_ENABLE_MPI=DONT_WANT \
-    -DVTK_GROUP_ENABLE_Qt=DONT_WANT \
-    -DVTK_GROUP_ENABLE_Rendering=DONT_WANT \
-    -DVTK_GROUP_ENABLE_StandAlone=DONT_WANT \
-    -DVTK_GROUP_ENABLE_Views=DONT_WANT \
-    -DVTK_GROUP_ENABLE_Web=DONT_WANT \
     -DVTK_WRAP_PYTHON=ON \
     -DPython3_EXECUTABLE=/usr/bin/python3 \
     -DVTK_ENABLE_REMOTE_MODULES=OFF \
