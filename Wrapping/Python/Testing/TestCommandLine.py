@@ -59,14 +59,17 @@ class CommandLine(unittest.TestCase):
         # VTK's Exodus writer asks the global controller for its rank (and crashes without
         # one, outside pvpython): give it a single-process one.
         from vtkmodules.vtkParallelCore import vtkDummyController, vtkMultiProcessController
-        controller = vtkDummyController()
-        vtkMultiProcessController.SetGlobalController(controller)
-        writer = vtk.vtkExodusIIWriter()
-        writer.SetFileName(cls.path("part.exo"))
-        writer.SetInputData(cls.grid)
-        writer.WriteAllTimeStepsOn()  # off, it writes no nodal variables
-        writer.Write()
-        vtkMultiProcessController.SetGlobalController(None)
+        # A VTK built without IOExodus (Module/build-vtk.sh) has no Exodus writer.
+        cls.exodus = hasattr(vtk, "vtkExodusIIWriter")
+        if cls.exodus:
+            controller = vtkDummyController()
+            vtkMultiProcessController.SetGlobalController(controller)
+            writer = vtk.vtkExodusIIWriter()
+            writer.SetFileName(cls.path("part.exo"))
+            writer.SetInputData(cls.grid)
+            writer.WriteAllTimeStepsOn()  # off, it writes no nodal variables
+            writer.Write()
+            vtkMultiProcessController.SetGlobalController(None)
         with open(cls.path("noise.vtu"), "wb") as handle:
             handle.write(bytes(range(256)) * 10)
         with open(os.path.join(DATA, "part-tetra.vtu"), "rb") as handle:
@@ -125,6 +128,8 @@ class CommandLine(unittest.TestCase):
     def test_exodus(self):
         """The gmsh part written as Exodus II renders as the .vtu does (same cells, same
         nodal variable)."""
+        if not self.exodus:
+            self.skipTest("this VTK has no Exodus II module")
         code, _out, err, output = self.render(os.path.join(DATA, "part-tetra.vtu"))
         self.assertEqual(code, 0, err)
         vtu = read_png(output).astype(int)

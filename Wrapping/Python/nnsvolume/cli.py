@@ -180,7 +180,11 @@ def read_grid(path):
     if extension == ".msh":
         return _read_meshio(path)
     if extension in (".e", ".exo", ".ex2", ".exii", ".g"):
-        from vtkmodules.vtkIOExodus import vtkExodusIIReader
+        try:
+            from vtkmodules.vtkIOExodus import vtkExodusIIReader
+        except ImportError:
+            raise UserError(f"{path}: this VTK has no Exodus II reader (it was built without "
+                            "the IOExodus module)") from None
         reader = vtkExodusIIReader()
         if not reader.CanReadFile(path):
             raise UserError(f"{path}: not an Exodus II file")
