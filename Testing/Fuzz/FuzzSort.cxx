@@ -427,7 +427,7 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadSoup(ByteReader& in)
 // The .vtu modes.  The reader parses whatever it is given; inputs it cannot read give an
 // empty output.
 //
-// VTK's reader (9.1 to 9.5) walks a polyhedron's face stream without bounds checks
+// VTK's reader (9.1 to 9.7) walks a polyhedron's face stream without bounds checks
 // (vtkXMLUnstructuredDataReader::ReadFaceArray): a "faces" array whose counts run past its
 // end is read out of bounds and may crash it.  That is VTK's bug, not the sort's; the
 // command line guards against it by reading such files in a child process first

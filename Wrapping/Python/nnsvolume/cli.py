@@ -135,7 +135,7 @@ def _may_have_polyhedra(path, extension):
 
 
 def _read_in_child(reader, path):
-    """Read the file once in a child process first.  VTK's XML reader (9.1 to 9.5) walks a
+    """Read the file once in a child process first.  VTK's XML reader (9.1 to 9.7) walks a
     polyhedron's face stream without bounds checks
     (vtkXMLUnstructuredDataReader::ReadFaceArray): a corrupt "faces" array crashes it.  A
     crash in the child is reported as a one-line error; the parent then reads the file
@@ -154,11 +154,14 @@ def _read_in_child(reader, path):
         finally:
             os._exit(code)
     _pid, status = os.waitpid(child, 0)
-    if os.WIFSIGNALED(status):
-        import signal
-        raise UserError(f"{path}: could not be read: VTK's reader crashed on it "
-                        f"({signal.Signals(os.WTERMSIG(status)).name}; a corrupt "
-                        "polyhedron face array?)")
+    if os.WIFEXITED(status) and os.WEXITSTATUS(status) == 0:
+        return
+    # Killed by a signal; or, under a sanitizer (which handles the signal), exited non-zero.
+    import signal
+    how = (signal.Signals(os.WTERMSIG(status)).name if os.WIFSIGNALED(status)
+           else f"exit status {os.WEXITSTATUS(status)}")
+    raise UserError(f"{path}: could not be read: VTK's reader crashed on it ({how}; a "
+                    "corrupt polyhedron face array?)")
 
 
 def read_grid(path):
