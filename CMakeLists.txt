@@ -108,9 +108,11 @@ vtk_module_build(
 
 # Only what a header exports (the NNSVOLUME*_EXPORT macros) is visible outside the
 # libraries, on Linux as on Windows: the private classes stay private.
-set_target_properties(Sorting Rendering PROPERTIES
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
+foreach (module IN ITEMS NNSVolume::Sorting NNSVolume::Rendering)
+  vtk_module_set_properties("${module}"
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+endforeach ()
 
 if (NNSVOLUME_WRAP_PYTHON)
   add_subdirectory(Wrapping/Python)

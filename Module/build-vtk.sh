@@ -48,7 +48,7 @@ fi
 # says that it cannot read Exodus files, and its Exodus test is skipped.
 modules="CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   CommonTransforms FiltersCore FiltersGeneral FiltersSources IOImage IOLegacy
-  IOXML ImagingCore InteractionStyle ParallelCore RenderingCore
+  IOParallelXML IOXML ImagingCore InteractionStyle ParallelCore RenderingCore
   RenderingFreeType RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2 TestingCore
   TestingRendering"
 enable=""

@@ -9,7 +9,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace nnstest
 {
@@ -28,8 +30,22 @@ inline void Check(bool condition, const std::string& what)
   }
 }
 
+/// What must be done before the test returns (a shared render window released while the
+/// OpenGL library is still whole: OSMesa's state is gone by the time static objects are
+/// destroyed at exit), done by Result().
+inline std::vector<std::function<void()>>& AtEnd()
+{
+  static std::vector<std::function<void()>> actions;
+  return actions;
+}
+
 inline int Result()
 {
+  for (auto& action : AtEnd())
+  {
+    action();
+  }
+  AtEnd().clear();
   std::printf("%d failure(s)\n", Failures());
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -38,6 +38,7 @@
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVersionMacros.h"
 
 #include <algorithm>
 #include <array>
@@ -47,6 +48,12 @@
 #include <random>
 #include <utility>
 #include <vector>
+
+// VTK 9.7 turned its wedge round: the first triangle (0, 1, 2) is counterclockwise seen from
+// the second (vtkWedge.h; 9.1 to 9.6: clockwise).  The scenes give their wedges positive
+// volume in the VTK they are built with.
+constexpr bool WedgeCounterclockwise = VTK_MAJOR_VERSION > 9 ||
+  (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 7);
 
 namespace nnsscenes
 {
@@ -411,9 +418,18 @@ inline vtkSmartPointer<vtkUnstructuredGrid> FaceConnectedGrid(int cellType, int 
           }
           case VTK_WEDGE:
           {
-            // VTK's wedge wants its first triangle clockwise seen from the second.
+            // VTK's wedge wants its first triangle clockwise seen from the second (VTK 9.7
+            // and later: counterclockwise, WedgeCounterclockwise).
             const vtkIdType a[6] = { c[0], c[2], c[1], c[4], c[6], c[5] };
             const vtkIdType b[6] = { c[0], c[3], c[2], c[4], c[7], c[6] };
+            const vtkIdType ra[6] = { a[0], a[2], a[1], a[3], a[5], a[4] };
+            const vtkIdType rb[6] = { b[0], b[2], b[1], b[3], b[5], b[4] };
+            if (WedgeCounterclockwise)
+            {
+              builder.AddCell(VTK_WEDGE, 6, ra, k + 0.5, i, j, k);
+              builder.AddCell(VTK_WEDGE, 6, rb, k + 0.5, i, j, k);
+              break;
+            }
             builder.AddCell(VTK_WEDGE, 6, a, k + 0.5, i, j, k);
             builder.AddCell(VTK_WEDGE, 6, b, k + 0.5, i, j, k);
             break;
@@ -670,8 +686,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> RandomConvexCells(int count, unsigne
   {
     for (int a = 0; a < 3; ++a)
     {
-      // Clockwise seen from +z: VTK's wedge ordering.
-      const double angle = -2.0 * vtkMath::Pi() * a / 3.0;
+      // Clockwise seen from +z: VTK's wedge ordering (counterclockwise from VTK 9.7).
+      const double angle = (WedgeCounterclockwise ? 2.0 : -2.0) * vtkMath::Pi() * a / 3.0;
       wedge.push_back({ std::cos(angle), std::sin(angle), layer ? 1.0 : -1.0 });
     }
   }

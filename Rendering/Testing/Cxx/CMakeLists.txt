@@ -27,7 +27,12 @@ target_include_directories(NNSVolumeRenderingCxxTests
 target_sources(NNSVolumeRenderingCxxTests
   PRIVATE "${PROJECT_SOURCE_DIR}/Rendering/vtkNNSCellTetrahedra.cxx")
 # TestNNSGLState reads the state back from OpenGL itself.
-target_link_libraries(NNSVolumeRenderingCxxTests PRIVATE VTK::opengl)
+# (VTK 9.4 and later load OpenGL through glad.)
+if (TARGET VTK::glad)
+  target_link_libraries(NNSVolumeRenderingCxxTests PRIVATE VTK::glad)
+else ()
+  target_link_libraries(NNSVolumeRenderingCxxTests PRIVATE VTK::opengl)
+endif ()
 target_compile_definitions(NNSVolumeRenderingCxxTests
   PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 

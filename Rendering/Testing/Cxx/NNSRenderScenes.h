@@ -11,6 +11,7 @@
 #ifndef NNSRenderScenes_h
 #define NNSRenderScenes_h
 
+#include "NNSTestCheck.h"
 #include "NNSTestGeometry.h"
 
 #include "vtkCamera.h"
@@ -445,6 +446,7 @@ inline vtkRenderWindow* SharedWindow(int size)
     window = vtkSmartPointer<vtkRenderWindow>::New();
     window->SetSize(size, size);
     window->SetMultiSamples(0);
+    nnstest::AtEnd().push_back([]() { window = nullptr; });
   }
   return window;
 }

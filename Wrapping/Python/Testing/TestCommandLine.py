@@ -24,6 +24,10 @@ def run(*args, env=None):
     return process.returncode, process.stdout, process.stderr
 
 
+# VTK 9.4 and later choose the window system when the program runs and need no X display.
+HEADLESS_VTK = (vtk.vtkVersion.GetVTKMajorVersion(), vtk.vtkVersion.GetVTKMinorVersion()) >= (9, 4)
+
+
 def read_png(path):
     reader = vtk.vtkPNGReader()
     reader.SetFileName(path)
@@ -145,7 +149,7 @@ class CommandLine(unittest.TestCase):
             self.path("missing.vtu"): "no such file",
             self.folder: "is a folder",
             self.path("noise.vtu"): "not a valid",
-            self.path("truncated.vtu"): "could be read",
+            self.path("truncated.vtu"): "be read",  # "could not be read", "no cells could be read"
             self.path("face-overrun.vtu"): "VTK's reader crashed on it",
         }
         for name, message in cases.items():
@@ -160,8 +164,11 @@ class CommandLine(unittest.TestCase):
         env = os.environ.copy()
         env.pop("DISPLAY", None)
         code, _out, err = run("render", "-o", self.path("x.png"), env=env)
-        self.assertNotEqual(code, 0)
-        self.assertIn("xvfb-run", err)
+        if HEADLESS_VTK:
+            self.assertEqual(code, 0, err)  # VTK 9.4+: EGL or OSMesa without X
+        else:
+            self.assertNotEqual(code, 0)
+            self.assertIn("xvfb-run", err)
 
     def test_two_dimensional_cells(self):
         triangles = vtk.vtkUnstructuredGrid()
@@ -404,6 +411,8 @@ class CommandLine(unittest.TestCase):
         self.assertOneLineError(code, err, "in the five panels")
 
     def test_render_without_a_display_raises(self):
+        if HEADLESS_VTK:
+            self.skipTest("VTK 9.4 and later render without X (EGL, OSMesa)")
         script = ("import nnsvolume\n"
                   "try:\n"
                   "    nnsvolume.render(nnsvolume.demo_grid(), size=(32, 32))\n"

@@ -15,6 +15,7 @@ import sys
 from .NNSVolumeRendering import vtkNNSProjectedTetrahedraMapper
 from .NNSVolumeSorting import vtkNNSVisibilitySort
 from .scene import COLORMAPS, default_transfer_functions, make_window, place_camera
+from .scene import cell_types as scene_cell_types
 
 INPUT_FORMATS = ".vtu .pvtu .vti .pvti .vts .pvts .vtr .pvtr .vtm .vtk .e .exo .ex2 .msh"
 IMAGE_WRITERS = {".png": "vtkPNGWriter", ".jpg": "vtkJPEGWriter", ".jpeg": "vtkJPEGWriter",
@@ -268,12 +269,11 @@ def _choose_array(grid, name):
 def _count_3d(grid):
     """(linear 3-D cells, non-linear 3-D cells) of the grid, counted by cell type."""
     import numpy as np
-    from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkCommonDataModel import vtkCellTypes, vtkGenericCell
 
     if grid.GetNumberOfCells() == 0:
         return 0, 0
-    cell_types = vtk_to_numpy(grid.GetCellTypesArray())
+    cell_types = scene_cell_types(grid)
     kinds, counts = np.unique(cell_types, return_counts=True)
     linear = nonlinear = 0
     cell = vtkGenericCell()

@@ -105,16 +105,36 @@ def make_volume(grid, array=None, unit_distance=0.3, scalar_range=None):
     return volume
 
 
-def require_display():
-    """Raise RuntimeError unless an X display can be opened.
+def cell_types(grid):
+    """The grid's cell types as a numpy array.  VTK 9.6 keeps them in any vtkDataArray
+    (GetCellTypes(); GetCellTypesArray() gives None for some grids), VTK 9.1 to 9.5 in a
+    vtkUnsignedCharArray (GetCellTypesArray())."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    VTK's X render window aborts the whole interpreter ("bad X server connection") when it
-    cannot open the display; this asks Xlib first.
+    if grid.GetNumberOfCells() == 0:
+        return np.zeros(0, np.uint8)
+    array = grid.GetCellTypesArray()
+    if array is None:
+        array = grid.GetCellTypes()
+    return vtk_to_numpy(array)
+
+
+def require_display():
+    """Raise RuntimeError unless an X display can be opened, where VTK needs one.
+
+    VTK before 9.4 (Debian's, ParaView 5.11's) is built for one window system: its X render
+    window aborts the whole interpreter ("bad X server connection") when it cannot open the
+    display; this asks Xlib first.  VTK 9.4 and later choose the window system when the
+    program runs -- X, else EGL, else OSMesa -- and need no display.
     """
     import ctypes
     import ctypes.util
     import os
+    from vtkmodules.vtkCommonCore import vtkVersion
 
+    if (vtkVersion.GetVTKMajorVersion(), vtkVersion.GetVTKMinorVersion()) >= (9, 4):
+        return
     if _DISPLAY_PROBES:
         return
     name = os.environ.get("DISPLAY")
@@ -309,7 +329,7 @@ def reference_image(grid, volume_property, camera, size=(400, 400), background=(
     """
     width, height = int(size[0]), int(size[1])
     points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
-    types = vtk_to_numpy(grid.GetCellTypesArray()) if grid.GetNumberOfCells() else np.zeros(0)
+    types = cell_types(grid)
     cells = grid.GetCells()
     offsets = vtk_to_numpy(cells.GetOffsetsArray()).astype(np.int64)
     connectivity = vtk_to_numpy(cells.GetConnectivityArray()).astype(np.int64)
