@@ -516,6 +516,7 @@ def _check_size(args):
     window.SetSize(1, 1)
     window.Render()
     window.MakeCurrent()
+    renderbuffer, viewport = 0, (0, 0)
     try:
         gl = ctypes.CDLL("libGL.so.1")
         value = (ctypes.c_int * 2)()
@@ -524,9 +525,14 @@ def _check_size(args):
         gl.glGetIntegerv(0x0D3A, value)  # GL_MAX_VIEWPORT_DIMS
         viewport = (value[0], value[1])
     except (OSError, AttributeError):
-        return  # no libGL to ask: the pixel cap of _check_arguments stands
-    finally:
-        window.Finalize()
+        pass
+    if renderbuffer <= 0 or min(viewport) <= 0:
+        # No GLX context to ask through libGL (VTK 9.4+ on EGL or OSMesa): VTK's own query
+        # of the largest texture, which bounds the mapper's framebuffer as well.
+        from vtkmodules.vtkRenderingOpenGL2 import vtkTextureObject
+        texture = vtkTextureObject.GetMaximumTextureSize(window)
+        renderbuffer, viewport = texture, (texture, texture)
+    window.Finalize()
     limit = [min(renderbuffer, viewport[0]), min(renderbuffer, viewport[1])]
     if limit[0] > 0 and limit[1] > 0 and (args.size[0] > limit[0] or args.size[1] > limit[1]):
         raise UserError(f"--size {args.size[0]} {args.size[1]}: this display's OpenGL draws at "
