@@ -86,9 +86,9 @@ test-sanitize: deps
 # libFuzzer on the sort (Testing/Fuzz/FuzzSort.cxx), our code built by Clang with ASan and
 # UBSan; only the harness and the Sorting module are built.  The corpus in the repository
 # is replayed first (every seed must pass), then the fuzzer runs FUZZ_RUNS inputs from
-# FUZZ_SEED on a scratch copy of it, so new inputs never land in the source tree.  Any crash, leak, UBSan report,
-# broken check (abort), timeout or out-of-memory fails the target; the input is left in
-# $(FUZZ_DIR)/findings/.
+# FUZZ_SEED on a scratch copy of it, so new inputs never land in the source tree.  Any
+# crash, leak, UBSan report, broken check (abort), timeout or out-of-memory fails the
+# target; the input is left in $(FUZZ_DIR)/findings/.
 FUZZ_DIR := build-fuzz
 # The run is reproducible: a fixed seed and a fixed number of inputs (FUZZ_SECONDS only
 # caps it).  FUZZ_SEED=0 FUZZ_RUNS=-1 FUZZ_SECONDS=600 make test-fuzz explores at random.
