@@ -2,6 +2,7 @@
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "vtkNNSCellTetrahedra.h"
+#include "vtkNNSConvexCells.h" // ModelPoints
 #include "vtkNNSRayIntegral.h"
 #include "vtkNNSTetrahedronProjection.h"
 #include "vtkNNSVisibilitySort.h"
@@ -25,8 +26,6 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkPointSet.h"
-#include "vtkPoints.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
@@ -295,11 +294,10 @@ std::vector<double> MergeTransferFunctions(vtkColorTransferFunction* color,
 struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 {
   nnsvolume::CellTetrahedra Tetrahedra;
-  // The input's points, 3 doubles each: the input's own array when its points are doubles,
-  // else ModelCopy.
+  // The input's points, 3 doubles each (read in place or copied: ModelPoints).
+  nnsvolume::ModelPoints Points;
   const double* ModelPoints = nullptr;
   vtkIdType NumberOfPoints = 0;
-  std::vector<double> ModelCopy;
   vtkNew<vtkFloatArray> Colors; // RGBA per point or cell; A = scalar opacity
   std::vector<double> Tau;      // extinction per point or cell
   double TauScale = 1;
@@ -1107,25 +1105,8 @@ void vtkNNSProjectedTetrahedraMapper::AnalyzeInput()
     std::fprintf(
       stderr, "NNSVOLUME_PROFILE mapper-split %.6f\n", vtkTimerLog::GetUniversalTime() - start);
   }
-  const vtkIdType n = input->GetNumberOfPoints();
-  internals.NumberOfPoints = n;
-  auto* pointSet = vtkPointSet::SafeDownCast(input);
-  auto* doubles = vtkDoubleArray::FastDownCast(
-    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr);
-  if (doubles && doubles->GetNumberOfComponents() == 3 && doubles->GetNumberOfTuples() == n)
-  {
-    internals.ModelPoints = doubles->GetPointer(0); // read in place: no copy
-    std::vector<double>().swap(internals.ModelCopy);
-  }
-  else
-  {
-    internals.ModelCopy.resize(3 * static_cast<size_t>(n));
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      input->GetPoint(i, internals.ModelCopy.data() + 3 * i);
-    }
-    internals.ModelPoints = internals.ModelCopy.data();
-  }
+  internals.NumberOfPoints = input->GetNumberOfPoints();
+  internals.ModelPoints = internals.Points.Read(input);
   internals.WarnedNoCells = false;
   internals.AnalyzedInput = input;
   this->InputAnalyzedTime.Modified();

@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSConvexCells.h"
 
+#include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
 #include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -255,78 +260,6 @@ CellDefect CheckGeometry(const std::vector<std::array<double, 3>>& x, const int*
   return CellDefect::None;
 }
 
-//------------------------------------------------------------------------------
-// VTK 9.4 moved polyhedron faces from one id array of streams (GetFaces(), indexed by
-// GetFaceLocations()) into two cell arrays: GetPolyhedronFaces() holds every face's point
-// ids, GetPolyhedronFaceLocations() each cell's face ids.
-bool PolyhedronFaceStream(
-  vtkUnstructuredGrid* grid, vtkIdType cellId, std::vector<vtkIdType>& stream)
-{
-  stream.clear();
-#if NNSVOLUME_VTK_CELL_ARRAY_FACES
-  vtkCellArray* faces = grid->GetPolyhedronFaces();
-  vtkCellArray* locations = grid->GetPolyhedronFaceLocations();
-  if (!faces || !locations || cellId < 0 || cellId >= locations->GetNumberOfCells())
-  {
-    return false;
-  }
-  vtkIdType nfaces = 0;
-  const vtkIdType* faceIds = nullptr;
-  vtkNew<vtkIdList> faceIdList;
-  locations->GetCellAtId(cellId, nfaces, faceIds, faceIdList);
-  if (nfaces <= 0)
-  {
-    return false;
-  }
-  std::vector<vtkIdType> ids(faceIds, faceIds + nfaces);
-  stream.push_back(nfaces);
-  vtkNew<vtkIdList> pointIdList;
-  for (const vtkIdType face : ids)
-  {
-    if (face < 0 || face >= faces->GetNumberOfCells())
-    {
-      stream.clear();
-      return false;
-    }
-    vtkIdType nv = 0;
-    const vtkIdType* pts = nullptr;
-    faces->GetCellAtId(face, nv, pts, pointIdList);
-    stream.push_back(nv);
-    stream.insert(stream.end(), pts, pts + nv);
-  }
-  return true;
-#else
-  // The stream must lie inside the face array: VTK does not check the face locations a
-  // grid is given (SetCells(), a .vtu file), and GetFaceStream() reads before the array
-  // for a location of -1.  Found by the fuzzer (Testing/Fuzz).
-  vtkIdTypeArray* faceArray = grid->GetFaces();
-  vtkIdTypeArray* locations = grid->GetFaceLocations();
-  if (!faceArray || !locations || cellId < 0 || cellId >= locations->GetNumberOfValues())
-  {
-    return false;
-  }
-  const vtkIdType begin = locations->GetValue(cellId);
-  const vtkIdType size = faceArray->GetNumberOfValues();
-  if (begin < 0 || begin >= size)
-  {
-    return false;
-  }
-  const vtkIdType* all = faceArray->GetPointer(0);
-  const vtkIdType nfaces = all[begin];
-  vtkIdType at = begin + 1;
-  for (vtkIdType f = 0; f < nfaces; ++f)
-  {
-    if (at >= size || all[at] < 0 || all[at] > size - at - 1)
-    {
-      return false;
-    }
-    at += all[at] + 1;
-  }
-  stream.assign(all + begin, all + at);
-  return nfaces > 0;
-#endif
-}
-
 /**
  * A polyhedron's faces in local indices, consistently oriented.  BadFaces unless the face
  * list is a closed, orientable surface over the cell's points: every face has at least
@@ -455,6 +388,136 @@ CellDefect ReadPolyhedronFaces(vtkUnstructuredGrid* grid, vtkIdType cellId, cons
   }
   return CellDefect::None;
 }
+}
+
+//------------------------------------------------------------------------------
+// VTK 9.4 moved polyhedron faces from one id array of streams (GetFaces(), indexed by
+// GetFaceLocations()) into two cell arrays: GetPolyhedronFaces() holds every face's point
+// ids, GetPolyhedronFaceLocations() each cell's face ids.
+bool PolyhedronFaceStream(
+  vtkUnstructuredGrid* grid, vtkIdType cellId, std::vector<vtkIdType>& stream)
+{
+  stream.clear();
+#if NNSVOLUME_VTK_CELL_ARRAY_FACES
+  vtkCellArray* faces = grid->GetPolyhedronFaces();
+  vtkCellArray* locations = grid->GetPolyhedronFaceLocations();
+  if (!faces || !locations || cellId < 0 || cellId >= locations->GetNumberOfCells())
+  {
+    return false;
+  }
+  vtkIdType nfaces = 0;
+  const vtkIdType* faceIds = nullptr;
+  vtkNew<vtkIdList> faceIdList;
+  locations->GetCellAtId(cellId, nfaces, faceIds, faceIdList);
+  if (nfaces <= 0)
+  {
+    return false;
+  }
+  std::vector<vtkIdType> ids(faceIds, faceIds + nfaces);
+  stream.push_back(nfaces);
+  vtkNew<vtkIdList> pointIdList;
+  for (const vtkIdType face : ids)
+  {
+    if (face < 0 || face >= faces->GetNumberOfCells())
+    {
+      stream.clear();
+      return false;
+    }
+    vtkIdType nv = 0;
+    const vtkIdType* pts = nullptr;
+    faces->GetCellAtId(face, nv, pts, pointIdList);
+    stream.push_back(nv);
+    stream.insert(stream.end(), pts, pts + nv);
+  }
+  return true;
+#else
+  // The stream must lie inside the face array: VTK does not check the face locations a
+  // grid is given (SetCells(), a .vtu file), and GetFaceStream() reads before the array
+  // for a location of -1.  Found by the fuzzer (Testing/Fuzz).
+  vtkIdTypeArray* faceArray = grid->GetFaces();
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  if (!faceArray || !locations || cellId < 0 || cellId >= locations->GetNumberOfValues())
+  {
+    return false;
+  }
+  const vtkIdType begin = locations->GetValue(cellId);
+  const vtkIdType size = faceArray->GetNumberOfValues();
+  if (begin < 0 || begin >= size)
+  {
+    return false;
+  }
+  const vtkIdType* all = faceArray->GetPointer(0);
+  const vtkIdType nfaces = all[begin];
+  vtkIdType at = begin + 1;
+  for (vtkIdType f = 0; f < nfaces; ++f)
+  {
+    if (at >= size || all[at] < 0 || all[at] > size - at - 1)
+    {
+      return false;
+    }
+    at += all[at] + 1;
+  }
+  stream.assign(all + begin, all + at);
+  return nfaces > 0;
+#endif
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// Any point array to doubles, in parallel.
+struct CopyPoints
+{
+  double* Out;
+  template <typename ArrayT>
+  void operator()(ArrayT* points)
+  {
+    const auto range = vtk::DataArrayTupleRange<3>(points);
+    vtkSMPTools::For(0, range.size(),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          const auto p = range[i];
+          this->Out[3 * i] = static_cast<double>(p[0]);
+          this->Out[3 * i + 1] = static_cast<double>(p[1]);
+          this->Out[3 * i + 2] = static_cast<double>(p[2]);
+        }
+      });
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+const double* ModelPoints::Read(vtkDataSet* input)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
+  vtkDataArray* points =
+    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
+  auto* doubles = vtkDoubleArray::FastDownCast(points);
+  if (doubles && doubles->GetNumberOfComponents() == 3 && doubles->GetNumberOfTuples() == n)
+  {
+    std::vector<double>().swap(this->Copy);
+    this->CopiedPoints = nullptr;
+    return this->Data = doubles->GetPointer(0); // read in place: no copy
+  }
+  if (!points || points != this->CopiedPoints || points->GetMTime() != this->CopiedTime ||
+    this->Copy.size() != 3 * static_cast<size_t>(n))
+  {
+    this->Copy.resize(3 * static_cast<size_t>(n));
+    CopyPoints copy{ this->Copy.data() };
+    if (!points || !vtkArrayDispatch::Dispatch::Execute(points, copy))
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        input->GetPoint(i, this->Copy.data() + 3 * i);
+      }
+    }
+    this->CopiedPoints = points;
+    this->CopiedTime = points ? points->GetMTime() : 0;
+  }
+  return this->Data = this->Copy.data();
 }
 
 //------------------------------------------------------------------------------
@@ -954,33 +1017,27 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
     {
       input->GetPoint(this->Points(shared.A)[local[k]], p[k].data());
     }
-    double normal[3], centroid[3], centre[3] = { 0, 0, 0 };
+    double normal[3], centroid[3];
     NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), n, normal, centroid);
-    const int m = this->NumberOfPoints(shared.A);
-    for (int k = 0; k < m; ++k)
+    // Which side of the face's plane a cell's centre (the mean of its points) lies on.
+    auto sideOf = [&](vtkIdType c)
     {
-      double x[3];
-      input->GetPoint(this->Points(shared.A)[k], x);
-      centre[0] += x[0] / m;
-      centre[1] += x[1] / m;
-      centre[2] += x[2] / m;
-    }
-    const double side = normal[0] * (centre[0] - centroid[0]) +
-      normal[1] * (centre[1] - centroid[1]) + normal[2] * (centre[2] - centroid[2]);
+      double centre[3] = { 0, 0, 0 }, x[3];
+      const int m = this->NumberOfPoints(c);
+      for (int k = 0; k < m; ++k)
+      {
+        input->GetPoint(this->Points(c)[k], x);
+        centre[0] += x[0] / m;
+        centre[1] += x[1] / m;
+        centre[2] += x[2] / m;
+      }
+      vtkMath::Subtract(centre, centroid, centre);
+      return vtkMath::Dot(normal, centre);
+    };
+    const double side = sideOf(shared.A);
     // B's centre too: where both lie on one side (an inverted cell folded over its
     // neighbour) the face's plane does not separate them.
-    double other[3] = { 0, 0, 0 };
-    const int mb = this->NumberOfPoints(shared.B);
-    for (int k = 0; k < mb; ++k)
-    {
-      double x[3];
-      input->GetPoint(this->Points(shared.B)[k], x);
-      other[0] += x[0] / mb;
-      other[1] += x[1] / mb;
-      other[2] += x[2] / mb;
-    }
-    const double otherSide = normal[0] * (other[0] - centroid[0]) +
-      normal[1] * (other[1] - centroid[1]) + normal[2] * (other[2] - centroid[2]);
+    const double otherSide = sideOf(shared.B);
     if (side < 0 && otherSide > 0)
     {
       shared.Sign = 1;

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataArray;
 class vtkDataSet;
 class vtkUnstructuredGrid;
 
@@ -61,6 +62,27 @@ inline double Orientation(const double* a, const double* b, const double* c, con
 /// The one infinity of the sort's code (the Z of points on or behind the eye plane, empty
 /// extents).
 constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+/**
+ * A data set's points as 3 doubles each, for the sort and the renderer: the data set's own
+ * array when its points are doubles (read in place), else a copy, made again only when the
+ * points change.
+ */
+class NNSVOLUMESORTING_EXPORT ModelPoints
+{
+public:
+  /// Read the input's points; the pointer is valid until the input's points change.
+  const double* Read(vtkDataSet* input);
+  const double* Get() const { return this->Data; }
+  /// Bytes of the copy (0 when the points are read in place).
+  size_t GetCopySize() const { return this->Copy.capacity() * sizeof(double); }
+
+private:
+  const double* Data = nullptr;
+  std::vector<double> Copy;
+  vtkDataArray* CopiedPoints = nullptr; // what Copy was made of, and when
+  vtkMTimeType CopiedTime = 0;
+};
 
 /// The face and edge tables of a linear 3-D cell, in local vertex indices.
 struct NNSVOLUMESORTING_EXPORT CellShape

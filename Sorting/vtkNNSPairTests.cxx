@@ -1,16 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSPairTests.h"
 
-#include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
-#include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
-#include "vtkDoubleArray.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
-#include "vtkPointSet.h"
-#include "vtkPoints.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -25,26 +20,6 @@ namespace
 {
 
 // Copies the input's points as doubles (model coordinates) for the plane tests.
-struct CopyPoints
-{
-  double* Out;
-  template <typename ArrayT>
-  void operator()(ArrayT* points)
-  {
-    const auto range = vtk::DataArrayTupleRange<3>(points);
-    vtkSMPTools::For(0, range.size(),
-      [&](vtkIdType begin, vtkIdType end)
-      {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          const auto p = range[i];
-          this->Out[3 * i] = static_cast<double>(p[0]);
-          this->Out[3 * i + 1] = static_cast<double>(p[1]);
-          this->Out[3 * i + 2] = static_cast<double>(p[2]);
-        }
-      });
-  }
-};
 
 double Evaluate(const FacePlane& plane, const double* x)
 {
@@ -282,39 +257,6 @@ bool OverlapCentroid(
 }
 
 //------------------------------------------------------------------------------
-void ScreenView::ReadModelPoints(vtkDataSet* input)
-{
-  const vtkIdType n = input->GetNumberOfPoints();
-  vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
-  vtkDataArray* points =
-    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
-  auto* doubles = vtkDoubleArray::FastDownCast(points);
-  if (doubles && doubles->GetNumberOfComponents() == 3 && doubles->GetNumberOfTuples() == n)
-  {
-    this->Model = doubles->GetPointer(0); // read in place: no copy
-    std::vector<double>().swap(this->ModelCopy);
-    this->CopiedPoints = nullptr;
-    return;
-  }
-  if (!points || points != this->CopiedPoints || points->GetMTime() != this->CopiedTime ||
-    this->ModelCopy.size() != 3 * static_cast<size_t>(n))
-  {
-    this->ModelCopy.resize(3 * static_cast<size_t>(n));
-    CopyPoints copy{ this->ModelCopy.data() };
-    if (!points || !vtkArrayDispatch::Dispatch::Execute(points, copy))
-    {
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        input->GetPoint(i, this->ModelCopy.data() + 3 * i);
-      }
-    }
-    this->CopiedPoints = points;
-    this->CopiedTime = points ? points->GetMTime() : 0;
-  }
-  this->Model = this->ModelCopy.data();
-}
-
-//------------------------------------------------------------------------------
 void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* model)
 {
   // Stage 1 of the paper: all viewing transformations, then a perspective-corrected Z.
@@ -339,7 +281,7 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   this->HullSlots.clear();
   this->FacingSignStore.clear();
   const vtkIdType n = input->GetNumberOfPoints();
-  this->ReadModelPoints(input);
+  this->Model = this->Points.Read(input);
 
   this->Screen.resize(3 * static_cast<size_t>(n));
   const double* m = toClip->GetData();

@@ -84,10 +84,10 @@ public:
   double Eye[3] = { 0, 0, 0 };        // perspective: the eye in model coordinates
   double Direction[3] = { 0, 0, -1 }; // parallel: the direction of projection, model coords
   std::vector<double> Screen;         // 3 per point: x, y, Z
-  /// 3 per point: the input's points, model coordinates -- the input's own array when its
-  /// points are doubles, else ModelCopy (made when the points change, not every frame).
+  /// 3 per point: the input's points, model coordinates (read in place or copied when they
+  /// change, not every frame: ModelPoints).
   const double* Model = nullptr;
-  std::vector<double> ModelCopy;
+  ModelPoints Points;
 
   struct Extent
   {
@@ -158,9 +158,6 @@ public:
   double Facing(const FacePlane& plane) const;
 
 private:
-  void ReadModelPoints(vtkDataSet* input);
-  vtkDataArray* CopiedPoints = nullptr; // what ModelCopy was made of, and when
-  vtkMTimeType CopiedTime = 0;
   std::vector<std::int32_t> HullSlots; // per cell: its hull's slot, -1: none; empty: none made
   std::vector<int> HullSizes;          // per slot
   std::vector<vtkIdType> HullOffsets;  // per slot: first double of its hull in HullPoints
