@@ -922,8 +922,102 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
   }
   this->SkipReason = DescribeDefects(defects);
 
+  this->OrderSpatially(input);
   this->FindSharedFaces(input);
   return this->GetNumberOfCells();
+}
+
+//------------------------------------------------------------------------------
+void ConvexCells::OrderSpatially(vtkDataSet* input)
+{
+  const vtkIdType n = this->GetNumberOfCells();
+  if (n < 2)
+  {
+    return;
+  }
+  // The centres (the mean of the points; every kept cell's coordinates are finite) and
+  // their box.
+  auto centre = [this, input](vtkIdType c, double x[3])
+  {
+    x[0] = x[1] = x[2] = 0;
+    const int m = this->NumberOfPoints(c);
+    for (int k = 0; k < m; ++k)
+    {
+      double y[3];
+      input->GetPoint(this->Points(c)[k], y);
+      x[0] += y[0] / m;
+      x[1] += y[1] / m;
+      x[2] += y[2] / m;
+    }
+  };
+  double low[3] = { Infinity, Infinity, Infinity }, high[3] = { -Infinity, -Infinity, -Infinity };
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    double x[3];
+    centre(c, x);
+    for (int k = 0; k < 3; ++k)
+    {
+      low[k] = std::min(low[k], x[k]);
+      high[k] = std::max(high[k], x[k]);
+    }
+  }
+  // Each centre's position on a Z-order (Morton) curve through the box: 21 bits an axis,
+  // interleaved.  Ties keep the input's order.
+  auto spread = [](std::uint64_t v)
+  {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::vector<std::pair<std::uint64_t, std::int32_t>> keys(n);
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    double x[3];
+    centre(c, x);
+    std::uint64_t code = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double t = high[k] > low[k] ? (x[k] - low[k]) / (high[k] - low[k]) : 0;
+      const auto q = static_cast<std::uint64_t>(std::min(std::max(t, 0.0), 1.0) * 0x1fffff);
+      code |= spread(q) << k;
+    }
+    keys[c] = { code, static_cast<std::int32_t>(c) };
+  }
+  vtkSMPTools::Sort(keys.begin(), keys.end());
+
+  // Every per-cell array in the new order.
+  auto permute = [&keys](auto& values)
+  {
+    if (values.empty())
+    {
+      return;
+    }
+    std::remove_reference_t<decltype(values)> sorted(values.size());
+    for (size_t i = 0; i < keys.size(); ++i)
+    {
+      sorted[i] = values[keys[i].second];
+    }
+    values.swap(sorted);
+  };
+  permute(this->CellIds);
+  permute(this->Shapes);
+  permute(this->PolyIndex);
+  permute(this->Pieces);
+  std::vector<vtkIdType> offsets(1, 0);
+  offsets.reserve(n + 1);
+  std::vector<PointId> ids;
+  ids.reserve(this->PointIds.size());
+  for (const auto& key : keys)
+  {
+    ids.insert(ids.end(), this->Points(key.second), this->Points(key.second + 1));
+    offsets.push_back(static_cast<vtkIdType>(ids.size()));
+  }
+  this->PointOffsets.swap(offsets);
+  this->PointIds.swap(ids);
 }
 
 //------------------------------------------------------------------------------
@@ -1063,6 +1157,22 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
     [](const SharedFace& x, const SharedFace& y)
     { return x.A < y.A || (x.A == y.A && x.FaceOfA < y.FaceOfA); });
   this->SharedFaces.swap(kept);
+}
+
+//------------------------------------------------------------------------------
+bool ConvexCells::AreFaceNeighbours(std::int32_t a, std::int32_t b) const
+{
+  const std::int32_t low = std::min(a, b), high = std::max(a, b);
+  auto face = std::lower_bound(this->SharedFaces.begin(), this->SharedFaces.end(), low,
+    [](const SharedFace& s, std::int32_t c) { return s.A < c; });
+  for (; face != this->SharedFaces.end() && face->A == low; ++face)
+  {
+    if (face->B == high)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------

@@ -111,7 +111,7 @@ struct FacePlane
 struct SharedFace
 {
   std::int32_t A;       // cell index of one side
-  std::int32_t B;       // cell index of the other side
+  std::int32_t B;       // cell index of the other side, above A
   std::uint8_t FaceOfA; // local face index in A
   std::uint8_t FaceOfB; // local face index in B
   std::int8_t Sign;     // +1 when the Newell normal of A's vertex order points out of A
@@ -261,7 +261,10 @@ public:
     return (this->Boundary[c] >> std::min(f, 7)) & 1;
   }
   const std::vector<std::uint8_t>& GetBoundaryFlags() const { return this->Boundary; }
+  /// The shared faces, by A then FaceOfA.
   const std::vector<SharedFace>& GetSharedFaces() const { return this->SharedFaces; }
+  /// Do cells a and b have a shared face (one oriented, in GetSharedFaces())?
+  bool AreFaceNeighbours(std::int32_t a, std::int32_t b) const;
   /// The pairs of cells with a face in common that could not be oriented (no area, or both
   /// cells on one side of it: a cell folded over its neighbour): their relation is left to
   /// the pair tests.
@@ -295,6 +298,11 @@ public:
   size_t GetMemorySize() const;
 
 private:
+  /// Renumber the cells along a space-filling curve through their centres, so that cells
+  /// near each other in space are near each other in memory: the exact sort's walks go
+  /// from cell to neighbouring cell, and meshes often come numbered in no spatial order
+  /// (gmsh's are close to random).  The order then leaves cell indices at InputId().
+  void OrderSpatially(vtkDataSet* input);
   void FindSharedFaces(vtkDataSet* input);
 
   std::vector<std::int32_t> CellIds;

@@ -957,28 +957,63 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
     }
   }
   {
-    // Face neighbours are ordered by their shared face already.
-    // (Only the shared faces of two cells in tested pairs are looked at.)
-    std::vector<std::uint8_t> inPair(n, 0);
-    for (const auto& pair : this->TestedPairs)
+    // Boundary faces of two cells that share an edge and face each other (outward normals
+    // more than 120 degrees apart): the two sides of a surface the mesh does not close, such
+    // as a quadrilateral its two cells split along different diagonals (what
+    // vtkDataSetTriangleFilter does to neighbouring hexahedra).  The cells may overlap there
+    // in a sliver inside both, which no leaf sees from outside: their relation is left to
+    // the paper's tests.
+    struct EdgeOfFace
     {
-      inPair[pair.first] = inPair[pair.second] = 1;
-    }
-    std::vector<std::pair<std::int32_t, std::int32_t>> neighbours;
-    for (const SharedFace& shared : cells.GetSharedFaces())
-    {
-      if (inPair[shared.A] && inPair[shared.B])
+      ConvexCells::PointId Low, High;
+      std::int32_t Cell, Face;
+      bool operator<(const EdgeOfFace& o) const
       {
-        neighbours.emplace_back(std::min(shared.A, shared.B), std::max(shared.A, shared.B));
+        return std::tie(this->Low, this->High, this->Cell, this->Face) <
+          std::tie(o.Low, o.High, o.Cell, o.Face);
       }
-    }
-    std::sort(neighbours.begin(), neighbours.end());
-    auto isNeighbour = [&](const std::pair<std::int32_t, std::int32_t>& pair)
-    {
-      const std::pair<std::int32_t, std::int32_t> key(
-        std::min(pair.first, pair.second), std::max(pair.first, pair.second));
-      return std::binary_search(neighbours.begin(), neighbours.end(), key);
     };
+    std::vector<EdgeOfFace> edges;
+    forBoundaryFaces(
+      [&](vtkIdType c, int f, const FacePlane&)
+      {
+        const int* local;
+        const int nv = cells.FaceVertices(c, f, local);
+        const ConvexCells::PointId* ids = cells.Points(c);
+        for (int k = 0; k < nv; ++k)
+        {
+          const ConvexCells::PointId a = ids[local[k]], b = ids[local[(k + 1) % nv]];
+          edges.push_back({ std::min(a, b), std::max(a, b), static_cast<std::int32_t>(c), f });
+        }
+      });
+    std::sort(edges.begin(), edges.end());
+    for (size_t i = 0; i < edges.size();)
+    {
+      size_t j = i + 1;
+      while (j < edges.size() && edges[j].Low == edges[i].Low && edges[j].High == edges[i].High)
+      {
+        ++j;
+      }
+      for (size_t a = i; a < j; ++a)
+      {
+        for (size_t b = a + 1; b < j; ++b)
+        {
+          if (edges[a].Cell != edges[b].Cell &&
+            vtkMath::Dot(cells.Planes(edges[a].Cell)[edges[a].Face].N,
+              cells.Planes(edges[b].Cell)[edges[b].Face].N) < -0.5)
+          {
+            this->TestedPairs.emplace_back(edges[a].Cell, edges[b].Cell);
+            ++this->FacingPairs;
+          }
+        }
+      }
+      i = j;
+    }
+  }
+  {
+    // Face neighbours are ordered by their shared face already.
+    auto isNeighbour = [&cells](const std::pair<std::int32_t, std::int32_t>& pair)
+    { return cells.AreFaceNeighbours(pair.first, pair.second); };
     this->TestedPairs.erase(
       std::remove_if(this->TestedPairs.begin(), this->TestedPairs.end(), isNeighbour),
       this->TestedPairs.end());

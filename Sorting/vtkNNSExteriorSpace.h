@@ -99,8 +99,8 @@ public:
   const std::vector<std::int32_t>& GetTestedCells() const { return this->TestedCells; }
 
   /// Counts for the profile: fragments, tree nodes, leaves, leaves found both inside and
-  /// outside.
-  long long Fragments = 0, Nodes = 0, AllLeaves = 0, Conflicts = 0;
+  /// outside, pairs of boundary faces facing each other across an edge.
+  long long Fragments = 0, Nodes = 0, AllLeaves = 0, Conflicts = 0, FacingPairs = 0;
 
   size_t GetMemorySize() const;
 

@@ -81,36 +81,49 @@ struct Predecessors
   std::vector<std::int32_t> Offsets;
   std::vector<std::int32_t> Cells;
 
-  void Build(vtkIdType n, const std::vector<std::pair<std::int32_t, std::int32_t>>& edges)
+  /// From the edges `forEach` lists: forEach(add) calls add(first, second) for each edge
+  /// (first drawn before second), the same edges in the same order each time it is called.
+  template <typename ForEach>
+  void BuildFrom(vtkIdType n, ForEach&& forEach)
   {
     this->Offsets.assign(n + 1, 0);
-    for (const auto& e : edges)
-    {
-      ++this->Offsets[e.second + 1];
-    }
+    forEach([this](std::int32_t, std::int32_t second) { ++this->Offsets[second + 1]; });
     std::partial_sum(this->Offsets.begin(), this->Offsets.end(), this->Offsets.begin());
-    this->Cells.resize(edges.size());
+    this->Cells.resize(this->Offsets.back());
     std::vector<std::int32_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
-    for (const auto& e : edges)
-    {
-      this->Cells[fill[e.second]++] = e.first;
-    }
+    forEach([this, &fill](std::int32_t first, std::int32_t second)
+      { this->Cells[fill[second]++] = first; });
+  }
+
+  void Build(vtkIdType n, const std::vector<std::pair<std::int32_t, std::int32_t>>& edges)
+  {
+    this->BuildFrom(n,
+      [&edges](auto&& add)
+      {
+        for (const auto& e : edges)
+        {
+          add(e.first, e.second);
+        }
+      });
   }
 };
 
-// Tarjan's strongly connected components over the predecessor graph, iteratively.  A
-// component is emitted after every component of cells that must be drawn before it, so
-// the components come out back to front.  `member` limits the walk to one subset (the
-// cells whose member stamp equals `stamp`); each walk has its own stamp.  A walk must not
-// be started from inside another walk's emit on the same walker.
+// Strongly connected components of the predecessor graph, iteratively, by Pearce's
+// space-efficient form of Tarjan's algorithm (D. J. Pearce, "A space-efficient algorithm for
+// finding strongly connected components", Inf. Process. Lett. 116, 2016): one number per
+// node -- 0 unvisited, then its depth-first index lowered to the least index it reaches on
+// the stack, then, once its component is emitted, a component number above every index --
+// instead of Tarjan's index, low link and on-stack flag.  The components come out in
+// Tarjan's order: each after every component of cells that must be drawn before it, so
+// back to front.  A walk visits its roots, first marked unvisited, and what they reach;
+// `member` limits it to one subset (the nodes whose member stamp equals `stamp`, which
+// must be the roots).  A walk must not be started from inside another walk's emit on the
+// same walker.
 class ComponentWalker
 {
 public:
   explicit ComponentWalker(vtkIdType n)
-    : Index(n, -1)
-    , Low(n, 0)
-    , OnStack(n, 0)
-    , Epoch(n, -1)
+    : Rindex(n, 0)
   {
   }
 
@@ -119,14 +132,19 @@ public:
     const std::vector<std::int32_t>* member, std::int32_t stamp, Emit&& emit,
     const std::vector<std::pair<std::int32_t, std::int32_t>>* skip = nullptr)
   {
-    this->Counter = 0;
     for (std::int32_t root : roots)
     {
-      if (this->Visited(root, stamp))
+      this->Rindex[root] = 0;
+    }
+    this->Index = 1;
+    this->Assigned = std::numeric_limits<std::int32_t>::max();
+    for (std::int32_t root : roots)
+    {
+      if (this->Rindex[root] != 0)
       {
         continue;
       }
-      this->Open(root, graph, stamp);
+      this->Open(root, graph);
       while (!this->Calls.empty())
       {
         Frame& top = this->Calls.back();
@@ -143,34 +161,48 @@ public:
           {
             continue;
           }
-          if (!this->Visited(w, stamp))
+          if (this->Rindex[w] == 0)
           {
-            this->Open(w, graph, stamp);
+            this->Open(w, graph);
           }
-          else if (this->OnStack[w])
+          else if (this->Rindex[w] < this->Rindex[v])
           {
-            this->Low[v] = std::min(this->Low[v], this->Index[w]);
+            this->Rindex[v] = this->Rindex[w];
+            top.Root = false;
           }
           continue;
         }
+        const bool root = top.Root;
         this->Calls.pop_back();
-        if (this->Low[v] == this->Index[v])
+        if (root)
         {
+          // v and the nodes above it on the stack that reach no lower index: a component.
+          --this->Index;
           this->Component.clear();
-          std::int32_t w;
-          do
+          while (!this->Stack.empty() && this->Rindex[v] <= this->Rindex[this->Stack.back()])
           {
-            w = this->Stack.back();
+            const std::int32_t w = this->Stack.back();
             this->Stack.pop_back();
-            this->OnStack[w] = 0;
+            this->Rindex[w] = this->Assigned;
+            --this->Index;
             this->Component.push_back(w);
-          } while (w != v);
+          }
+          this->Rindex[v] = this->Assigned--;
+          this->Component.push_back(v);
           emit(this->Component);
+        }
+        else
+        {
+          this->Stack.push_back(v);
         }
         if (!this->Calls.empty())
         {
-          const std::int32_t u = this->Calls.back().Cell;
-          this->Low[u] = std::min(this->Low[u], this->Low[v]);
+          Frame& parent = this->Calls.back();
+          if (this->Rindex[v] < this->Rindex[parent.Cell])
+          {
+            this->Rindex[parent.Cell] = this->Rindex[v];
+            parent.Root = false;
+          }
         }
       }
     }
@@ -181,27 +213,21 @@ private:
   {
     std::int32_t Cell;
     std::int32_t Next;
+    bool Root;
   };
 
-  bool Visited(std::int32_t v, std::int32_t stamp) const { return this->Epoch[v] == stamp; }
-
-  void Open(std::int32_t v, const Predecessors& graph, std::int32_t stamp)
+  void Open(std::int32_t v, const Predecessors& graph)
   {
-    this->Epoch[v] = stamp;
-    this->Index[v] = this->Low[v] = this->Counter++;
-    this->Stack.push_back(v);
-    this->OnStack[v] = 1;
-    this->Calls.push_back({ v, graph.Offsets[v] });
+    this->Rindex[v] = this->Index++;
+    this->Calls.push_back({ v, graph.Offsets[v], true });
   }
 
-  std::vector<std::int32_t> Index;
-  std::vector<std::int32_t> Low;
-  std::vector<std::uint8_t> OnStack;
-  std::vector<std::int32_t> Epoch;
+  std::vector<std::int32_t> Rindex;
   std::vector<std::int32_t> Stack;
   std::vector<Frame> Calls;
   std::vector<std::int32_t> Component;
-  std::int32_t Counter = 0;
+  std::int32_t Index = 1;
+  std::int32_t Assigned = 0;
 };
 
 // Order one strongly connected component of more than one cell.  First the uncertain
@@ -996,7 +1022,10 @@ struct PairSearch
 
 /// The pairs of boundary cells -- all, or those among `subset` (ascending cell ids) --
 /// whose exit and entry faces' screen boxes overlap, each once (the candidates of the
-/// paper's tests).  The faces are freed once binned (the sort's memory peak).
+/// paper's tests), less the face neighbours: their shared face orders them exactly, and a
+/// test's verdict beside it could only repeat that or close a cycle with it.  (A repeated
+/// relation of cells reaching behind the eye also made BreakCycles give up the face's
+/// relation with the test's.)  The faces are freed once binned (the sort's memory peak).
 std::vector<CellPair> OverlappingBoundaryPairs(const ConvexCells& cells, const ScreenView& view,
   const std::vector<std::int32_t>* subset, PhaseTimer* timer = nullptr,
   PairSearch* search = nullptr)
@@ -1026,6 +1055,9 @@ std::vector<CellPair> OverlappingBoundaryPairs(const ConvexCells& cells, const S
   mark("face-pairs");
   size_t facePairs = 0;
   std::vector<CellPair> pairs = UniqueCellPairs(found, boundaryCells, facePairs);
+  pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                [&cells](const CellPair& p) { return cells.AreFaceNeighbours(p.first, p.second); }),
+    pairs.end());
   mark("cell-pairs");
   if (search)
   {
@@ -1409,9 +1441,9 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   {
     std::fprintf(stderr,
       "NNSVOLUME_PROFILE exterior fragments %lld nodes %lld leaves %lld empty %d conflicts %lld "
-      "adjacencies %zu tested %zu candidates %zu\n",
+      "facing %lld adjacencies %zu tested %zu candidates %zu\n",
       exterior.Fragments, exterior.Nodes, exterior.AllLeaves, exterior.GetNumberOfLeaves(),
-      exterior.Conflicts, adjacencies.size(), tested.size(), pairs.size());
+      exterior.Conflicts, exterior.FacingPairs, adjacencies.size(), tested.size(), pairs.size());
   }
 }
 }

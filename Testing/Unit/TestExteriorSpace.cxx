@@ -11,14 +11,17 @@
 #include "vtkNNSExteriorSpace.h"
 #include "vtkNNSPistonSource.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -76,4 +79,61 @@ TEST(ExteriorSpace, AgreesWithBruteForceOnARealMesh)
   reader->Update();
   ASSERT_GT(reader->GetOutput()->GetNumberOfCells(), 1000);
   CheckScene("gmsh part, tetrahedra", reader->GetOutput());
+}
+
+// A warped quadrilateral that the cells on its two sides split along different diagonals
+// (as vtkDataSetTriangleFilter can split the face two cells share): two tetrahedra above it
+// cut it along v0-v2, two below along v1-v3.  With v2 pushed down, the cells above reach
+// below the cells' surface underneath: the sliver tetrahedron v0 v1 v2 v3 lies inside a cell
+// on each side.  No leaf sees that overlap from outside, so the exterior space must give
+// each pair across the quadrilateral to the paper's tests.
+TEST(ExteriorSpace, TestsTheCellsOnTheTwoSidesOfAQuadrilateralSplitTwoWays)
+{
+  vtkNew<vtkPoints> points;
+  const double x[6][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, -0.1 }, { 0, 1, 0 }, { 0.5, 0.5, 1 },
+    { 0.5, 0.5, -1 } };
+  for (const auto& p : x)
+  {
+    points->InsertNextPoint(p);
+  }
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(points);
+  // Above (apex 4): v0-v2 cut; below (apex 5): v1-v3 cut.  Each in VTK's positive order.
+  const vtkIdType tetrahedra[4][4] = { { 0, 2, 1, 4 }, { 0, 3, 2, 4 }, { 0, 1, 3, 5 },
+    { 1, 2, 3, 5 } };
+  for (const auto& t : tetrahedra)
+  {
+    grid->InsertNextCell(VTK_TETRA, 4, t);
+  }
+  nnsvolume::ConvexCells cells;
+  ASSERT_EQ(cells.Build(grid), 4);
+  ASSERT_EQ(cells.GetSharedFaces().size(), 2u); // within each side, none across
+  cells.ComputePlanes(grid, false, 1e-9);
+  nnsvolume::ModelPoints model;
+  nnsvolume::ExteriorSpace exterior;
+  ASSERT_TRUE(exterior.Build(cells, model.Read(grid))) << exterior.GetReason();
+  // Each cell above against each below, in the sort's cell indices.
+  auto index = [&cells](vtkIdType id)
+  {
+    for (std::int32_t c = 0; c < 4; ++c)
+    {
+      if (cells.InputId(c) == id)
+      {
+        return c;
+      }
+    }
+    return -1;
+  };
+  const auto& pairs = exterior.GetTestedPairs();
+  for (vtkIdType above : { 0, 1 })
+  {
+    for (vtkIdType below : { 2, 3 })
+    {
+      const std::pair<std::int32_t, std::int32_t> pair(
+        std::min(index(above), index(below)), std::max(index(above), index(below)));
+      EXPECT_TRUE(std::binary_search(pairs.begin(), pairs.end(), pair))
+        << "cells " << above << " and " << below << " are not tested";
+    }
+  }
+  EXPECT_EQ(exterior.FacingPairs, 4);
 }

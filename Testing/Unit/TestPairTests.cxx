@@ -108,13 +108,26 @@ struct Scene
     this->View.Transform(grid, camera, identity);
     this->View.ComputeExtents(this->Cells, nullptr);
   }
+  /// The sort's index of input cell `id` (ConvexCells numbers the cells in its own order).
+  vtkIdType Cell(vtkIdType id) const
+  {
+    for (vtkIdType c = 0; c < this->Cells.GetNumberOfCells(); ++c)
+    {
+      if (this->Cells.InputId(c) == id)
+      {
+        return c;
+      }
+    }
+    ADD_FAILURE() << "input cell " << id << " is not among the sorted cells";
+    return 0;
+  }
   bool Test(vtkIdType p, vtkIdType q, PairStatistics* s = nullptr)
   {
-    return TestPolyhedra(this->Cells, this->View, p, q, s);
+    return TestPolyhedra(this->Cells, this->View, this->Cell(p), this->Cell(q), s);
   }
   Order Compare(vtkIdType a, vtkIdType b, PairStatistics* s = nullptr)
   {
-    return CompareCells(this->Cells, this->View, a, b, s);
+    return CompareCells(this->Cells, this->View, this->Cell(a), this->Cell(b), s);
   }
 };
 
@@ -129,10 +142,10 @@ TEST_P(PairTests, SeparatedAlongTheView)
 {
   auto grid = Hexahedra({ { 0, 1, 0, 1, -3, -2 }, { 0.2, 1.2, 0.3, 1.3, 0, 1 } });
   Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
-  EXPECT_TRUE(BehindBackPlane(scene.Cells, scene.View, 0, 1));
-  EXPECT_TRUE(InFrontOfFrontPlane(scene.Cells, scene.View, 0, 1));
-  EXPECT_FALSE(BehindBackPlane(scene.Cells, scene.View, 1, 0));
-  EXPECT_FALSE(InFrontOfFrontPlane(scene.Cells, scene.View, 1, 0));
+  EXPECT_TRUE(BehindBackPlane(scene.Cells, scene.View, scene.Cell(0), scene.Cell(1)));
+  EXPECT_TRUE(InFrontOfFrontPlane(scene.Cells, scene.View, scene.Cell(0), scene.Cell(1)));
+  EXPECT_FALSE(BehindBackPlane(scene.Cells, scene.View, scene.Cell(1), scene.Cell(0)));
+  EXPECT_FALSE(InFrontOfFrontPlane(scene.Cells, scene.View, scene.Cell(1), scene.Cell(0)));
   PairStatistics s;
   EXPECT_TRUE(scene.Test(0, 1, &s));
   EXPECT_EQ(s.Decided[2], 1); // by test 3
@@ -163,8 +176,8 @@ TEST_P(PairTests, TouchingFaces)
 {
   auto grid = Hexahedra({ { 0, 1, 0, 1, -1, 0 }, { 0.5, 1.5, 0.25, 1.25, 0, 1 } });
   Scene above(grid, Camera({ 0.7, 0.6, 10 }, { 0.7, 0.6, 0 }, GetParam()));
-  EXPECT_TRUE(BehindBackPlane(above.Cells, above.View, 0, 1));
-  EXPECT_TRUE(InFrontOfFrontPlane(above.Cells, above.View, 0, 1));
+  EXPECT_TRUE(BehindBackPlane(above.Cells, above.View, above.Cell(0), above.Cell(1)));
+  EXPECT_TRUE(InFrontOfFrontPlane(above.Cells, above.View, above.Cell(0), above.Cell(1)));
   EXPECT_TRUE(above.Test(0, 1));
   EXPECT_FALSE(above.Test(1, 0));
   EXPECT_EQ(above.Compare(0, 1), Order::FirstBehind);
@@ -204,9 +217,9 @@ TEST_P(PairTests, DeltaAbsorbsNonPlanarFaces)
   Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
 
   // Cell 1's bottom face: the back-facing face whose plane must separate.
-  const FacePlane* planes = scene.Cells.Planes(1);
+  const FacePlane* planes = scene.Cells.Planes(scene.Cell(1));
   const FacePlane* bottom = nullptr;
-  for (int f = 0; f < scene.Cells.NumberOfFaces(1); ++f)
+  for (int f = 0; f < scene.Cells.NumberOfFaces(scene.Cell(1)); ++f)
   {
     if (planes[f].N[2] < -0.9)
     {
@@ -215,9 +228,9 @@ TEST_P(PairTests, DeltaAbsorbsNonPlanarFaces)
   }
   ASSERT_NE(bottom, nullptr);
   double lowest = 1;
-  for (int i = 0; i < scene.Cells.NumberOfPoints(0); ++i)
+  for (int i = 0; i < scene.Cells.NumberOfPoints(scene.Cell(0)); ++i)
   {
-    const double* x = scene.View.ModelPoint(scene.Cells.Points(0)[i]);
+    const double* x = scene.View.ModelPoint(scene.Cells.Points(scene.Cell(0))[i]);
     lowest =
       std::min(lowest, bottom->N[0] * x[0] + bottom->N[1] * x[1] + bottom->N[2] * x[2] + bottom->D);
   }
@@ -226,8 +239,8 @@ TEST_P(PairTests, DeltaAbsorbsNonPlanarFaces)
   EXPECT_LT(bottom->Delta, 0.02);
 
   // The separating-plane tests themselves succeed (not only test 5 behind them).
-  EXPECT_TRUE(BehindBackPlane(scene.Cells, scene.View, 0, 1));
-  EXPECT_TRUE(InFrontOfFrontPlane(scene.Cells, scene.View, 0, 1));
+  EXPECT_TRUE(BehindBackPlane(scene.Cells, scene.View, scene.Cell(0), scene.Cell(1)));
+  EXPECT_TRUE(InFrontOfFrontPlane(scene.Cells, scene.View, scene.Cell(0), scene.Cell(1)));
   EXPECT_TRUE(scene.Test(0, 1));
   EXPECT_FALSE(scene.Test(1, 0));
   EXPECT_EQ(scene.Compare(0, 1), Order::FirstBehind);
@@ -245,8 +258,8 @@ TEST_P(PairTests, DeltaDoesNotHidePenetration)
   auto grid = Hexahedra({ { 0, 1, 0, 1, -1, 0 }, { 0, 1, 0, 1, 0, 1 } }, { nudge });
   Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
   ASSERT_EQ(scene.Cells.GetNumberOfCells(), 2);
-  ASSERT_EQ(scene.Cells.Piece(0), -1);
-  EXPECT_FALSE(BehindBackPlane(scene.Cells, scene.View, 0, 1));
+  ASSERT_EQ(scene.Cells.Piece(scene.Cell(0)), -1);
+  EXPECT_FALSE(BehindBackPlane(scene.Cells, scene.View, scene.Cell(0), scene.Cell(1)));
 }
 
 // Projected edges that cross: the nearer edge says which cell is in front.
@@ -256,8 +269,9 @@ TEST_P(PairTests, EdgeIntersectionFindsTheNearerCell)
   auto grid = Tetrahedra({ { -2, 0, 0, 2, -0.1, 0, 2, 0.1, 0, 0, 0, 0.2 },
     { 0, -2, 1, -0.1, 2, 1, 0.1, 2, 1, 0, 0, 1.2 } });
   Scene scene(grid, Camera({ 0, 0, 10 }, { 0, 0, 0 }, GetParam()));
-  EXPECT_EQ(EdgeIntersection(scene.Cells, scene.View, 0, 1), 1);  // Q = 1 nearer
-  EXPECT_EQ(EdgeIntersection(scene.Cells, scene.View, 1, 0), -1); // P = 1 nearer
+  // Q = 1 nearer, then P = 1 nearer.
+  EXPECT_EQ(EdgeIntersection(scene.Cells, scene.View, scene.Cell(0), scene.Cell(1)), 1);
+  EXPECT_EQ(EdgeIntersection(scene.Cells, scene.View, scene.Cell(1), scene.Cell(0)), -1);
 }
 
 // Figure 5(a): projections apart, no edges cross; any order will do.  Figure 5(b): a small
@@ -268,7 +282,7 @@ TEST_P(PairTests, NoEdgeIntersection)
   auto grid = Tetrahedra(
     { { 0, 0, -5, 1, 0, -5, 0, 1, -5, 0, 0, -4 }, { 3, 0, 0, 4, 0, 0, 3, 1, 0, 3, 0, 1 } });
   Scene apart(grid, Camera({ 2, 0.5, 10 }, { 2, 0.5, 0 }, GetParam()));
-  EXPECT_EQ(EdgeIntersection(apart.Cells, apart.View, 0, 1), 0);
+  EXPECT_EQ(EdgeIntersection(apart.Cells, apart.View, apart.Cell(0), apart.Cell(1)), 0);
   EXPECT_EQ(apart.Compare(0, 1), Order::None);
 
   auto nested = Hexahedra({ { -2, 2, -2, 2, 0, 1 } });
@@ -279,7 +293,7 @@ TEST_P(PairTests, NoEdgeIntersection)
   nested->SetPoints(points);
   nested->InsertNextCell(VTK_TETRA, 4, ids);
   Scene inside(nested, Camera({ 0.1, 0.1, 10 }, { 0.1, 0.1, 0 }, GetParam()));
-  EXPECT_EQ(EdgeIntersection(inside.Cells, inside.View, 1, 0), 0);
+  EXPECT_EQ(EdgeIntersection(inside.Cells, inside.View, inside.Cell(1), inside.Cell(0)), 0);
   EXPECT_TRUE(inside.Test(1, 0));
   EXPECT_FALSE(inside.Test(0, 1));
   EXPECT_EQ(inside.Compare(1, 0), Order::FirstBehind);
@@ -293,7 +307,7 @@ TEST_P(PairTests, OverlappingBoxesDisjointSilhouettes)
   auto grid = Tetrahedra({ { 0, 0, 0, 0.9, 0, 0, 0, 0.9, 0, 0, 0, -0.5 },
     { 1, 1, -2, 0.1, 1, -2, 1, 0.1, -2, 1, 1, -1.5 } });
   Scene scene(grid, Camera({ 0.5, 0.5, 10 }, { 0.5, 0.5, 0 }, GetParam()));
-  EXPECT_FALSE(SilhouettesOverlap(scene.Cells, scene.View, 0, 1));
+  EXPECT_FALSE(SilhouettesOverlap(scene.Cells, scene.View, scene.Cell(0), scene.Cell(1)));
   PairStatistics s;
   EXPECT_EQ(scene.Compare(0, 1, &s), Order::None);
   EXPECT_EQ(s.Decided[6], 1);
