@@ -944,11 +944,11 @@ std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& v
  */
 std::vector<Edge> MakeEdges(const ConvexCells& cells, const ScreenView& view,
   const std::vector<std::int8_t>& direction, size_t faceEdges, const std::vector<CellPair>& pairs,
-  const std::vector<std::int8_t>& verdict, std::vector<Edge>& uncertain, size_t extra = 0)
+  const std::vector<std::int8_t>& verdict, std::vector<Edge>& uncertain)
 {
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   std::vector<Edge> edges;
-  edges.reserve(faceEdges + extra +
+  edges.reserve(faceEdges +
     static_cast<size_t>(
       std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) { return v != 0; })));
   for (size_t i = 0; i < shared.size(); ++i)
@@ -1136,7 +1136,9 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   std::vector<std::vector<vtkIdType>> ordered(components.size());
   constexpr size_t ContractionLimit = 4096; // nodes of a component
   std::vector<std::uint8_t> tested(components.size(), 0);
-  std::unordered_map<std::int32_t, std::int32_t> local; // a node of the component: its index
+  // A node's position in the component being worked on, -1 for other nodes (made when a
+  // component is met; reset after each).
+  std::vector<std::int32_t> position;
   std::vector<std::int32_t> stamps;
   std::int32_t nextStamp = 1;
   // Each component's relation in local indices: the edges among its cells, with `through`
@@ -1144,37 +1146,42 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   auto localRelation =
     [&](const std::vector<std::int32_t>& nodes, const std::vector<std::int32_t>& kept, bool through)
   {
-    local.clear();
+    if (position.empty())
+    {
+      position.assign(graph.Offsets.size() - 1, -1);
+    }
+    std::vector<std::int32_t> keptIndex(nodes.size(), -1); // by position: index in kept
     for (size_t i = 0; i < nodes.size(); ++i)
     {
-      local[nodes[i]] = -1; // a member that is not kept (a leaf)
+      position[nodes[i]] = static_cast<std::int32_t>(i);
     }
     for (size_t i = 0; i < kept.size(); ++i)
     {
-      local[kept[i]] = static_cast<std::int32_t>(i);
+      keptIndex[position[kept[i]]] = static_cast<std::int32_t>(i);
     }
     std::vector<Edge> edges;
     std::vector<std::int32_t> stack;
-    std::unordered_map<std::int32_t, std::int32_t> seen;
-    for (std::int32_t c : kept)
+    std::vector<std::int32_t> seen(nodes.size(), -1); // by position: the last cell it was met from
+    for (size_t i = 0; i < kept.size(); ++i)
     {
-      seen.clear();
-      stack.assign(1, c);
+      const auto c = static_cast<std::int32_t>(i);
+      stack.assign(1, kept[i]);
       while (!stack.empty())
       {
         const std::int32_t v = stack.back();
         stack.pop_back();
-        for (std::int32_t i = graph.Offsets[v]; i < graph.Offsets[v + 1]; ++i)
+        for (std::int32_t e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
         {
-          const std::int32_t w = graph.Cells[i];
-          const auto found = local.find(w);
-          if (found == local.end() || !seen.emplace(w, 1).second)
+          const std::int32_t w = graph.Cells[e];
+          const std::int32_t p = position[w];
+          if (p < 0 || seen[p] == c)
           {
             continue;
           }
-          if (found->second >= 0)
+          seen[p] = c;
+          if (keptIndex[p] >= 0)
           {
-            edges.emplace_back(found->second, local[c]);
+            edges.emplace_back(keptIndex[p], c);
           }
           else if (through)
           {
@@ -1182,6 +1189,10 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
           }
         }
       }
+    }
+    for (std::int32_t v : nodes)
+    {
+      position[v] = -1;
     }
     return edges;
   };
@@ -1275,6 +1286,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
       owner.emplace_back(c, static_cast<std::int32_t>(k));
     }
   }
+  view.ComputeExtents(cells, &needed);
   view.ComputeHulls(cells, needed);
   view.ComputeFacingSigns(cells, needed);
   std::vector<std::uint8_t>().swap(needed);
@@ -1361,6 +1373,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     {
       only[c] = cells.HasPlanes(c);
     }
+    view.ComputeExtents(cells, &only);
     view.ComputeHulls(cells, only);
     view.ComputeFacingSigns(cells, only);
     verdict = TestPairs(cells, view, pairs, statistics.Pairs);
@@ -1369,32 +1382,54 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
   timer.Mark("pair-tests");
 
-  std::vector<Edge> uncertain; // none: no cell reaches behind the eye (ExteriorOrders)
+  // The relation, straight into compressed rows (no list of edges in between): the face
+  // relations, the pairs' in pair order, the pieces of plane's.  (No relation is uncertain:
+  // no cell reaches behind the eye, see ExteriorOrders.)
+  const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   const std::vector<ExteriorSpace::Adjacency>& adjacencies = exterior.GetAdjacencies();
-  const size_t exteriorEdges = static_cast<size_t>(std::count_if(
-    exteriorDirection.begin(), exteriorDirection.end(), [](std::int8_t d) { return d != 0; }));
-  std::vector<Edge> edges =
-    MakeEdges(cells, view, direction, faceEdges, pairs, verdict, uncertain, exteriorEdges);
-  statistics.PairRelations += static_cast<long long>(edges.size() - faceEdges);
-  for (size_t i = 0; i < adjacencies.size(); ++i)
+  auto forEachEdge = [&](auto&& add)
   {
-    if (exteriorDirection[i] > 0)
+    for (size_t i = 0; i < shared.size(); ++i)
     {
-      edges.emplace_back(adjacencies[i].Back, adjacencies[i].Front);
+      if (direction[i] > 0)
+      {
+        add(shared[i].A, shared[i].B);
+      }
+      else if (direction[i] < 0)
+      {
+        add(shared[i].B, shared[i].A);
+      }
     }
-    else if (exteriorDirection[i] < 0)
+    for (size_t k = 0; k < pairs.size(); ++k)
     {
-      edges.emplace_back(adjacencies[i].Front, adjacencies[i].Back);
+      if (verdict[k] > 0)
+      {
+        add(pairs[k].first, pairs[k].second);
+      }
+      else if (verdict[k] < 0)
+      {
+        add(pairs[k].second, pairs[k].first);
+      }
     }
-  }
-  std::vector<std::int8_t>().swap(direction);
-  std::vector<std::int8_t>().swap(exteriorDirection);
-  timer.Mark("edges");
-
+    for (size_t i = 0; i < adjacencies.size(); ++i)
+    {
+      if (exteriorDirection[i] > 0)
+      {
+        add(adjacencies[i].Back, adjacencies[i].Front);
+      }
+      else if (exteriorDirection[i] < 0)
+      {
+        add(adjacencies[i].Front, adjacencies[i].Back);
+      }
+    }
+  };
+  statistics.PairRelations += static_cast<long long>(
+    std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) { return v != 0; }));
   const vtkIdType total = n + exterior.GetNumberOfLeaves();
   Predecessors graph;
-  graph.Build(total, edges);
-  std::vector<Edge>().swap(edges);
+  graph.BuildFrom(total, forEachEdge);
+  std::vector<std::int8_t>().swap(direction);
+  std::vector<std::int8_t>().swap(exteriorDirection);
   timer.Mark("graph-build");
   // The components, back to front: a single cell or leaf as itself, a larger one as ~k
   // (components[k]).
@@ -1419,8 +1454,14 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
       });
   }
   timer.Mark("components");
+  size_t inComponents = 0;
+  for (const auto& component : components)
+  {
+    inComponents += component.size();
+  }
   std::vector<std::vector<vtkIdType>> ordered =
     OrderExteriorCycles(cells, view, graph, n, components, pairs, statistics);
+  timer.Mark("exterior-cycles");
   graph = Predecessors(); // freed before the order is made (the sort's memory peak)
   order.clear();
   order.reserve(n);
@@ -1441,9 +1482,10 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   {
     std::fprintf(stderr,
       "NNSVOLUME_PROFILE exterior fragments %lld nodes %lld leaves %lld empty %d conflicts %lld "
-      "facing %lld adjacencies %zu tested %zu candidates %zu\n",
+      "facing %lld adjacencies %zu tested %zu candidates %zu components %zu of %zu nodes\n",
       exterior.Fragments, exterior.Nodes, exterior.AllLeaves, exterior.GetNumberOfLeaves(),
-      exterior.Conflicts, exterior.FacingPairs, adjacencies.size(), tested.size(), pairs.size());
+      exterior.Conflicts, exterior.FacingPairs, adjacencies.size(), tested.size(), pairs.size(),
+      components.size(), inComponents);
   }
 }
 }
@@ -1458,6 +1500,8 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     return;
   }
   PhaseTimer timer;
+  view.ComputeExtents(cells, &cells.GetBoundaryFlags());
+  timer.Mark("extents");
   std::vector<std::int8_t> direction;
   const size_t faceEdges = SharedFaceDirections(cells, view, direction);
   statistics.FaceRelations = static_cast<long long>(faceEdges);

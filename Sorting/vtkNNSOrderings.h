@@ -62,7 +62,9 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
   OrderingStatistics& statistics);
 
 /**
- * The exact graph order, back to front.  Needs planes and extents for the boundary cells.
+ * The exact graph order, back to front.  Needs planes for the boundary cells; computes the
+ * screen extents of the cells it compares (all boundary cells without the exterior space,
+ * only those of the pairs it cannot order with it).
  */
 void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdType>& order,
   OrderingStatistics& statistics, const ExteriorSpace* exterior = nullptr);

@@ -344,11 +344,9 @@ void vtkNNSVisibilitySort::InitTraversal()
         internals.FineTime = vtkTimerLog::GetUniversalTime() - start;
         break;
       default:
-        internals.View.ComputeExtents(internals.Cells, &internals.Cells.GetBoundaryFlags());
         if (std::getenv("NNSVOLUME_PROFILE"))
         {
-          std::fprintf(stderr, "NNSVOLUME_PROFILE transform %.6f\nNNSVOLUME_PROFILE extents %.6f\n",
-            internals.TransformTime, vtkTimerLog::GetUniversalTime() - start);
+          std::fprintf(stderr, "NNSVOLUME_PROFILE transform %.6f\n", internals.TransformTime);
         }
         if (!internals.HaveExterior && std::getenv("NNSVOLUME_NO_EXTERIOR") == nullptr)
         {
