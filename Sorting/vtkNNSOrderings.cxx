@@ -1273,7 +1273,8 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   // The pairs of all tested components found and tested at once (one parallel pass, not
   // one per component), each kept when both cells are in one component.
   std::vector<std::uint8_t> needed(n, 0);
-  std::vector<std::pair<std::int32_t, std::int32_t>> owner; // (cell, component), by cell
+  std::vector<std::int32_t> componentOf(n, -1); // the tested component a cell is in
+  std::vector<std::int32_t> testedCells;
   for (size_t k = 0; k < components.size(); ++k)
   {
     if (!tested[k])
@@ -1283,26 +1284,21 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     for (std::int32_t c : kept[k])
     {
       needed[c] = cells.IsBoundary(c) && cells.HasPlanes(c);
-      owner.emplace_back(c, static_cast<std::int32_t>(k));
+      componentOf[c] = static_cast<std::int32_t>(k);
+      testedCells.push_back(c);
     }
   }
   view.ComputeExtents(cells, &needed);
   view.ComputeHulls(cells, needed);
   view.ComputeFacingSigns(cells, needed);
   std::vector<std::uint8_t>().swap(needed);
-  std::sort(owner.begin(), owner.end());
-  std::vector<std::int32_t> testedCells(owner.size());
-  std::transform(owner.begin(), owner.end(), testedCells.begin(),
-    [](const std::pair<std::int32_t, std::int32_t>& o) { return o.first; });
-  auto componentOf = [&](std::int32_t c)
-  { return std::lower_bound(testedCells.begin(), testedCells.end(), c) - testedCells.begin(); };
+  std::sort(testedCells.begin(), testedCells.end());
   // (A pair the exterior space has the tests decide already is not tested again.)
   std::vector<CellPair> pairs = OverlappingBoundaryPairs(cells, view, &testedCells);
   pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
                 [&](const CellPair& p)
                 {
-                  return owner[componentOf(p.first)].second !=
-                    owner[componentOf(p.second)].second ||
+                  return componentOf[p.first] != componentOf[p.second] ||
                     std::binary_search(testedPairs.begin(), testedPairs.end(), p);
                 }),
     pairs.end());
@@ -1322,7 +1318,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     {
       continue;
     }
-    const std::int32_t k = owner[componentOf(pairs[p].first)].second;
+    const std::int32_t k = componentOf[pairs[p].first];
     const std::vector<std::int32_t>& members = kept[k];
     auto index = [&members](std::int32_t c)
     {
