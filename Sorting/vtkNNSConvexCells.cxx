@@ -21,6 +21,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <utility>
 
 namespace nnsvolume
@@ -1074,7 +1075,10 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
         ++j;
       }
       // Exactly two cells on one face (triangles are identified by their key; larger faces
-      // are compared in full) make a shared face; anything else is boundary.
+      // are compared in full) make a shared face.  Three or more cells on one triangle
+      // (tetrahedra that overlap, as vtkDataSetTriangleFilter makes of concave polyhedra)
+      // make a shared face of each pair: those on opposite sides are ordered by it, those on
+      // one side are folded over each other (below).  Anything else is boundary.
       bool shared = j - i == 2 && keys[i].Cell != keys[i + 1].Cell;
       if (shared && keys[i].Count > 3)
       {
@@ -1084,6 +1088,20 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
       {
         this->SharedFaces.push_back(
           { keys[i].Cell, keys[i + 1].Cell, keys[i].Face, keys[i + 1].Face, 0 });
+      }
+      else if (j - i > 2 && keys[i].Count == 3)
+      {
+        for (size_t a = i; a < j; ++a)
+        {
+          for (size_t b = a + 1; b < j; ++b)
+          {
+            if (keys[a].Cell != keys[b].Cell)
+            {
+              this->SharedFaces.push_back(
+                { keys[a].Cell, keys[b].Cell, keys[a].Face, keys[b].Face, 0 });
+            }
+          }
+        }
       }
       else
       {
@@ -1101,8 +1119,9 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
   // Orient each shared face once: does the Newell normal of A's vertex order point out of
   // A?  A face of no area, or one with both cells on the same side, cannot order its cells;
   // both become boundary cells instead.
-  std::vector<SharedFace> kept;
+  std::vector<SharedFace> kept, folded;
   kept.reserve(this->SharedFaces.size());
+  std::vector<std::uint8_t> covered(numberOfCells, 0); // per cell: face f ordered by a kept face
   for (SharedFace& shared : this->SharedFaces)
   {
     const int* local;
@@ -1143,20 +1162,289 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
     }
     if (shared.Sign == 0 || !std::isfinite(side))
     {
-      // Both cells' copies of the face become boundary faces.
-      this->Boundary[shared.A] |= static_cast<std::uint8_t>(1u << std::min<int>(shared.FaceOfA, 7));
-      this->Boundary[shared.B] |= static_cast<std::uint8_t>(1u << std::min<int>(shared.FaceOfB, 7));
       this->FoldedPairs.emplace_back(std::min(shared.A, shared.B), std::max(shared.A, shared.B));
+      folded.push_back(shared);
       continue;
     }
     kept.push_back(shared);
+    covered[shared.A] |= static_cast<std::uint8_t>(1u << std::min<int>(shared.FaceOfA, 6));
+    covered[shared.B] |= static_cast<std::uint8_t>(1u << std::min<int>(shared.FaceOfB, 6));
   }
+  // A folded cell's copy of the face becomes a boundary face, unless a cell on its other side
+  // orders it (a face of three or more cells).  (Faces from the seventh on are always.)
+  for (const SharedFace& shared : folded)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      const std::int32_t c = k ? shared.B : shared.A;
+      const int f = k ? shared.FaceOfB : shared.FaceOfA;
+      if (f >= 6 || !((covered[c] >> f) & 1))
+      {
+        this->Boundary[c] |= static_cast<std::uint8_t>(1u << std::min(f, 7));
+      }
+    }
+  }
+  this->MatchSplitQuadrilaterals(input, kept);
   // By their first cell, so that the sort's per-frame pass over them reads the cells' point
   // ids in order (and the points mostly near each other).
   std::sort(kept.begin(), kept.end(),
     [](const SharedFace& x, const SharedFace& y)
     { return x.A < y.A || (x.A == y.A && x.FaceOfA < y.FaceOfA); });
   this->SharedFaces.swap(kept);
+}
+
+//------------------------------------------------------------------------------
+void ConvexCells::MatchSplitQuadrilaterals(vtkDataSet* input, std::vector<SharedFace>& shared)
+{
+  // The triangles of one side within about 8 degrees of each other, the two sides' facing
+  // each other as closely: a mildly warped quadrilateral, whose triangles' planes order the
+  // cells nearly as its own plane would.  (At 0.9, some 25 degrees, the decomposed flange's
+  // order violations went from 6 to 45 of 292,546 pairs: polyhedron faces warped that much
+  // are better left to the exterior space and the pair tests.)
+  constexpr double QuadrilateralCosine = 0.99;
+  // The boundary triangles, each with its outward unit normal (away from its cell's centre).
+  struct Triangle
+  {
+    std::int32_t Cell;
+    std::uint8_t Face;
+    PointId Ids[3];
+    double Normal[3];
+  };
+  std::vector<Triangle> triangles;
+  const vtkIdType n = this->GetNumberOfCells();
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    if (!this->IsBoundary(c))
+    {
+      continue;
+    }
+    double centre[3] = { 0, 0, 0 };
+    const int m = this->NumberOfPoints(c);
+    for (int k = 0; k < m; ++k)
+    {
+      double x[3];
+      input->GetPoint(this->Points(c)[k], x);
+      vtkMath::Add(centre, x, centre);
+    }
+    vtkMath::MultiplyScalar(centre, 1.0 / m);
+    for (int f = 0; f < std::min(this->NumberOfFaces(c), 7); ++f)
+    {
+      const int* local;
+      if (!this->IsBoundaryFace(c, f) || this->FaceVertices(c, f, local) != 3)
+      {
+        continue;
+      }
+      Triangle t{ static_cast<std::int32_t>(c), static_cast<std::uint8_t>(f), {}, {} };
+      double x[3][3];
+      for (int k = 0; k < 3; ++k)
+      {
+        t.Ids[k] = this->Points(c)[local[k]];
+        input->GetPoint(t.Ids[k], x[k]);
+      }
+      double u[3], v[3], w[3];
+      vtkMath::Subtract(x[1], x[0], u);
+      vtkMath::Subtract(x[2], x[0], v);
+      vtkMath::Cross(u, v, t.Normal);
+      vtkMath::Subtract(centre, x[0], w);
+      if (vtkMath::Normalize(t.Normal) == 0)
+      {
+        continue;
+      }
+      if (vtkMath::Dot(t.Normal, w) > 0)
+      {
+        vtkMath::MultiplyScalar(t.Normal, -1.0);
+      }
+      triangles.push_back(t);
+    }
+  }
+
+  // One side of a quadrilateral: two boundary triangles across their common edge (its
+  // diagonal), nearly coplanar, facing the same way, the other vertices on either side.
+  struct Side
+  {
+    std::array<PointId, 4> Quad; // sorted
+    PointId Diagonal[2];
+    std::int32_t T[2];
+  };
+  std::vector<Side> sides;
+  {
+    struct EdgeOf
+    {
+      PointId Low, High;
+      std::int32_t T;
+      int Opposite;
+      bool operator<(const EdgeOf& o) const
+      {
+        return std::tie(this->Low, this->High, this->T) < std::tie(o.Low, o.High, o.T);
+      }
+    };
+    std::vector<EdgeOf> edges;
+    for (size_t t = 0; t < triangles.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const PointId a = triangles[t].Ids[k], b = triangles[t].Ids[(k + 1) % 3];
+        edges.push_back(
+          { std::min(a, b), std::max(a, b), static_cast<std::int32_t>(t), (k + 2) % 3 });
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    for (size_t i = 0; i < edges.size();)
+    {
+      size_t j = i + 1;
+      while (j < edges.size() && edges[j].Low == edges[i].Low && edges[j].High == edges[i].High)
+      {
+        ++j;
+      }
+      for (size_t a = i; a < j; ++a)
+      {
+        for (size_t b = a + 1; b < j; ++b)
+        {
+          const Triangle& ta = triangles[edges[a].T];
+          const Triangle& tb = triangles[edges[b].T];
+          const PointId ra = ta.Ids[edges[a].Opposite], rb = tb.Ids[edges[b].Opposite];
+          if (ra == rb || vtkMath::Dot(ta.Normal, tb.Normal) < QuadrilateralCosine)
+          {
+            continue;
+          }
+          double p[3], q[3], x[3], y[3], e[3], u[3], v[3], cu[3], cv[3];
+          input->GetPoint(edges[a].Low, p);
+          input->GetPoint(edges[a].High, q);
+          input->GetPoint(ra, x);
+          input->GetPoint(rb, y);
+          vtkMath::Subtract(q, p, e);
+          vtkMath::Subtract(x, p, u);
+          vtkMath::Subtract(y, p, v);
+          vtkMath::Cross(e, u, cu);
+          vtkMath::Cross(e, v, cv);
+          if (vtkMath::Dot(cu, cv) >= 0)
+          {
+            continue; // the triangles fold onto each other: not a quadrilateral
+          }
+          Side side{ { edges[a].Low, edges[a].High, ra, rb }, { edges[a].Low, edges[a].High },
+            { edges[a].T, edges[b].T } };
+          std::sort(side.Quad.begin(), side.Quad.end());
+          sides.push_back(side);
+        }
+      }
+      i = j;
+    }
+  }
+  std::sort(
+    sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.Quad < y.Quad; });
+
+  // A quadrilateral with exactly two sides, split along its two different diagonals and
+  // facing each other: the cells of one side against those of the other.
+  std::vector<std::uint8_t> used(triangles.size(), 0);
+  struct Match
+  {
+    std::int32_t T[4];
+    double Fit; // how far the two sides are from facing each other exactly (0: exactly)
+  };
+  std::vector<Match> matches;
+  for (size_t i = 0; i < sides.size();)
+  {
+    size_t j = i + 1;
+    while (j < sides.size() && sides[j].Quad == sides[i].Quad)
+    {
+      ++j;
+    }
+    for (size_t a = i; a < j; ++a)
+    {
+      for (size_t b = a + 1; b < j; ++b)
+      {
+        if (!(sides[a].Diagonal[0] == sides[b].Diagonal[0] &&
+              sides[a].Diagonal[1] == sides[b].Diagonal[1]) &&
+          vtkMath::Dot(triangles[sides[a].T[0]].Normal, triangles[sides[b].T[0]].Normal) <
+            -QuadrilateralCosine)
+        {
+          double fit = 0;
+          for (int x = 0; x < 2; ++x)
+          {
+            for (int y = 0; y < 2; ++y)
+            {
+              fit = std::max(fit,
+                1 + vtkMath::Dot(triangles[sides[a].T[x]].Normal, triangles[sides[b].T[y]].Normal));
+            }
+          }
+          matches.push_back(
+            { { sides[a].T[0], sides[a].T[1], sides[b].T[0], sides[b].T[1] }, fit });
+        }
+      }
+    }
+    i = j;
+  }
+  // Best fitting first; a triangle goes to one quadrilateral only.
+  std::stable_sort(
+    matches.begin(), matches.end(), [](const Match& x, const Match& y) { return x.Fit < y.Fit; });
+  for (const Match& match : matches)
+  {
+    if (std::any_of(match.T, match.T + 4, [&](std::int32_t t) { return used[t] != 0; }))
+    {
+      continue;
+    }
+    // Each cell of one side with each of the other, ordered by the first one's triangle, as
+    // a shared face would be: only when the plane separates their centres.
+    std::vector<SharedFace> faces;
+    for (int a = 0; a < 2; ++a)
+    {
+      for (int b = 2; b < 4; ++b)
+      {
+        const Triangle* x = &triangles[match.T[a]];
+        const Triangle* y = &triangles[match.T[b]];
+        if (x->Cell == y->Cell)
+        {
+          continue;
+        }
+        if (x->Cell > y->Cell)
+        {
+          std::swap(x, y);
+        }
+        faces.push_back({ x->Cell, y->Cell, x->Face, y->Face, 0 });
+      }
+    }
+    bool separated = !faces.empty();
+    for (SharedFace& face : faces)
+    {
+      double normal[3], centroid[3];
+      std::vector<std::array<double, 3>> p(3);
+      const int* local;
+      this->FaceVertices(face.A, face.FaceOfA, local);
+      for (int k = 0; k < 3; ++k)
+      {
+        input->GetPoint(this->Points(face.A)[local[k]], p[k].data());
+      }
+      NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), 3, normal, centroid);
+      auto side = [&](std::int32_t c)
+      {
+        double centre[3] = { 0, 0, 0 }, x[3];
+        const int m = this->NumberOfPoints(c);
+        for (int k = 0; k < m; ++k)
+        {
+          input->GetPoint(this->Points(c)[k], x);
+          vtkMath::Add(centre, x, centre);
+        }
+        vtkMath::MultiplyScalar(centre, 1.0 / m);
+        vtkMath::Subtract(centre, centroid, centre);
+        return vtkMath::Dot(normal, centre);
+      };
+      // As FindSharedFaces orients a shared face: Sign +1 when the normal points out of A.
+      const double sideA = side(face.A), sideB = side(face.B);
+      face.Sign = sideA < 0 && sideB > 0 ? 1 : sideA > 0 && sideB < 0 ? -1 : 0;
+      separated = separated && face.Sign != 0;
+    }
+    if (!separated)
+    {
+      continue;
+    }
+    shared.insert(shared.end(), faces.begin(), faces.end());
+    for (std::int32_t t : match.T)
+    {
+      used[t] = 1;
+      this->Boundary[triangles[t].Cell] &= static_cast<std::uint8_t>(~(1u << triangles[t].Face));
+    }
+    ++this->NumberOfSplitQuadrilaterals;
+  }
 }
 
 //------------------------------------------------------------------------------

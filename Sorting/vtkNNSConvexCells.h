@@ -288,6 +288,8 @@ public:
   /// than WarpLimit of the cell's size), and the largest such deviation over the cell's size.
   vtkIdType GetNumberOfNonConvex() const { return this->NumberOfNonConvex; }
   vtkIdType GetNumberOfWarped() const { return this->NumberOfWarped; }
+  /// Quadrilaterals split along different diagonals on their two sides, matched as shared.
+  vtkIdType GetNumberOfSplitQuadrilaterals() const { return this->NumberOfSplitQuadrilaterals; }
   double GetLargestWarp() const { return this->LargestWarp; }
   /// The input cells kept, whole or split (GetNumberOfCells() counts each piece).
   vtkIdType GetNumberOfInputCells() const { return this->NumberOfInputCells; }
@@ -304,6 +306,11 @@ private:
   /// (gmsh's are close to random).  The order then leaves cell indices at InputId().
   void OrderSpatially(vtkDataSet* input);
   void FindSharedFaces(vtkDataSet* input);
+  /// Quadrilaterals that the cells on their two sides split into triangles along different
+  /// diagonals (vtkDataSetTriangleFilter does this to neighbouring hexahedra): their
+  /// triangles stop being boundary faces, and each cell of one side is ordered against each
+  /// of the other by its triangle's plane, as across a warped shared face.
+  void MatchSplitQuadrilaterals(vtkDataSet* input, std::vector<SharedFace>& shared);
 
   std::vector<std::int32_t> CellIds;
   std::vector<vtkIdType> PointOffsets;
@@ -333,6 +340,7 @@ private:
   vtkIdType NumberOfInputCells = 0;
   vtkIdType NumberOfNonConvex = 0;
   vtkIdType NumberOfWarped = 0;
+  vtkIdType NumberOfSplitQuadrilaterals = 0;
   double LargestWarp = 0;
 };
 

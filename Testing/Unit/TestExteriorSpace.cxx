@@ -86,11 +86,13 @@ TEST(ExteriorSpace, AgreesWithBruteForceOnARealMesh)
 // cut it along v0-v2, two below along v1-v3.  With v2 pushed down, the cells above reach
 // below the cells' surface underneath: the sliver tetrahedron v0 v1 v2 v3 lies inside a cell
 // on each side.  No leaf sees that overlap from outside, so the exterior space must give
-// each pair across the quadrilateral to the paper's tests.
+// each pair across the quadrilateral to the paper's tests.  (Warped this much, some 17
+// degrees, ConvexCells does not match the triangles as shared faces; a mild warp it does,
+// TestPairTests.cxx.)
 TEST(ExteriorSpace, TestsTheCellsOnTheTwoSidesOfAQuadrilateralSplitTwoWays)
 {
   vtkNew<vtkPoints> points;
-  const double x[6][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, -0.1 }, { 0, 1, 0 }, { 0.5, 0.5, 1 },
+  const double x[6][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, -0.3 }, { 0, 1, 0 }, { 0.5, 0.5, 1 },
     { 0.5, 0.5, -1 } };
   for (const auto& p : x)
   {

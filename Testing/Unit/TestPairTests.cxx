@@ -370,6 +370,113 @@ TEST(ConvexCells, SharedAndBoundaryFaces)
   EXPECT_TRUE(apart.GetSharedFaces().empty());
 }
 
+namespace
+{
+// Tetrahedra on shared points: `points`, then each cell's four point ids.
+vtkSmartPointer<vtkUnstructuredGrid> SharedPointTetrahedra(
+  const std::vector<std::array<double, 3>>& points,
+  const std::vector<std::array<vtkIdType, 4>>& cells)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> store;
+  for (const auto& p : points)
+  {
+    store->InsertNextPoint(p.data());
+  }
+  grid->SetPoints(store);
+  for (const auto& c : cells)
+  {
+    grid->InsertNextCell(VTK_TETRA, 4, c.data());
+  }
+  return grid;
+}
+
+// The sort's index of input cell `id`.
+std::int32_t IndexOf(const ConvexCells& cells, vtkIdType id)
+{
+  for (std::int32_t c = 0; c < cells.GetNumberOfCells(); ++c)
+  {
+    if (cells.InputId(c) == id)
+    {
+      return c;
+    }
+  }
+  return -1;
+}
+}
+
+// A mildly warped quadrilateral that the cells on its two sides split along different
+// diagonals (vtkDataSetTriangleFilter does this to neighbouring hexahedra): its four
+// triangles are matched as shared faces -- each cell above against each below -- and stop
+// being boundary faces; the only boundary faces left are the outer ones.
+TEST(ConvexCells, QuadrilateralSplitTwoWaysIsShared)
+{
+  const std::vector<std::array<double, 3>> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0.02 },
+    { 0, 1, 0 }, { 0.5, 0.5, 1 }, { 0.5, 0.5, -1 } };
+  // Above (apex 4) cut along 0-2; below (apex 5) along 1-3.
+  auto grid = SharedPointTetrahedra(
+    points, { { 0, 2, 1, 4 }, { 0, 3, 2, 4 }, { 0, 1, 3, 5 }, { 1, 2, 3, 5 } });
+  ConvexCells cells;
+  ASSERT_EQ(cells.Build(grid), 4);
+  EXPECT_EQ(cells.GetNumberOfSplitQuadrilaterals(), 1);
+  for (vtkIdType above : { 0, 1 })
+  {
+    for (vtkIdType below : { 2, 3 })
+    {
+      EXPECT_TRUE(cells.AreFaceNeighbours(IndexOf(cells, above), IndexOf(cells, below)))
+        << above << " and " << below;
+    }
+  }
+  // Each tetrahedron keeps two outer faces; the one against its side's neighbour is shared.
+  for (std::int32_t c = 0; c < 4; ++c)
+  {
+    int boundary = 0;
+    for (int f = 0; f < 4; ++f)
+    {
+      boundary += cells.IsBoundaryFace(c, f) ? 1 : 0;
+    }
+    EXPECT_EQ(boundary, 2) << "cell " << cells.InputId(c);
+  }
+  EXPECT_TRUE(cells.GetFoldedPairs().empty());
+
+  // Warped by far more than a few degrees: left to the exterior space and the pair tests.
+  auto warped = SharedPointTetrahedra(
+    { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0.4 }, { 0, 1, 0 }, { 0.5, 0.5, 1 }, { 0.5, 0.5, -1 } },
+    { { 0, 2, 1, 4 }, { 0, 3, 2, 4 }, { 0, 1, 3, 5 }, { 1, 2, 3, 5 } });
+  ConvexCells apart;
+  ASSERT_EQ(apart.Build(warped), 4);
+  EXPECT_EQ(apart.GetNumberOfSplitQuadrilaterals(), 0);
+  EXPECT_EQ(apart.GetSharedFaces().size(), 2u); // within each side only
+}
+
+// Three tetrahedra on one triangle (two of them overlap, on the same side): each pair is a
+// shared face; the two across the triangle are ordered by it, the two on one side are
+// folded over each other and left to the pair tests, and the triangle is no boundary face.
+TEST(ConvexCells, TriangleOfThreeCells)
+{
+  const std::vector<std::array<double, 3>> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 },
+    { 0.3, 0.3, 1 }, { 0.3, 0.3, -1 }, { 0.2, 0.4, -0.8 } };
+  auto grid = SharedPointTetrahedra(points, { { 0, 1, 2, 3 }, { 0, 2, 1, 4 }, { 0, 2, 1, 5 } });
+  ConvexCells cells;
+  ASSERT_EQ(cells.Build(grid), 3);
+  const std::int32_t above = IndexOf(cells, 0), below = IndexOf(cells, 1), also = IndexOf(cells, 2);
+  EXPECT_TRUE(cells.AreFaceNeighbours(above, below));
+  EXPECT_TRUE(cells.AreFaceNeighbours(above, also));
+  EXPECT_FALSE(cells.AreFaceNeighbours(below, also));
+  ASSERT_EQ(cells.GetFoldedPairs().size(), 1u);
+  EXPECT_EQ(
+    cells.GetFoldedPairs()[0], std::make_pair(std::min(below, also), std::max(below, also)));
+  for (std::int32_t c = 0; c < 3; ++c)
+  {
+    int boundary = 0;
+    for (int f = 0; f < 4; ++f)
+    {
+      boundary += cells.IsBoundaryFace(c, f) ? 1 : 0;
+    }
+    EXPECT_EQ(boundary, 3) << "cell " << cells.InputId(c);
+  }
+}
+
 // The convexity check needs consistently oriented face tables: every edge of every
 // fixed-topology cell is walked once in each direction, and the edge table lists the same
 // edges.

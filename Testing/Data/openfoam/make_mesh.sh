@@ -2,6 +2,9 @@
 # Remake flange-whole.vtu, flange-decomposed.vtu and flange-case/ from OpenFOAM 1912's snappyHexMesh
 # tutorial "flange" (Debian packages openfoam and openfoam-examples).  Developer tool: the
 # build never runs it.  Usage: sh Testing/Data/openfoam/make_mesh.sh [OUTDIR]
+# With FLANGE_BLOCKS="NX NY NZ" the background mesh has that many blocks instead of the
+# tutorial's 20 16 12: "30 24 18" gives the larger mesh of the sort benchmark (README), which
+# is not committed.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
 OUT=${1:-$HERE}
@@ -16,6 +19,9 @@ trap 'rm -rf "$(dirname "$CASE")"' EXIT
 cp -r "$EXAMPLES/mesh/snappyHexMesh/flange" "$CASE"
 chmod -R u+w "$CASE"
 gunzip "$CASE/system/snappyHexMeshDict.gz"
+if [ -n "${FLANGE_BLOCKS:-}" ]; then
+  sed -i "s/(20 16 12)/($FLANGE_BLOCKS)/" "$CASE/system/blockMeshDict"
+fi
 cp "$EXAMPLES/resources/geometry/flange.stl.gz" "$CASE/constant/triSurface/"
 # The tutorial's Allrun, as shipped (serial: the mesh does not depend on the machine).
 (cd "$CASE" && blockMesh > log.blockMesh 2>&1 && surfaceFeatureExtract > log.sfe 2>&1 &&
