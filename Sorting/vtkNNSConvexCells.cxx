@@ -579,29 +579,6 @@ void NewellNormal(const double (*p)[3], int n, double normal[3], double centroid
 }
 
 //------------------------------------------------------------------------------
-int ConvexCells::NumberOfFaces(vtkIdType c) const
-{
-  const CellShape* shape = this->Shape(c);
-  if (shape)
-  {
-    return shape->NumberOfFaces;
-  }
-  return static_cast<int>(this->PolyShapes[this->PolyIndex[c]].FaceOffsets.size()) - 1;
-}
-
-//------------------------------------------------------------------------------
-int ConvexCells::FaceVertices(vtkIdType c, int f, const int*& vertices) const
-{
-  const CellShape* shape = this->Shape(c);
-  if (shape)
-  {
-    vertices = shape->FaceVertices + shape->FaceOffsets[f];
-    return shape->FaceOffsets[f + 1] - shape->FaceOffsets[f];
-  }
-  const PolyShape& poly = this->PolyShapes[this->PolyIndex[c]];
-  vertices = poly.FaceVertices.data() + poly.FaceOffsets[f];
-  return poly.FaceOffsets[f + 1] - poly.FaceOffsets[f];
-}
 
 //------------------------------------------------------------------------------
 int ConvexCells::NumberOfEdges(vtkIdType c) const

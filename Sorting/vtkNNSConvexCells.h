@@ -246,9 +246,26 @@ public:
   }
   const PointId* Points(vtkIdType c) const { return this->PointIds.data() + this->PointOffsets[c]; }
 
-  int NumberOfFaces(vtkIdType c) const;
-  /// Local vertex indices of face f of cell c; returns the count.
-  int FaceVertices(vtkIdType c, int f, const int*& vertices) const;
+  int NumberOfFaces(vtkIdType c) const
+  {
+    const CellShape* shape = this->Shape(c);
+    return shape ? shape->NumberOfFaces
+                 : static_cast<int>(this->PolyShapes[this->PolyIndex[c]].FaceOffsets.size()) - 1;
+  }
+  /// Local vertex indices of face f of cell c; returns the count.  (Inline: the sort's
+  /// per-frame pass over the shared faces calls it for each.)
+  int FaceVertices(vtkIdType c, int f, const int*& vertices) const
+  {
+    const CellShape* shape = this->Shape(c);
+    if (shape)
+    {
+      vertices = shape->FaceVertices + shape->FaceOffsets[f];
+      return shape->FaceOffsets[f + 1] - shape->FaceOffsets[f];
+    }
+    const PolyShape& poly = this->PolyShapes[this->PolyIndex[c]];
+    vertices = poly.FaceVertices.data() + poly.FaceOffsets[f];
+    return poly.FaceOffsets[f + 1] - poly.FaceOffsets[f];
+  }
   int NumberOfEdges(vtkIdType c) const;
   /// Local vertex indices (2) of edge e of cell c.
   const int* Edge(vtkIdType c, int e) const;

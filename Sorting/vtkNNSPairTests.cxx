@@ -414,7 +414,6 @@ void ScreenView::ClearCaches()
   this->HullSizes.clear();
   this->HullSizes.shrink_to_fit();
   this->HullSlots.clear();
-  this->HullSlots.shrink_to_fit();
   this->HullOffsets.clear();
   this->HullOffsets.shrink_to_fit();
   this->HullPoints.clear();

@@ -148,7 +148,9 @@ public:
     return this->FacingSignStore.data() + cells.PlaneIndex(c);
   }
 
-  /// Free the hulls and facing signs (GraphOrder does, so that they cost nothing between frames).
+  /// Free the hulls and facing signs (GraphOrder does, so that they cost little between
+  /// frames).  The cells' hull slots (4 bytes a cell) are emptied but keep their memory: made
+  /// again each frame, the large allocation cost its page faults every frame.
   void ClearCaches();
 
   const double* Point(vtkIdType id) const { return this->Screen.data() + 3 * id; }
