@@ -149,8 +149,10 @@ int main(int argc, char* argv[])
   std::printf("\n| mesh | cells | vtkCellCenterDepthSort s | EXACT s | EXACT ratio | ROUGH "
               "ratio | EXACT cycles | split | skipped |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  // flange-xl-whole: 60,018 cells, 423,727 tetrahedra once tetrahedralised (the size issue 10
+  // measured).
   std::vector<std::string> meshes = { "openfoam/flange-whole.vtu", "openfoam/flange-decomposed.vtu",
-    "gmsh/part-mixed.vtu", "gmsh/part-tetra.vtu" };
+    "gmsh/part-mixed.vtu", "gmsh/part-tetra.vtu", "openfoam/flange-xl-whole.vtu" };
   // More meshes, too large to commit (NNSVOLUME_BENCHMARK_MESHES: paths separated by ':',
   // e.g. the 0.44 million tetrahedra of Testing/Data/gmsh/make_meshes.py --large 0.035).
   if (const char* more = std::getenv("NNSVOLUME_BENCHMARK_MESHES"))
