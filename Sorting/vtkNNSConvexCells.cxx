@@ -906,6 +906,52 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
 }
 
 //------------------------------------------------------------------------------
+void ConvexCells::Centre(vtkDataSet* input, vtkIdType c, double centre[3]) const
+{
+  centre[0] = centre[1] = centre[2] = 0;
+  const int m = this->NumberOfPoints(c);
+  for (int k = 0; k < m; ++k)
+  {
+    double x[3];
+    input->GetPoint(this->Points(c)[k], x);
+    centre[0] += x[0] / m;
+    centre[1] += x[1] / m;
+    centre[2] += x[2] / m;
+  }
+}
+
+//------------------------------------------------------------------------------
+std::int8_t ConvexCells::OrientFace(vtkDataSet* input, const SharedFace& face) const
+{
+  const int* local;
+  const int n = this->FaceVertices(face.A, face.FaceOfA, local);
+  std::vector<std::array<double, 3>> p(n);
+  for (int k = 0; k < n; ++k)
+  {
+    input->GetPoint(this->Points(face.A)[local[k]], p[k].data());
+  }
+  double normal[3], centroid[3];
+  NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), n, normal, centroid);
+  // Which side of the face's plane a cell's centre lies on.
+  auto sideOf = [&](vtkIdType c)
+  {
+    double centre[3];
+    this->Centre(input, c, centre);
+    vtkMath::Subtract(centre, centroid, centre);
+    return vtkMath::Dot(normal, centre);
+  };
+  const double side = sideOf(face.A);
+  // B's centre too: where both lie on one side (an inverted cell folded over its neighbour)
+  // the face's plane does not separate them.
+  const double otherSide = sideOf(face.B);
+  if (!std::isfinite(side))
+  {
+    return 0;
+  }
+  return side < 0 && otherSide > 0 ? 1 : side > 0 && otherSide < 0 ? -1 : 0;
+}
+
+//------------------------------------------------------------------------------
 void ConvexCells::OrderSpatially(vtkDataSet* input)
 {
   const vtkIdType n = this->GetNumberOfCells();
@@ -915,19 +961,7 @@ void ConvexCells::OrderSpatially(vtkDataSet* input)
   }
   // The centres (the mean of the points; every kept cell's coordinates are finite) and
   // their box.
-  auto centre = [this, input](vtkIdType c, double x[3])
-  {
-    x[0] = x[1] = x[2] = 0;
-    const int m = this->NumberOfPoints(c);
-    for (int k = 0; k < m; ++k)
-    {
-      double y[3];
-      input->GetPoint(this->Points(c)[k], y);
-      x[0] += y[0] / m;
-      x[1] += y[1] / m;
-      x[2] += y[2] / m;
-    }
-  };
+  auto centre = [this, input](vtkIdType c, double x[3]) { this->Centre(input, c, x); };
   double low[3] = { Infinity, Infinity, Infinity }, high[3] = { -Infinity, -Infinity, -Infinity };
   for (vtkIdType c = 0; c < n; ++c)
   {
@@ -1101,43 +1135,8 @@ void ConvexCells::FindSharedFaces(vtkDataSet* input)
   std::vector<std::uint8_t> covered(numberOfCells, 0); // per cell: face f ordered by a kept face
   for (SharedFace& shared : this->SharedFaces)
   {
-    const int* local;
-    const int n = this->FaceVertices(shared.A, shared.FaceOfA, local);
-    std::vector<std::array<double, 3>> p(n);
-    for (int k = 0; k < n; ++k)
-    {
-      input->GetPoint(this->Points(shared.A)[local[k]], p[k].data());
-    }
-    double normal[3], centroid[3];
-    NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), n, normal, centroid);
-    // Which side of the face's plane a cell's centre (the mean of its points) lies on.
-    auto sideOf = [&](vtkIdType c)
-    {
-      double centre[3] = { 0, 0, 0 }, x[3];
-      const int m = this->NumberOfPoints(c);
-      for (int k = 0; k < m; ++k)
-      {
-        input->GetPoint(this->Points(c)[k], x);
-        centre[0] += x[0] / m;
-        centre[1] += x[1] / m;
-        centre[2] += x[2] / m;
-      }
-      vtkMath::Subtract(centre, centroid, centre);
-      return vtkMath::Dot(normal, centre);
-    };
-    const double side = sideOf(shared.A);
-    // B's centre too: where both lie on one side (an inverted cell folded over its
-    // neighbour) the face's plane does not separate them.
-    const double otherSide = sideOf(shared.B);
-    if (side < 0 && otherSide > 0)
-    {
-      shared.Sign = 1;
-    }
-    else if (side > 0 && otherSide < 0)
-    {
-      shared.Sign = -1;
-    }
-    if (shared.Sign == 0 || !std::isfinite(side))
+    shared.Sign = this->OrientFace(input, shared);
+    if (shared.Sign == 0)
     {
       this->FoldedPairs.emplace_back(std::min(shared.A, shared.B), std::max(shared.A, shared.B));
       folded.push_back(shared);
@@ -1195,15 +1194,8 @@ void ConvexCells::MatchSplitQuadrilaterals(vtkDataSet* input, std::vector<Shared
     {
       continue;
     }
-    double centre[3] = { 0, 0, 0 };
-    const int m = this->NumberOfPoints(c);
-    for (int k = 0; k < m; ++k)
-    {
-      double x[3];
-      input->GetPoint(this->Points(c)[k], x);
-      vtkMath::Add(centre, x, centre);
-    }
-    vtkMath::MultiplyScalar(centre, 1.0 / m);
+    double centre[3];
+    this->Centre(input, c, centre);
     for (int f = 0; f < std::min(this->NumberOfFaces(c), 7); ++f)
     {
       const int* local;
@@ -1266,46 +1258,35 @@ void ConvexCells::MatchSplitQuadrilaterals(vtkDataSet* input, std::vector<Shared
       }
     }
     std::sort(edges.begin(), edges.end());
-    for (size_t i = 0; i < edges.size();)
-    {
-      size_t j = i + 1;
-      while (j < edges.size() && edges[j].Low == edges[i].Low && edges[j].High == edges[i].High)
+    ForEachPairOnAnEdge(edges,
+      [&](size_t a, size_t b)
       {
-        ++j;
-      }
-      for (size_t a = i; a < j; ++a)
-      {
-        for (size_t b = a + 1; b < j; ++b)
+        const Triangle& ta = triangles[edges[a].T];
+        const Triangle& tb = triangles[edges[b].T];
+        const PointId ra = ta.Ids[edges[a].Opposite], rb = tb.Ids[edges[b].Opposite];
+        if (ra == rb || vtkMath::Dot(ta.Normal, tb.Normal) < QuadrilateralCosine)
         {
-          const Triangle& ta = triangles[edges[a].T];
-          const Triangle& tb = triangles[edges[b].T];
-          const PointId ra = ta.Ids[edges[a].Opposite], rb = tb.Ids[edges[b].Opposite];
-          if (ra == rb || vtkMath::Dot(ta.Normal, tb.Normal) < QuadrilateralCosine)
-          {
-            continue;
-          }
-          double p[3], q[3], x[3], y[3], e[3], u[3], v[3], cu[3], cv[3];
-          input->GetPoint(edges[a].Low, p);
-          input->GetPoint(edges[a].High, q);
-          input->GetPoint(ra, x);
-          input->GetPoint(rb, y);
-          vtkMath::Subtract(q, p, e);
-          vtkMath::Subtract(x, p, u);
-          vtkMath::Subtract(y, p, v);
-          vtkMath::Cross(e, u, cu);
-          vtkMath::Cross(e, v, cv);
-          if (vtkMath::Dot(cu, cv) >= 0)
-          {
-            continue; // the triangles fold onto each other: not a quadrilateral
-          }
-          Side side{ { edges[a].Low, edges[a].High, ra, rb }, { edges[a].Low, edges[a].High },
-            { edges[a].T, edges[b].T } };
-          std::sort(side.Quad.begin(), side.Quad.end());
-          sides.push_back(side);
+          return;
         }
-      }
-      i = j;
-    }
+        double p[3], q[3], x[3], y[3], e[3], u[3], v[3], cu[3], cv[3];
+        input->GetPoint(edges[a].Low, p);
+        input->GetPoint(edges[a].High, q);
+        input->GetPoint(ra, x);
+        input->GetPoint(rb, y);
+        vtkMath::Subtract(q, p, e);
+        vtkMath::Subtract(x, p, u);
+        vtkMath::Subtract(y, p, v);
+        vtkMath::Cross(e, u, cu);
+        vtkMath::Cross(e, v, cv);
+        if (vtkMath::Dot(cu, cv) >= 0)
+        {
+          return; // the triangles fold onto each other: not a quadrilateral
+        }
+        Side side{ { edges[a].Low, edges[a].High, ra, rb }, { edges[a].Low, edges[a].High },
+          { edges[a].T, edges[b].T } };
+        std::sort(side.Quad.begin(), side.Quad.end());
+        sides.push_back(side);
+      });
   }
   std::sort(
     sides.begin(), sides.end(), [](const Side& x, const Side& y) { return x.Quad < y.Quad; });
@@ -1383,31 +1364,7 @@ void ConvexCells::MatchSplitQuadrilaterals(vtkDataSet* input, std::vector<Shared
     bool separated = !faces.empty();
     for (SharedFace& face : faces)
     {
-      double normal[3], centroid[3];
-      std::vector<std::array<double, 3>> p(3);
-      const int* local;
-      this->FaceVertices(face.A, face.FaceOfA, local);
-      for (int k = 0; k < 3; ++k)
-      {
-        input->GetPoint(this->Points(face.A)[local[k]], p[k].data());
-      }
-      NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), 3, normal, centroid);
-      auto side = [&](std::int32_t c)
-      {
-        double centre[3] = { 0, 0, 0 }, x[3];
-        const int m = this->NumberOfPoints(c);
-        for (int k = 0; k < m; ++k)
-        {
-          input->GetPoint(this->Points(c)[k], x);
-          vtkMath::Add(centre, x, centre);
-        }
-        vtkMath::MultiplyScalar(centre, 1.0 / m);
-        vtkMath::Subtract(centre, centroid, centre);
-        return vtkMath::Dot(normal, centre);
-      };
-      // As FindSharedFaces orients a shared face: Sign +1 when the normal points out of A.
-      const double sideA = side(face.A), sideB = side(face.B);
-      face.Sign = sideA < 0 && sideB > 0 ? 1 : sideA > 0 && sideB < 0 ? -1 : 0;
+      face.Sign = this->OrientFace(input, face);
       separated = separated && face.Sign != 0;
     }
     if (!separated)

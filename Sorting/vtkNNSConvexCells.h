@@ -322,6 +322,12 @@ private:
   /// from cell to neighbouring cell, and meshes often come numbered in no spatial order
   /// (gmsh's are close to random).  The order then leaves cell indices at InputId().
   void OrderSpatially(vtkDataSet* input);
+  /// The mean of cell c's points.
+  void Centre(vtkDataSet* input, vtkIdType c, double centre[3]) const;
+  /// A shared face's Sign: +1 when the Newell normal of A's vertex order points out of A
+  /// (A's centre behind the face's plane, B's in front), -1 the other way, 0 when the plane
+  /// does not separate the two centres (a cell folded over the other) or has no area.
+  std::int8_t OrientFace(vtkDataSet* input, const SharedFace& face) const;
   void FindSharedFaces(vtkDataSet* input);
   /// Quadrilaterals that the cells on their two sides split into triangles along different
   /// diagonals (vtkDataSetTriangleFilter does this to neighbouring hexahedra): their
@@ -388,6 +394,32 @@ private:
   std::vector<T> Heap;
   T* Data = this->Stack;
 };
+
+/**
+ * For records sorted by their edge (members Low and High, the edge's two point ids) first:
+ * visit(a, b) for each two records a < b (indices) on one edge -- the faces around it.
+ */
+template <typename Record, typename Visit>
+void ForEachPairOnAnEdge(const std::vector<Record>& records, Visit&& visit)
+{
+  for (size_t i = 0; i < records.size();)
+  {
+    size_t j = i + 1;
+    while (
+      j < records.size() && records[j].Low == records[i].Low && records[j].High == records[i].High)
+    {
+      ++j;
+    }
+    for (size_t a = i; a < j; ++a)
+    {
+      for (size_t b = a + 1; b < j; ++b)
+      {
+        visit(a, b);
+      }
+    }
+    i = j;
+  }
+}
 
 /**
  * Newell's method (section "Non-planar Faces"): the area-weighted normal of the polygon of

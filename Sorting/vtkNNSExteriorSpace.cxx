@@ -987,28 +987,17 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
         }
       });
     std::sort(edges.begin(), edges.end());
-    for (size_t i = 0; i < edges.size();)
-    {
-      size_t j = i + 1;
-      while (j < edges.size() && edges[j].Low == edges[i].Low && edges[j].High == edges[i].High)
+    ForEachPairOnAnEdge(edges,
+      [&](size_t a, size_t b)
       {
-        ++j;
-      }
-      for (size_t a = i; a < j; ++a)
-      {
-        for (size_t b = a + 1; b < j; ++b)
+        if (edges[a].Cell != edges[b].Cell &&
+          vtkMath::Dot(cells.Planes(edges[a].Cell)[edges[a].Face].N,
+            cells.Planes(edges[b].Cell)[edges[b].Face].N) < -0.5)
         {
-          if (edges[a].Cell != edges[b].Cell &&
-            vtkMath::Dot(cells.Planes(edges[a].Cell)[edges[a].Face].N,
-              cells.Planes(edges[b].Cell)[edges[b].Face].N) < -0.5)
-          {
-            this->TestedPairs.emplace_back(edges[a].Cell, edges[b].Cell);
-            ++this->FacingPairs;
-          }
+          this->TestedPairs.emplace_back(edges[a].Cell, edges[b].Cell);
+          ++this->FacingPairs;
         }
-      }
-      i = j;
-    }
+      });
   }
   {
     // Face neighbours are ordered by their shared face already.
