@@ -413,12 +413,12 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
   while (head != end)
   {
     const vtkIdType p = head;
-    const double pFront = view.Extents[p].Z[0];
+    const double pFront = view.GetExtent(p).Z[0];
     vtkIdType failed = end;
     passedNow.clear();
     for (vtkIdType q = next[p]; q != end; q = next[q])
     {
-      const double qRear = view.Extents[q].Z[1];
+      const double qRear = view.GetExtent(q).Z[1];
       if (!(qRear > pFront))
       {
         if (moved[q])
@@ -461,7 +461,7 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
       ++statistics.CyclesBroken;
       statistics.CycleCells.insert(statistics.CycleCells.end(), tags.begin(), tags.end());
       statistics.CycleCells.push_back(p);
-      const vtkIdType first = view.Extents[q].Z[0] > pFront ? q : p;
+      const vtkIdType first = view.GetExtent(q).Z[0] > pFront ? q : p;
       unlink(first);
       result.push_back(first);
       clearTags();
@@ -528,7 +528,25 @@ size_t SharedFaceDirections(
         }
         double normal[3], centroid[3];
         const int* local;
-        if (cells.FaceVertices(shared[i].A, shared[i].FaceOfA, local) == 3)
+        const int nv = cells.FaceVertices(shared[i].A, shared[i].FaceOfA, local);
+        if (nv == 3 && !view.AnyBehindEye)
+        {
+          // A triangle in front of the eye: which way it turns on screen.
+          const auto* ids = cells.Points(shared[i].A);
+          const double* a = view.Point(ids[local[0]]);
+          const double* b = view.Point(ids[local[1]]);
+          const double* c = view.Point(ids[local[2]]);
+          const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
+          const double turn = (ux * vy - uy * vx) * (shared[i].Sign * view.ScreenTurn);
+          const double size =
+            std::max(std::max(std::abs(ux), std::abs(uy)), std::max(std::abs(vx), std::abs(vy)));
+          if (std::abs(turn) > 1e-12 * size * size)
+          {
+            direction[i] = turn > 0 ? 1 : -1;
+          }
+          continue;
+        }
+        if (nv == 3)
         {
           // A triangle is flat: its normal by one cross product, through a vertex.
           const auto* ids = cells.Points(shared[i].A);
@@ -612,7 +630,7 @@ void CollectBoundaryFaces(const ConvexCells& cells, const ScreenView& view,
     boundaryCells.push_back(static_cast<std::int32_t>(c));
     const size_t firstFace = faces.size();
     const FacePlane* planes = cells.Planes(c);
-    bool behind = view.Extents[c].BehindEye;
+    bool behind = view.GetExtent(c).BehindEye;
     for (int f = 0; f < cells.NumberOfFaces(c); ++f)
     {
       if (!cells.IsBoundaryFace(c, f))
@@ -967,7 +985,7 @@ std::vector<Edge> MakeEdges(const ConvexCells& cells, const ScreenView& view,
     }
     const std::int32_t a = pairs[k].first, b = pairs[k].second;
     edges.push_back(verdict[k] > 0 ? Edge(a, b) : Edge(b, a));
-    if (view.Extents[a].BehindEye || view.Extents[b].BehindEye)
+    if (view.GetExtent(a).BehindEye || view.GetExtent(b).BehindEye)
     {
       uncertain.push_back(edges.back());
     }
@@ -1272,7 +1290,6 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   // The tested components: their cells' own relations and the pair tests.
   // The pairs of all tested components found and tested at once (one parallel pass, not
   // one per component), each kept when both cells are in one component.
-  std::vector<std::uint8_t> needed(n, 0);
   std::vector<std::int32_t> componentOf(n, -1); // the tested component a cell is in
   std::vector<std::int32_t> testedCells;
   for (size_t k = 0; k < components.size(); ++k)
@@ -1283,16 +1300,18 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     }
     for (std::int32_t c : kept[k])
     {
-      needed[c] = cells.IsBoundary(c) && cells.HasPlanes(c);
       componentOf[c] = static_cast<std::int32_t>(k);
       testedCells.push_back(c);
     }
   }
-  view.ComputeExtents(cells, &needed);
-  view.ComputeHulls(cells, needed);
-  view.ComputeFacingSigns(cells, needed);
-  std::vector<std::uint8_t>().swap(needed);
   std::sort(testedCells.begin(), testedCells.end());
+  std::vector<std::int32_t> compared; // the boundary cells among them
+  std::copy_if(testedCells.begin(), testedCells.end(), std::back_inserter(compared),
+    [&cells](std::int32_t c) { return cells.IsBoundary(c) && cells.HasPlanes(c); });
+  view.ComputeExtents(cells, &compared);
+  view.ComputeHulls(cells);
+  view.ComputeFacingSigns(cells);
+  std::vector<std::int32_t>().swap(compared);
   // (A pair the exterior space has the tests decide already is not tested again.)
   std::vector<CellPair> pairs = OverlappingBoundaryPairs(cells, view, &testedCells);
   pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
@@ -1364,14 +1383,15 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   std::vector<std::int8_t> verdict;
   if (!pairs.empty())
   {
-    std::vector<std::uint8_t> only(n, 0);
-    for (std::int32_t c : tested)
-    {
-      only[c] = cells.HasPlanes(c);
-    }
-    view.ComputeExtents(cells, &only);
-    view.ComputeHulls(cells, only);
-    view.ComputeFacingSigns(cells, only);
+    std::vector<std::int32_t> compared;
+    std::copy_if(tested.begin(), tested.end(), std::back_inserter(compared),
+      [&cells](std::int32_t c) { return cells.HasPlanes(c); });
+    view.ComputeExtents(cells, &compared);
+    timer.Mark("pair-extents");
+    view.ComputeHulls(cells);
+    timer.Mark("pair-hulls");
+    view.ComputeFacingSigns(cells);
+    timer.Mark("pair-signs");
     verdict = TestPairs(cells, view, pairs, statistics.Pairs);
     view.ClearCaches();
   }
@@ -1496,7 +1516,17 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     return;
   }
   PhaseTimer timer;
-  view.ComputeExtents(cells, &cells.GetBoundaryFlags());
+  {
+    std::vector<std::int32_t> boundary;
+    for (vtkIdType c = 0; c < cells.GetNumberOfCells(); ++c)
+    {
+      if (cells.IsBoundary(c))
+      {
+        boundary.push_back(static_cast<std::int32_t>(c));
+      }
+    }
+    view.ComputeExtents(cells, &boundary);
+  }
   timer.Mark("extents");
   std::vector<std::int8_t> direction;
   const size_t faceEdges = SharedFaceDirections(cells, view, direction);
@@ -1506,8 +1536,8 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   PairSearch search;
   std::vector<CellPair> pairs = OverlappingBoundaryPairs(cells, view, nullptr, &timer, &search);
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
-  view.ComputeHulls(cells, cells.GetBoundaryFlags());
-  view.ComputeFacingSigns(cells, cells.GetBoundaryFlags());
+  view.ComputeHulls(cells);
+  view.ComputeFacingSigns(cells);
   timer.Mark("hulls");
 
   std::vector<std::int8_t> verdict = TestPairs(cells, view, pairs, statistics.Pairs);

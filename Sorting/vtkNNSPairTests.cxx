@@ -242,8 +242,8 @@ bool OverlapCentroid(
     cx += (p[0] + q[0]) * cross;
     cy += (p[1] + q[1]) * cross;
   }
-  const ScreenView::Extent& ea = view.Extents[a];
-  const ScreenView::Extent& eb = view.Extents[b];
+  const ScreenView::Extent& ea = view.GetExtent(a);
+  const ScreenView::Extent& eb = view.GetExtent(b);
   const double size =
     std::max({ ea.X[1] - ea.X[0], ea.Y[1] - ea.Y[0], eb.X[1] - eb.X[0], eb.Y[1] - eb.Y[0] });
   if (!(area > 1e-12 * size * size))
@@ -278,8 +278,7 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
     this->Direction[k] = direction[k];
   }
 
-  this->HullSlots.clear();
-  this->FacingSignStore.clear();
+  this->ForgetCaches();
   const vtkIdType n = input->GetNumberOfPoints();
   this->Model = this->Points.Read(input);
 
@@ -321,23 +320,77 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
       }
     });
   this->AnyBehindEye = behind.load();
+
+  // How a triangle's turn on screen tells the side of its plane the eye is on: project one
+  // triangle in front of the eye, whose side is known, as the points were.
+  double a[3], u[3], v[3], d[3] = { this->Direction[0], this->Direction[1], this->Direction[2] };
+  vtkMath::Normalize(d);
+  vtkMath::Perpendiculars(d, u, v, 0);
+  const double scale = std::max(1.0, vtkMath::Norm(this->Eye));
+  double probe[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    a[k] = this->Eye[k] + scale * d[k];
+    probe[0][k] = a[k];
+    probe[1][k] = a[k] + scale * u[k];
+    probe[2][k] = a[k] + scale * v[k];
+  }
+  double screen[3][2];
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* p = probe[i];
+    const double x = m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3];
+    const double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
+    const double w = parallel ? 1.0 : m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
+    screen[i][0] = x / w;
+    screen[i][1] = y / w;
+  }
+  const double turn = (screen[1][0] - screen[0][0]) * (screen[2][1] - screen[0][1]) -
+    (screen[1][1] - screen[0][1]) * (screen[2][0] - screen[0][0]);
+  double normal[3];
+  vtkMath::Cross(u, v, normal); // the probe's normal; the eye is on the side -d of it
+  const double facing = -vtkMath::Dot(normal, d);
+  this->ScreenTurn = (turn > 0) == (facing > 0) ? 1 : -1;
 }
 
 //------------------------------------------------------------------------------
-void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std::uint8_t>* needed)
+void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std::int32_t>* list)
 {
+  this->ForgetCaches();
   const vtkIdType n = cells.GetNumberOfCells();
-  this->Extents.resize(n);
-  vtkSMPTools::For(0, n,
+  if (!list)
+  {
+    this->Slots.clear();
+    this->Listed.clear();
+  }
+  else
+  {
+    if (static_cast<vtkIdType>(this->Slots.size()) != n)
+    {
+      this->Slots.assign(n, -1);
+    }
+    else
+    {
+      for (std::int32_t c : this->Listed)
+      {
+        this->Slots[c] = -1;
+      }
+    }
+    this->Listed = *list;
+    for (size_t i = 0; i < this->Listed.size(); ++i)
+    {
+      this->Slots[this->Listed[i]] = static_cast<std::int32_t>(i);
+    }
+  }
+  const vtkIdType slots = list ? static_cast<vtkIdType>(list->size()) : n;
+  this->Extents.resize(slots);
+  vtkSMPTools::For(0, slots,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType c = begin; c < end; ++c)
+      for (vtkIdType slot = begin; slot < end; ++slot)
       {
-        if (needed && !(*needed)[c])
-        {
-          continue;
-        }
-        Extent& e = this->Extents[c];
+        const vtkIdType c = list ? (*list)[slot] : slot;
+        Extent& e = this->Extents[slot];
         e = Extent();
         const ConvexCells::PointId* ids = cells.Points(c);
         for (int i = 0; i < cells.NumberOfPoints(c); ++i)
@@ -349,56 +402,56 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
 }
 
 //------------------------------------------------------------------------------
-void ScreenView::ComputeHulls(const ConvexCells& cells, const std::vector<std::uint8_t>& needed)
+void ScreenView::ComputeHulls(const ConvexCells& cells)
 {
-  const vtkIdType n = cells.GetNumberOfCells();
-  this->HullSlots.assign(n, -1);
-  this->HullSizes.clear();
-  this->HullOffsets.clear();
+  const vtkIdType slots = static_cast<vtkIdType>(this->Extents.size());
+  this->HullSizes.resize(slots);
+  this->HullOffsets.resize(slots);
   vtkIdType total = 0;
-  for (vtkIdType c = 0; c < n; ++c)
+  for (vtkIdType slot = 0; slot < slots; ++slot)
   {
-    if (needed[c])
-    {
-      this->HullSlots[c] = static_cast<std::int32_t>(this->HullOffsets.size());
-      this->HullOffsets.push_back(total);
-      total += 2 * HullRoom(cells.NumberOfPoints(c));
-    }
+    const vtkIdType c = this->Listed.empty() ? slot : this->Listed[slot];
+    this->HullOffsets[slot] = total;
+    total += 2 * HullRoom(cells.NumberOfPoints(c));
   }
-  this->HullSizes.resize(this->HullOffsets.size());
   this->HullPoints.resize(total);
-  vtkSMPTools::For(0, n,
+  vtkSMPTools::For(0, slots,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType c = begin; c < end; ++c)
+      for (vtkIdType slot = begin; slot < end; ++slot)
       {
-        const std::int32_t slot = this->HullSlots[c];
-        if (slot >= 0)
-        {
-          this->HullSizes[slot] = nnsvolume::Hull(cells, *this, c,
-            reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]));
-        }
+        const vtkIdType c = this->Listed.empty() ? slot : this->Listed[slot];
+        this->HullSizes[slot] = nnsvolume::Hull(cells, *this, c,
+          reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]));
       }
     });
 }
 
 //------------------------------------------------------------------------------
-void ScreenView::ComputeFacingSigns(
-  const ConvexCells& cells, const std::vector<std::uint8_t>& needed)
+void ScreenView::ComputeFacingSigns(const ConvexCells& cells)
 {
-  const vtkIdType n = cells.GetNumberOfCells();
-  this->FacingSignStore.assign(std::max<vtkIdType>(cells.GetNumberOfPlanes(), 1), NoSign);
-  vtkSMPTools::For(0, n,
+  const vtkIdType slots = static_cast<vtkIdType>(this->Extents.size());
+  this->SignOffsets.resize(slots);
+  std::int32_t total = 0;
+  for (vtkIdType slot = 0; slot < slots; ++slot)
+  {
+    const vtkIdType c = this->Listed.empty() ? slot : this->Listed[slot];
+    this->SignOffsets[slot] = cells.HasPlanes(c) ? total : -1;
+    total += cells.HasPlanes(c) ? cells.NumberOfFaces(c) : 0;
+  }
+  this->SignStore.resize(total);
+  vtkSMPTools::For(0, slots,
     [&](vtkIdType begin, vtkIdType end)
     {
-      for (vtkIdType c = begin; c < end; ++c)
+      for (vtkIdType slot = begin; slot < end; ++slot)
       {
-        if (!needed[c] || !cells.HasPlanes(c))
+        if (this->SignOffsets[slot] < 0)
         {
           continue;
         }
+        const vtkIdType c = this->Listed.empty() ? slot : this->Listed[slot];
         const FacePlane* planes = cells.Planes(c);
-        std::int8_t* signs = this->FacingSignStore.data() + cells.PlaneIndex(c);
+        std::int8_t* signs = this->SignStore.data() + this->SignOffsets[slot];
         for (int f = 0; f < cells.NumberOfFaces(c); ++f)
         {
           const double facing = this->Facing(planes[f]);
@@ -409,17 +462,32 @@ void ScreenView::ComputeFacingSigns(
 }
 
 //------------------------------------------------------------------------------
-void ScreenView::ClearCaches()
+void ScreenView::ForgetCaches()
 {
   this->HullSizes.clear();
-  this->HullSizes.shrink_to_fit();
-  this->HullSlots.clear();
   this->HullOffsets.clear();
+  this->SignOffsets.clear();
+}
+
+//------------------------------------------------------------------------------
+void ScreenView::ClearCaches()
+{
+  this->ForgetCaches();
+  this->HullSizes.shrink_to_fit();
   this->HullOffsets.shrink_to_fit();
   this->HullPoints.clear();
   this->HullPoints.shrink_to_fit();
-  this->FacingSignStore.clear();
-  this->FacingSignStore.shrink_to_fit();
+  this->SignOffsets.shrink_to_fit();
+  this->SignStore.clear();
+  this->SignStore.shrink_to_fit();
+}
+
+//------------------------------------------------------------------------------
+size_t ScreenView::GetMemorySize() const
+{
+  return this->Screen.capacity() * sizeof(double) + this->Points.GetCopySize() +
+    this->Extents.capacity() * sizeof(Extent) +
+    (this->Slots.capacity() + this->Listed.capacity()) * sizeof(std::int32_t);
 }
 
 //------------------------------------------------------------------------------
@@ -444,7 +512,7 @@ bool SeparatedByFace(const ConvexCells& cells, const ScreenView& view, vtkIdType
   const int faces = cells.NumberOfFaces(owner);
   const ConvexCells::PointId* ids = cells.Points(other);
   const int n = cells.NumberOfPoints(other);
-  const std::int8_t* signs = view.FacingSigns(cells, owner);
+  const std::int8_t* signs = view.FacingSigns(owner);
   for (int f = 0; f < faces; ++f)
   {
     const FacePlane& plane = planes[f];
@@ -595,8 +663,8 @@ bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view, vtkIdType p
 {
   PairStatistics local;
   PairStatistics& s = statistics ? *statistics : local;
-  const ScreenView::Extent& ep = view.Extents[p];
-  const ScreenView::Extent& eq = view.Extents[q];
+  const ScreenView::Extent& ep = view.GetExtent(p);
+  const ScreenView::Extent& eq = view.GetExtent(q);
   const bool screen = !ep.BehindEye && !eq.BehindEye;
   ++s.Reached[0];
   if (screen && Disjoint(ep.X, eq.X))
@@ -654,8 +722,8 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
 {
   PairStatistics local;
   PairStatistics& s = statistics ? *statistics : local;
-  const ScreenView::Extent& ea = view.Extents[a];
-  const ScreenView::Extent& eb = view.Extents[b];
+  const ScreenView::Extent& ea = view.GetExtent(a);
+  const ScreenView::Extent& eb = view.GetExtent(b);
   const bool screen = !ea.BehindEye && !eb.BehindEye;
   ++s.Reached[0];
   if (screen && Disjoint(ea.X, eb.X))

@@ -76,11 +76,19 @@ public:
   /// Stage 1: take every point of input to screen space for camera and model transform.
   void Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* model);
 
-  /// Screen extents of the cells (all when needed is empty, else those flagged).
-  void ComputeExtents(const ConvexCells& cells, const std::vector<std::uint8_t>* needed);
+  /**
+   * Screen extents of every cell (no list), or of the listed cells only: each listed cell's
+   * per-view data -- its extent, and the hulls and facing signs made after -- then lies at
+   * its place in the list (its slot), so that the data of a few thousand cells scattered
+   * through a large mesh lies together in memory.  Forgets the hulls and facing signs.
+   */
+  void ComputeExtents(const ConvexCells& cells, const std::vector<std::int32_t>* list);
 
   bool Parallel = false;
-  bool AnyBehindEye = false;          // has any point Z = -infinity (on or behind the eye plane)?
+  bool AnyBehindEye = false; // has any point Z = -infinity (on or behind the eye plane)?
+  /// +1 when a triangle turning counterclockwise on screen has the eye on the side its
+  /// right-handed normal points to, -1 when on the other side (a mirroring transform).
+  int ScreenTurn = 1;
   double Eye[3] = { 0, 0, 0 };        // perspective: the eye in model coordinates
   double Direction[3] = { 0, 0, -1 }; // parallel: the direction of projection, model coords
   std::vector<double> Screen;         // 3 per point: x, y, Z
@@ -111,46 +119,56 @@ public:
       this->Z[1] = std::max(this->Z[1], p[2]);
     }
   };
-  std::vector<Extent> Extents; // per cell, filled by ComputeExtents
+  /// Cell c's screen extent, made by ComputeExtents (empty for a cell it did not list).
+  const Extent& GetExtent(vtkIdType c) const
+  {
+    if (this->Slots.empty())
+    {
+      return this->Extents[c];
+    }
+    const std::int32_t slot = this->Slots[c];
+    return slot >= 0 ? this->Extents[slot] : this->NoExtent;
+  }
 
   /**
-   * The convex hulls of the projections of the cells flagged in `needed`, made once per view
-   * (in parallel, each cell's to its own slot) so that the pair tests, which meet a cell in
-   * many pairs, do not make one per pair.  Transform() and ClearCaches() forget them.
+   * The convex hulls of the projections of the cells ComputeExtents made extents for, made
+   * once per view (in parallel, each cell's in its slot) so that the pair tests, which meet
+   * a cell in many pairs, do not make one per pair.  Transform(), ComputeExtents() and
+   * ClearCaches() forget them.
    */
-  void ComputeHulls(const ConvexCells& cells, const std::vector<std::uint8_t>& needed);
+  void ComputeHulls(const ConvexCells& cells);
   /// Cell c's hull (counterclockwise, HullSize(c) points of 2 doubles), or nullptr if none.
   const double (*Hull(vtkIdType c) const)[2]
   {
-    if (this->HullSlots.empty() || this->HullSlots[c] < 0)
+    const std::int32_t slot = this->HullOffsets.empty() ? -1 : this->Slot(c);
+    if (slot < 0)
     {
       return nullptr;
     }
-    return reinterpret_cast<const double(*)[2]>(
-      this->HullPoints.data() + this->HullOffsets[this->HullSlots[c]]);
+    return reinterpret_cast<const double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]);
   }
-  int HullSize(vtkIdType c) const { return this->HullSizes[this->HullSlots[c]]; }
+  int HullSize(vtkIdType c) const { return this->HullSizes[this->Slot(c)]; }
 
   /**
-   * The sign of Facing() of every face plane of the cells flagged in `needed` (which must
-   * have planes), made once per view for the pair tests.  Transform() and ClearCaches()
-   * forget them.
+   * The sign of Facing() of every face plane of the cells ComputeExtents made extents for
+   * and that have planes, made once per view for the pair tests.  Transform(),
+   * ComputeExtents() and ClearCaches() forget them.
    */
-  void ComputeFacingSigns(const ConvexCells& cells, const std::vector<std::uint8_t>& needed);
+  void ComputeFacingSigns(const ConvexCells& cells);
   /// Cell c's facing signs (+1, -1, 0: edge-on or not a number), or nullptr if none.
-  const std::int8_t* FacingSigns(const ConvexCells& cells, vtkIdType c) const
+  const std::int8_t* FacingSigns(vtkIdType c) const
   {
-    if (this->FacingSignStore.empty() || !cells.HasPlanes(c) ||
-      this->FacingSignStore[cells.PlaneIndex(c)] == NoSign)
+    const std::int32_t slot = this->SignOffsets.empty() ? -1 : this->Slot(c);
+    if (slot < 0 || this->SignOffsets[slot] < 0)
     {
       return nullptr;
     }
-    return this->FacingSignStore.data() + cells.PlaneIndex(c);
+    return this->SignStore.data() + this->SignOffsets[slot];
   }
 
   /// Free the hulls and facing signs (GraphOrder does, so that they cost little between
-  /// frames).  The cells' hull slots (4 bytes a cell) are emptied but keep their memory: made
-  /// again each frame, the large allocation cost its page faults every frame.
+  /// frames).  The extents and slots keep their memory: made again each frame, a large
+  /// allocation cost its page faults every frame.
   void ClearCaches();
 
   const double* Point(vtkIdType id) const { return this->Screen.data() + 3 * id; }
@@ -159,14 +177,26 @@ public:
   /// Facing of a plane: > 0 front-facing (eye on its outer side), < 0 back-facing.
   double Facing(const FacePlane& plane) const;
 
+  /// Bytes held between frames, for the memory benchmark.
+  size_t GetMemorySize() const;
+
 private:
-  std::vector<std::int32_t> HullSlots; // per cell: its hull's slot, -1: none; empty: none made
-  std::vector<int> HullSizes;          // per slot
-  std::vector<vtkIdType> HullOffsets;  // per slot: first double of its hull in HullPoints
+  /// Cell c's slot: c itself when every cell has one, -1 when c was not listed.
+  std::int32_t Slot(vtkIdType c) const
+  {
+    return this->Slots.empty() ? static_cast<std::int32_t>(c) : this->Slots[c];
+  }
+  void ForgetCaches();
+
+  std::vector<Extent> Extents;        // per slot
+  std::vector<std::int32_t> Slots;    // per cell: its slot, -1: none; empty: every cell its own
+  std::vector<std::int32_t> Listed;   // per slot: its cell (empty: every cell its own)
+  Extent NoExtent;                    // the extent of a cell not listed
+  std::vector<int> HullSizes;         // per slot
+  std::vector<vtkIdType> HullOffsets; // per slot: first double of its hull in HullPoints
   std::vector<double> HullPoints;
-  // Per plane (ConvexCells::PlaneIndex); a cell's first NoSign: not made; empty: none made.
-  static constexpr std::int8_t NoSign = 2;
-  std::vector<std::int8_t> FacingSignStore;
+  std::vector<std::int32_t> SignOffsets; // per slot: first sign in SignStore, -1: no planes
+  std::vector<std::int8_t> SignStore;
 };
 
 /// The answer of an exact comparison of two cells.

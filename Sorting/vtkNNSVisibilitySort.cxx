@@ -192,9 +192,7 @@ size_t vtkNNSVisibilitySort::GetMemorySize() const
 {
   const vtkInternals& internals = *this->Internals;
   return internals.Cells.GetMemorySize() + internals.Exterior.GetMemorySize() +
-    internals.View.Screen.capacity() * sizeof(double) + internals.View.Points.GetCopySize() +
-    internals.View.Extents.capacity() * sizeof(nnsvolume::ScreenView::Extent) +
-    internals.Order.capacity() * sizeof(vtkIdType) +
+    internals.View.GetMemorySize() + internals.Order.capacity() * sizeof(vtkIdType) +
     internals.Statistics.CycleCells.capacity() * sizeof(vtkIdType);
 }
 
