@@ -288,6 +288,38 @@ TEST(ExactSort, HonoursTheModelTransform)
   EXPECT_EQ(violations, 0);
 }
 
+// A mirroring model transform turns every projected face the other way round on screen: the
+// shared faces, oriented by that turn, must still order their cells (ScreenView::ScreenTurn).
+TEST(ExactSort, HonoursAMirroringModelTransform)
+{
+  auto grid = nnsscenes::FaceConnectedGrid(VTK_TETRA, 5);
+  for (bool parallel : { false, true })
+  {
+    vtkNew<vtkTransform> model;
+    model->Scale(-1, 1, 1);
+    model->RotateY(30);
+    vtkNew<vtkNNSVisibilitySort> exact;
+    exact->SetModelTransform(model->GetMatrix());
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(2, -30, 12);
+    camera->SetFocalPoint(0.5, 0.5, 0.5);
+    camera->SetViewUp(0, 0, 1);
+    camera->SetParallelProjection(parallel);
+    camera->SetClippingRange(1, 100);
+    long long violations = 0;
+    for (int k = 0; k < 6; ++k)
+    {
+      camera->Azimuth(60);
+      camera->Elevation(10);
+      camera->OrthogonalizeViewUp();
+      violations += nnsoracle::CountViolations(
+        grid, camera, model->GetMatrix(), Traverse(exact, grid, camera), 64, 64)
+                      .Violations;
+    }
+    EXPECT_EQ(violations, 0) << (parallel ? "parallel" : "perspective");
+  }
+}
+
 // The paper's Figure 4: three sticks, each over one and under the other.  No order is right;
 // the sort ends, reports one cycle of the three sticks, and draws exactly one pair wrong.
 TEST(ExactSort, Figure4CycleOfThreeSticks)
