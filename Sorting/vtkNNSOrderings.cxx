@@ -15,6 +15,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <queue>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -482,6 +483,95 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
 }
 
 //------------------------------------------------------------------------------
+//------------------------------------------------------------------------------
+void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
+  const std::vector<std::int32_t>& kept,
+  const std::vector<std::pair<std::int32_t, std::int32_t>>& edges, std::vector<vtkIdType>& out,
+  OrderingStatistics& statistics)
+{
+  const auto m = static_cast<vtkIdType>(kept.size());
+  Predecessors relation;
+  relation.Build(m, edges);
+  ComponentWalker walker(m);
+  std::vector<std::int32_t> roots(m);
+  std::iota(roots.begin(), roots.end(), 0);
+  std::vector<std::vector<std::int32_t>> parts;
+  walker.Walk(relation, roots, nullptr, 0,
+    [&parts](const std::vector<std::int32_t>& part) { parts.push_back(part); });
+  // The parts' relation (successors, in compressed rows) and each part's depth key: the
+  // farthest centre (screen Z grows away from the eye) of its cells.
+  std::vector<std::int32_t> partOf(m);
+  std::vector<double> key(parts.size(), -Infinity);
+  for (size_t p = 0; p < parts.size(); ++p)
+  {
+    for (std::int32_t v : parts[p])
+    {
+      partOf[v] = static_cast<std::int32_t>(p);
+      const vtkIdType c = kept[v];
+      const ConvexCells::PointId* ids = cells.Points(c);
+      double z = 0;
+      for (int i = 0; i < cells.NumberOfPoints(c); ++i)
+      {
+        z += view.Point(ids[i])[2] / cells.NumberOfPoints(c);
+      }
+      if (z > key[p]) // (a NaN never wins)
+      {
+        key[p] = z;
+      }
+    }
+  }
+  std::vector<std::pair<std::int32_t, std::int32_t>> between;
+  for (const auto& e : edges)
+  {
+    if (partOf[e.first] != partOf[e.second])
+    {
+      between.emplace_back(partOf[e.second], partOf[e.first]); // reversed: successors
+    }
+  }
+  Predecessors successors;
+  successors.Build(static_cast<vtkIdType>(parts.size()), between);
+  std::vector<std::int32_t> waiting(parts.size(), 0); // predecessors not yet drawn
+  for (const auto& e : between)
+  {
+    ++waiting[e.first];
+  }
+  decltype(between)().swap(between);
+  auto later = [&key](std::int32_t a, std::int32_t b)
+  { return key[a] < key[b] || (!(key[b] < key[a]) && a > b); };
+  std::priority_queue<std::int32_t, std::vector<std::int32_t>, decltype(later)> ready(later);
+  for (size_t p = 0; p < parts.size(); ++p)
+  {
+    if (waiting[p] == 0)
+    {
+      ready.push(static_cast<std::int32_t>(p));
+    }
+  }
+  std::vector<std::int32_t> stamps(m, -1);
+  std::int32_t nextStamp = 1;
+  const std::vector<std::pair<std::int32_t, std::int32_t>> noUncertain;
+  while (!ready.empty())
+  {
+    const std::int32_t p = ready.top();
+    ready.pop();
+    if (parts[p].size() == 1)
+    {
+      out.push_back(kept[parts[p][0]]);
+    }
+    else
+    {
+      BreakCycles(cells, view, relation, noUncertain, parts[p], walker, stamps, nextStamp, out,
+        statistics, &kept);
+    }
+    for (std::int32_t e = successors.Offsets[p]; e < successors.Offsets[p + 1]; ++e)
+    {
+      if (--waiting[successors.Cells[e]] == 0)
+      {
+        ready.push(successors.Cells[e]);
+      }
+    }
+  }
+}
+
 namespace
 {
 // GraphOrder's phases.  Each frees what the next does not need, in the order that keeps the
@@ -1145,11 +1235,17 @@ std::vector<std::int8_t> ExteriorDirections(const ExteriorSpace& exterior, const
  * it is ordered without its leaves as GraphOrder orders a whole mesh: its cells' own
  * relations (shared faces, interfaces) plus the paper's tests on its boundary cells whose
  * screen boxes overlap.  That is exact: every ray's relation between two of its cells runs
- * through the component.  Returns each component's cells in order (no leaves).
+ * through the component.  Except in a component too large to contract that holds cells
+ * which overlap (a cell of a tested pair, `overlappingCells`): its cells overlap, so no exact
+ * order exists, and its boundary pairs are many (the decomposed flange tetrahedralised: one
+ * component of 235,108 cells with 445,316 boundary pairs) -- it is ordered by its cells' own
+ * relations and, where they say nothing, by depth (OrderByRelationThenDepth).  Returns each
+ * component's cells in order (no leaves).
  */
 std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells, ScreenView& view,
   const Predecessors& graph, vtkIdType n, std::vector<std::vector<std::int32_t>>& components,
-  const std::vector<CellPair>& testedPairs, OrderingStatistics& statistics)
+  const std::vector<CellPair>& testedPairs, const std::vector<std::int32_t>& overlappingCells,
+  OrderingStatistics& statistics)
 {
   std::vector<std::vector<vtkIdType>> ordered(components.size());
   constexpr size_t ContractionLimit = 4096; // nodes of a component
@@ -1257,6 +1353,15 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     {
       // Cells only: a cycle of the mesh itself.
       orderLocal(cellsOnly, localRelation(component, cellsOnly, false), ordered[k]);
+      continue;
+    }
+    auto overlapping = [&overlappingCells](std::int32_t c)
+    { return std::binary_search(overlappingCells.begin(), overlappingCells.end(), c); };
+    if (component.size() > ContractionLimit &&
+      std::any_of(cellsOnly.begin(), cellsOnly.end(), overlapping))
+    {
+      OrderByRelationThenDepth(
+        cells, view, cellsOnly, localRelation(component, cellsOnly, false), ordered[k], statistics);
       continue;
     }
     if (component.size() <= ContractionLimit)
@@ -1476,7 +1581,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     inComponents += component.size();
   }
   std::vector<std::vector<vtkIdType>> ordered =
-    OrderExteriorCycles(cells, view, graph, n, components, pairs, statistics);
+    OrderExteriorCycles(cells, view, graph, n, components, pairs, tested, statistics);
   timer.Mark("exterior-cycles");
   graph = Predecessors(); // freed before the order is made (the sort's memory peak)
   order.clear();

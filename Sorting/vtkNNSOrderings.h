@@ -33,6 +33,7 @@
 #include "vtkNNSPairTests.h"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace nnsvolume
@@ -59,6 +60,20 @@ void RoughOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vt
  * Needs planes and extents for every cell.
  */
 void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order,
+  OrderingStatistics& statistics);
+
+/**
+ * The order GraphOrder gives a strongly connected component too large to compare all its
+ * boundary pairs whose cells overlap (no exact order exists): the cells `kept` (cell ids),
+ * related by `edges` (indices into kept, first drawn before second: the component's own
+ * relations -- shared faces, interfaces, tested pairs), in a topological order of that
+ * relation, each of its cycles broken by the paper's rule, and where it leaves cells
+ * unordered, the one whose centre is farthest from the eye first: a depth order wherever the
+ * relation says nothing, as vtkCellCenterDepthSort's everywhere.  Appended to `out`.
+ */
+void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
+  const std::vector<std::int32_t>& kept,
+  const std::vector<std::pair<std::int32_t, std::int32_t>>& edges, std::vector<vtkIdType>& out,
   OrderingStatistics& statistics);
 
 /**

@@ -2,6 +2,7 @@
 // The paper's five tests ("The Sorting Algorithm") and the tolerance delta ("Non-planar
 // Faces") on hand-made pairs of cells whose answer is known.
 #include "vtkNNSConvexCells.h"
+#include "vtkNNSOrderings.h"
 #include "vtkNNSPairTests.h"
 
 #include "vtkCamera.h"
@@ -512,4 +513,48 @@ TEST(ConvexCells, FaceTablesAreConsistentlyOriented)
     }
     EXPECT_EQ(edges, listed) << type;
   }
+}
+
+// The order of a large component of overlapping cells (OrderByRelationThenDepth): the
+// relation first, depth where it says nothing, cycles broken by the paper's rule.  Five
+// boxes one behind the other along the view (camera on +z), apart in x so that nothing
+// else relates them.
+TEST(Orderings, RelationThenDepth)
+{
+  std::vector<Box> boxes;
+  for (int i = 0; i < 5; ++i)
+  {
+    boxes.push_back({ 3.0 * i, 3.0 * i + 1, 0, 1, 2.0 * i, 2.0 * i + 1 }); // farthest first
+  }
+  auto grid = Hexahedra(boxes);
+  auto camera = Camera({ 6, 0.5, 60 }, { 6, 0.5, 0 }, false);
+  Scene scene(grid, camera);
+  std::vector<std::int32_t> kept;
+  for (vtkIdType id = 0; id < 5; ++id)
+  {
+    kept.push_back(static_cast<std::int32_t>(scene.Cell(id)));
+  }
+  // In local indices (into kept): input cell i is kept[i].
+  auto order = [&](const std::vector<std::pair<std::int32_t, std::int32_t>>& edges,
+                 OrderingStatistics& statistics)
+  {
+    std::vector<vtkIdType> out;
+    OrderByRelationThenDepth(scene.Cells, scene.View, kept, edges, out, statistics);
+    std::vector<vtkIdType> inputs;
+    for (vtkIdType c : out)
+    {
+      inputs.push_back(scene.Cells.InputId(c));
+    }
+    return inputs;
+  };
+  OrderingStatistics none, forced, cycle;
+  EXPECT_EQ(order({}, none), (std::vector<vtkIdType>{ 0, 1, 2, 3, 4 })) << "by depth";
+  // The nearest box must be drawn before the farthest: the relation wins, depth orders the rest.
+  EXPECT_EQ(order({ { 4, 0 } }, forced), (std::vector<vtkIdType>{ 1, 2, 3, 4, 0 }));
+  // A cycle of the two nearest boxes and a relation out of it: the cycle is broken (the
+  // one whose nearest vertex is farthest first) and drawn where its farthest cell would be.
+  EXPECT_EQ(
+    order({ { 3, 4 }, { 4, 3 }, { 3, 0 } }, cycle), (std::vector<vtkIdType>{ 1, 2, 3, 4, 0 }));
+  EXPECT_EQ(none.CyclesBroken + forced.CyclesBroken, 0);
+  EXPECT_EQ(cycle.CyclesBroken, 1);
 }
