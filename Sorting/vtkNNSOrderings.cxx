@@ -495,24 +495,31 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
   ComponentWalker walker(m);
   std::vector<std::int32_t> roots(m);
   std::iota(roots.begin(), roots.end(), 0);
-  std::vector<std::vector<std::int32_t>> parts;
+  // The relation's components (the parts), one after the other in `members`.
+  std::vector<std::int32_t> members, partOffsets(1, 0);
+  members.reserve(m);
   walker.Walk(relation, roots, nullptr, 0,
-    [&parts](const std::vector<std::int32_t>& part) { parts.push_back(part); });
+    [&](const std::vector<std::int32_t>& part)
+    {
+      members.insert(members.end(), part.begin(), part.end());
+      partOffsets.push_back(static_cast<std::int32_t>(members.size()));
+    });
+  const auto parts = static_cast<std::int32_t>(partOffsets.size()) - 1;
   // The parts' relation (successors, in compressed rows) and each part's depth key: the
   // farthest centre (screen Z grows away from the eye) of its cells.
   std::vector<std::int32_t> partOf(m);
-  std::vector<double> key(parts.size(), -Infinity);
-  for (size_t p = 0; p < parts.size(); ++p)
+  std::vector<double> key(parts, -Infinity);
+  for (std::int32_t p = 0; p < parts; ++p)
   {
-    for (std::int32_t v : parts[p])
+    for (std::int32_t i = partOffsets[p]; i < partOffsets[p + 1]; ++i)
     {
-      partOf[v] = static_cast<std::int32_t>(p);
-      const vtkIdType c = kept[v];
+      partOf[members[i]] = p;
+      const vtkIdType c = kept[members[i]];
       const ConvexCells::PointId* ids = cells.Points(c);
       double z = 0;
-      for (int i = 0; i < cells.NumberOfPoints(c); ++i)
+      for (int k = 0; k < cells.NumberOfPoints(c); ++k)
       {
-        z += view.Point(ids[i])[2] / cells.NumberOfPoints(c);
+        z += view.Point(ids[k])[2] / cells.NumberOfPoints(c);
       }
       if (z > key[p]) // (a NaN never wins)
       {
@@ -529,44 +536,52 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
     }
   }
   Predecessors successors;
-  successors.Build(static_cast<vtkIdType>(parts.size()), between);
-  std::vector<std::int32_t> waiting(parts.size(), 0); // predecessors not yet drawn
+  successors.Build(parts, between);
+  std::vector<std::int32_t> waiting(parts, 0); // predecessors not yet drawn
   for (const auto& e : between)
   {
     ++waiting[e.first];
   }
   decltype(between)().swap(between);
-  auto later = [&key](std::int32_t a, std::int32_t b)
-  { return key[a] < key[b] || (!(key[b] < key[a]) && a > b); };
-  std::priority_queue<std::int32_t, std::vector<std::int32_t>, decltype(later)> ready(later);
-  for (size_t p = 0; p < parts.size(); ++p)
+  // The ready parts, farthest first (ties: the first part), each with its key beside it.
+  using Ready = std::pair<double, std::int32_t>;
+  auto later = [](const Ready& a, const Ready& b)
+  { return a.first < b.first || (!(b.first < a.first) && a.second > b.second); };
+  std::priority_queue<Ready, std::vector<Ready>, decltype(later)> ready(later);
+  for (std::int32_t p = 0; p < parts; ++p)
   {
     if (waiting[p] == 0)
     {
-      ready.push(static_cast<std::int32_t>(p));
+      ready.emplace(key[p], p);
     }
   }
-  std::vector<std::int32_t> stamps(m, -1);
+  std::vector<std::int32_t> stamps;
   std::int32_t nextStamp = 1;
   const std::vector<std::pair<std::int32_t, std::int32_t>> noUncertain;
   while (!ready.empty())
   {
-    const std::int32_t p = ready.top();
+    const std::int32_t p = ready.top().second;
     ready.pop();
-    if (parts[p].size() == 1)
+    if (partOffsets[p + 1] - partOffsets[p] == 1)
     {
-      out.push_back(kept[parts[p][0]]);
+      out.push_back(kept[members[partOffsets[p]]]);
     }
     else
     {
-      BreakCycles(cells, view, relation, noUncertain, parts[p], walker, stamps, nextStamp, out,
+      if (stamps.empty())
+      {
+        stamps.assign(m, -1);
+      }
+      const std::vector<std::int32_t> part(
+        members.begin() + partOffsets[p], members.begin() + partOffsets[p + 1]);
+      BreakCycles(cells, view, relation, noUncertain, part, walker, stamps, nextStamp, out,
         statistics, &kept);
     }
     for (std::int32_t e = successors.Offsets[p]; e < successors.Offsets[p + 1]; ++e)
     {
       if (--waiting[successors.Cells[e]] == 0)
       {
-        ready.push(successors.Cells[e]);
+        ready.emplace(key[successors.Cells[e]], successors.Cells[e]);
       }
     }
   }
