@@ -1040,6 +1040,12 @@ std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& v
       PairStatistics& local = locals.Local();
       for (vtkIdType k = begin; k < end; ++k)
       {
+        // The tests need both cells' planes.  (A cell folded over a neighbour across a face
+        // that a third cell orders is no boundary cell and has none: no relation.)
+        if (!cells.HasPlanes(pairs[k].first) || !cells.HasPlanes(pairs[k].second))
+        {
+          continue;
+        }
         switch (CompareCells(cells, view, pairs[k].first, pairs[k].second, &local))
         {
           case Order::FirstBehind:
