@@ -1369,20 +1369,21 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     cellsOnly.erase(
       std::remove_if(cellsOnly.begin(), cellsOnly.end(), [n](std::int32_t v) { return v >= n; }),
       cellsOnly.end());
+    auto overlapping = [&overlappingCells](std::int32_t c)
+    { return std::binary_search(overlappingCells.begin(), overlappingCells.end(), c); };
+    if (cellsOnly.size() < component.size() && component.size() > ContractionLimit &&
+      std::any_of(cellsOnly.begin(), cellsOnly.end(), overlapping))
+    {
+      // (In the walk's order: this order needs no sorted cells, and they are many.)
+      OrderByRelationThenDepth(
+        cells, view, cellsOnly, localRelation(component, cellsOnly, false), ordered[k], statistics);
+      continue;
+    }
     std::sort(cellsOnly.begin(), cellsOnly.end());
     if (cellsOnly.size() == component.size())
     {
       // Cells only: a cycle of the mesh itself.
       orderLocal(cellsOnly, localRelation(component, cellsOnly, false), ordered[k]);
-      continue;
-    }
-    auto overlapping = [&overlappingCells](std::int32_t c)
-    { return std::binary_search(overlappingCells.begin(), overlappingCells.end(), c); };
-    if (component.size() > ContractionLimit &&
-      std::any_of(cellsOnly.begin(), cellsOnly.end(), overlapping))
-    {
-      OrderByRelationThenDepth(
-        cells, view, cellsOnly, localRelation(component, cellsOnly, false), ordered[k], statistics);
       continue;
     }
     if (component.size() <= ContractionLimit)
