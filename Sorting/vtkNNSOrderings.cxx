@@ -483,7 +483,6 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
 }
 
 //------------------------------------------------------------------------------
-//------------------------------------------------------------------------------
 void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
   const std::vector<std::int32_t>& kept,
   const std::vector<std::pair<std::int32_t, std::int32_t>>& edges, std::vector<vtkIdType>& out,
