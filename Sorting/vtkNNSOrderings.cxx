@@ -1255,12 +1255,12 @@ std::vector<std::int8_t> ExteriorDirections(const ExteriorSpace& exterior, const
  * it is ordered without its leaves as GraphOrder orders a whole mesh: its cells' own
  * relations (shared faces, interfaces) plus the paper's tests on its boundary cells whose
  * screen boxes overlap.  That is exact: every ray's relation between two of its cells runs
- * through the component.  Except in a component too large to contract that holds cells
- * which overlap (a cell of a tested pair, `overlappingCells`): its cells overlap, so no exact
- * order exists, and its boundary pairs are many (the decomposed flange tetrahedralised: one
- * component of 235,108 cells with 445,316 boundary pairs) -- it is ordered by its cells' own
- * relations and, where they say nothing, by depth (OrderByRelationThenDepth).  Returns each
- * component's cells in order (no leaves).
+ * through the component.  Except in a component that holds cells which overlap (or may: a
+ * cell of a tested pair, `overlappingCells`): no exact order exists there, and its boundary
+ * pairs can be many (the decomposed flange tetrahedralised: one component of 235,108 cells
+ * with 445,316 boundary pairs) -- it is ordered by its cells' own relations and, where they
+ * say nothing, by depth (OrderByRelationThenDepth).  Returns each component's cells in order
+ * (no leaves).
  */
 std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells, ScreenView& view,
   const Predecessors& graph, vtkIdType n, std::vector<std::vector<std::int32_t>>& components,
@@ -1370,7 +1370,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
       cellsOnly.end());
     auto overlapping = [&overlappingCells](std::int32_t c)
     { return std::binary_search(overlappingCells.begin(), overlappingCells.end(), c); };
-    if (cellsOnly.size() < component.size() && component.size() > ContractionLimit &&
+    if (cellsOnly.size() < component.size() &&
       std::any_of(cellsOnly.begin(), cellsOnly.end(), overlapping))
     {
       // (In the walk's order: this order needs no sorted cells, and they are many.)

@@ -63,8 +63,8 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
   OrderingStatistics& statistics);
 
 /**
- * The order GraphOrder gives a strongly connected component too large to compare all its
- * boundary pairs whose cells overlap (no exact order exists): the cells `kept` (cell ids),
+ * The order GraphOrder gives a strongly connected component of cells and leaves that holds
+ * cells which overlap (no exact order exists): the cells `kept` (cell ids),
  * related by `edges` (indices into kept, first drawn before second: the component's own
  * relations -- shared faces, interfaces, tested pairs), in a topological order of that
  * relation, each of its cycles broken by the paper's rule, and where it leaves cells
