@@ -1373,7 +1373,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     if (cellsOnly.size() < component.size() &&
       std::any_of(cellsOnly.begin(), cellsOnly.end(), overlapping))
     {
-      // (In the walk's order: this order needs no sorted cells, and they are many.)
+      // (In the walk's order: this order needs no sorted cells.)
       OrderByRelationThenDepth(
         cells, view, cellsOnly, localRelation(component, cellsOnly, false), ordered[k], statistics);
       continue;
