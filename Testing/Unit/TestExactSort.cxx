@@ -93,6 +93,27 @@ std::vector<vtkIdType> Traverse(
   return order;
 }
 
+// The oracle's violations of the sort's order (64x64 rays) summed over `views` views, the
+// camera turned by `azimuth` and `elevation` degrees before each; `model` moves the cells.
+long long OrbitViolations(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* camera,
+  vtkMatrix4x4* model, int views, double azimuth, double elevation = 0)
+{
+  long long violations = 0;
+  for (int k = 0; k < views; ++k)
+  {
+    camera->Azimuth(azimuth);
+    if (elevation != 0)
+    {
+      camera->Elevation(elevation);
+      camera->OrthogonalizeViewUp();
+    }
+    violations +=
+      nnsoracle::CountViolations(grid, camera, model, Traverse(sort, grid, camera), 64, 64)
+        .Violations;
+  }
+  return violations;
+}
+
 struct Counts
 {
   long long Exact = 0, List = 0, Centre = 0, Pairs = 0;
@@ -277,15 +298,7 @@ TEST(ExactSort, HonoursTheModelTransform)
   camera->SetFocalPoint(0, 0, 0);
   camera->SetViewUp(0, 0, 1);
   camera->SetClippingRange(1, 100);
-  long long violations = 0;
-  for (int k = 0; k < 8; ++k)
-  {
-    camera->Azimuth(45);
-    violations += nnsoracle::CountViolations(
-      grid, camera, model->GetMatrix(), Traverse(exact, grid, camera), 64, 64)
-                    .Violations;
-  }
-  EXPECT_EQ(violations, 0);
+  EXPECT_EQ(OrbitViolations(exact, grid, camera, model->GetMatrix(), 8, 45), 0);
 }
 
 // A mirroring model transform turns every projected face the other way round on screen: the
@@ -306,17 +319,8 @@ TEST(ExactSort, HonoursAMirroringModelTransform)
     camera->SetViewUp(0, 0, 1);
     camera->SetParallelProjection(parallel);
     camera->SetClippingRange(1, 100);
-    long long violations = 0;
-    for (int k = 0; k < 6; ++k)
-    {
-      camera->Azimuth(60);
-      camera->Elevation(10);
-      camera->OrthogonalizeViewUp();
-      violations += nnsoracle::CountViolations(
-        grid, camera, model->GetMatrix(), Traverse(exact, grid, camera), 64, 64)
-                      .Violations;
-    }
-    EXPECT_EQ(violations, 0) << (parallel ? "parallel" : "perspective");
+    EXPECT_EQ(OrbitViolations(exact, grid, camera, model->GetMatrix(), 6, 60, 10), 0)
+      << (parallel ? "parallel" : "perspective");
   }
 }
 
