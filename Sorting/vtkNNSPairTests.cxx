@@ -286,6 +286,12 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   const double* m = toClip->GetData();
   const double* e = toEye->GetData();
   const bool parallel = this->Parallel;
+  // Row r of a 4x4 matrix (row-major) applied to the point p.
+  auto row = [](const double* matrix, int r, const double* p)
+  {
+    const double* a = matrix + 4 * r;
+    return a[0] * p[0] + a[1] * p[1] + a[2] * p[2] + a[3];
+  };
   std::atomic<bool> behind(false);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
@@ -294,16 +300,16 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
       {
         const double* p = this->Model + 3 * i;
         double* out = this->Screen.data() + 3 * i;
-        const double x = m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3];
-        const double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
+        const double x = row(m, 0, p);
+        const double y = row(m, 1, p);
         if (parallel)
         {
           out[0] = x;
           out[1] = y;
-          out[2] = -(e[8] * p[0] + e[9] * p[1] + e[10] * p[2] + e[11]);
+          out[2] = -row(e, 2, p);
           continue;
         }
-        const double w = m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
+        const double w = row(m, 3, p);
         if (w > 0)
         {
           out[0] = x / w;
@@ -338,12 +344,9 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   double screen[3][2];
   for (int i = 0; i < 3; ++i)
   {
-    const double* p = probe[i];
-    const double x = m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3];
-    const double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
-    const double w = parallel ? 1.0 : m[12] * p[0] + m[13] * p[1] + m[14] * p[2] + m[15];
-    screen[i][0] = x / w;
-    screen[i][1] = y / w;
+    const double w = parallel ? 1.0 : row(m, 3, probe[i]);
+    screen[i][0] = row(m, 0, probe[i]) / w;
+    screen[i][1] = row(m, 1, probe[i]) / w;
   }
   const double turn = (screen[1][0] - screen[0][0]) * (screen[2][1] - screen[0][1]) -
     (screen[1][1] - screen[0][1]) * (screen[2][0] - screen[0][0]);
