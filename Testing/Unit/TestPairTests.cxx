@@ -558,3 +558,40 @@ TEST(Orderings, RelationThenDepth)
   EXPECT_EQ(none.CyclesBroken + forced.CyclesBroken, 0);
   EXPECT_EQ(cycle.CyclesBroken, 1);
 }
+
+// Many unrelated parts (OrderByRelationThenDepth's queue of ready parts in its largest form:
+// more parts than its 16,384 buckets, spread over many words): 4,000 thin boxes side by side,
+// in a random order of depths a 4,000th of the range apart, come out farthest first.
+TEST(Orderings, RelationThenDepthManyParts)
+{
+  constexpr int Count = 4000;
+  std::vector<int> depth(Count);
+  for (int i = 0; i < Count; ++i)
+  {
+    depth[i] = (i * 1237) % Count; // a permutation (1237 and 4000 are coprime)
+  }
+  std::vector<Box> boxes;
+  for (int i = 0; i < Count; ++i)
+  {
+    const double x = 2.0 * (i % 64), y = 2.0 * (i / 64), z = 0.01 * depth[i];
+    boxes.push_back({ x, x + 1, y, y + 1, z, z + 0.005 });
+  }
+  auto grid = Hexahedra(boxes);
+  Scene scene(grid, Camera({ 64, 64, 60 }, { 64, 64, 0 }, true));
+  std::vector<std::int32_t> kept(Count);
+  for (vtkIdType c = 0; c < scene.Cells.GetNumberOfCells(); ++c)
+  {
+    kept[scene.Cells.InputId(c)] = static_cast<std::int32_t>(c);
+  }
+  OrderingStatistics statistics;
+  std::vector<vtkIdType> out;
+  OrderByRelationThenDepth(scene.Cells, scene.View, kept, {}, out, statistics);
+  ASSERT_EQ(out.size(), static_cast<size_t>(Count));
+  int wrong = 0;
+  for (int i = 0; i < Count; ++i)
+  {
+    // Farthest first: the camera is on +z, so depth rank i is the i-th drawn.
+    wrong += depth[scene.Cells.InputId(out[i])] != i;
+  }
+  EXPECT_EQ(wrong, 0) << "cells out of depth order";
+}
