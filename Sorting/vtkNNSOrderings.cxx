@@ -15,7 +15,6 @@
 #include <limits>
 #include <memory>
 #include <numeric>
-#include <queue>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
