@@ -1517,9 +1517,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   std::vector<std::int32_t> compared; // the boundary cells among them
   std::copy_if(testedCells.begin(), testedCells.end(), std::back_inserter(compared),
     [&cells](std::int32_t c) { return cells.IsBoundary(c) && cells.HasPlanes(c); });
-  view.ComputeExtents(cells, &compared);
-  view.ComputeHulls(cells);
-  view.ComputeFacingSigns(cells);
+  view.ComputeExtents(cells, &compared, true);
   std::vector<std::int32_t>().swap(compared);
   // (A pair the exterior space has the tests decide already is not tested again.)
   std::vector<CellPair> pairs = OverlappingBoundaryPairs(cells, view, &testedCells);
@@ -1595,12 +1593,8 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     std::vector<std::int32_t> compared;
     std::copy_if(tested.begin(), tested.end(), std::back_inserter(compared),
       [&cells](std::int32_t c) { return cells.HasPlanes(c); });
-    view.ComputeExtents(cells, &compared);
-    timer.Mark("pair-extents");
-    view.ComputeHulls(cells);
-    timer.Mark("pair-hulls");
-    view.ComputeFacingSigns(cells);
-    timer.Mark("pair-signs");
+    view.ComputeExtents(cells, &compared, true);
+    timer.Mark("pair-data");
     verdict = TestPairs(cells, view, pairs, statistics.Pairs);
     view.ClearCaches();
   }
@@ -1734,7 +1728,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
         boundary.push_back(static_cast<std::int32_t>(c));
       }
     }
-    view.ComputeExtents(cells, &boundary);
+    view.ComputeExtents(cells, &boundary, true);
   }
   timer.Mark("extents");
   std::vector<std::int8_t> direction;
@@ -1745,9 +1739,6 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   PairSearch search;
   std::vector<CellPair> pairs = OverlappingBoundaryPairs(cells, view, nullptr, &timer, &search);
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
-  view.ComputeHulls(cells);
-  view.ComputeFacingSigns(cells);
-  timer.Mark("hulls");
 
   std::vector<std::int8_t> verdict = TestPairs(cells, view, pairs, statistics.Pairs);
   view.ClearCaches(); // the hulls and facing signs: nothing kept between frames

@@ -357,7 +357,8 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
 }
 
 //------------------------------------------------------------------------------
-void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std::int32_t>* list)
+void ScreenView::ComputeExtents(
+  const ConvexCells& cells, const std::vector<std::int32_t>* list, bool forPairTests)
 {
   this->ForgetCaches();
   const vtkIdType n = cells.GetNumberOfCells();
@@ -387,6 +388,27 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
   }
   const vtkIdType slots = list ? static_cast<vtkIdType>(list->size()) : n;
   this->Extents.resize(slots);
+  if (forPairTests)
+  {
+    // Each slot's room for its hull and its facing signs.
+    this->HullSizes.resize(slots);
+    this->HullOffsets.resize(slots);
+    this->SignOffsets.resize(slots);
+    vtkIdType hullTotal = 0;
+    std::int32_t signTotal = 0;
+    for (vtkIdType slot = 0; slot < slots; ++slot)
+    {
+      const vtkIdType c = list ? (*list)[slot] : slot;
+      this->HullOffsets[slot] = hullTotal;
+      hullTotal += 2 * HullRoom(cells.NumberOfPoints(c));
+      this->SignOffsets[slot] = cells.HasPlanes(c) ? signTotal : -1;
+      signTotal += cells.HasPlanes(c) ? cells.NumberOfFaces(c) : 0;
+    }
+    this->HullPoints.resize(hullTotal);
+    this->SignStore.resize(signTotal);
+  }
+  // One pass over the cells' points and planes for all three (three passes each missed the
+  // cache on the same scattered cells).
   vtkSMPTools::For(0, slots,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -400,65 +422,21 @@ void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std:
         {
           e.Add(this->Point(ids[i]));
         }
-      }
-    });
-}
-
-//------------------------------------------------------------------------------
-void ScreenView::ComputeHulls(const ConvexCells& cells)
-{
-  const vtkIdType slots = static_cast<vtkIdType>(this->Extents.size());
-  this->HullSizes.resize(slots);
-  this->HullOffsets.resize(slots);
-  vtkIdType total = 0;
-  for (vtkIdType slot = 0; slot < slots; ++slot)
-  {
-    const vtkIdType c = this->Listed.empty() ? slot : this->Listed[slot];
-    this->HullOffsets[slot] = total;
-    total += 2 * HullRoom(cells.NumberOfPoints(c));
-  }
-  this->HullPoints.resize(total);
-  vtkSMPTools::For(0, slots,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType slot = begin; slot < end; ++slot)
-      {
-        const vtkIdType c = this->Listed.empty() ? slot : this->Listed[slot];
-        this->HullSizes[slot] = nnsvolume::Hull(cells, *this, c,
-          reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]));
-      }
-    });
-}
-
-//------------------------------------------------------------------------------
-void ScreenView::ComputeFacingSigns(const ConvexCells& cells)
-{
-  const vtkIdType slots = static_cast<vtkIdType>(this->Extents.size());
-  this->SignOffsets.resize(slots);
-  std::int32_t total = 0;
-  for (vtkIdType slot = 0; slot < slots; ++slot)
-  {
-    const vtkIdType c = this->Listed.empty() ? slot : this->Listed[slot];
-    this->SignOffsets[slot] = cells.HasPlanes(c) ? total : -1;
-    total += cells.HasPlanes(c) ? cells.NumberOfFaces(c) : 0;
-  }
-  this->SignStore.resize(total);
-  vtkSMPTools::For(0, slots,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType slot = begin; slot < end; ++slot)
-      {
-        if (this->SignOffsets[slot] < 0)
+        if (!forPairTests)
         {
           continue;
         }
-        const vtkIdType c = this->Listed.empty() ? slot : this->Listed[slot];
-        const FacePlane* planes = cells.Planes(c);
-        std::int8_t* signs = this->SignStore.data() + this->SignOffsets[slot];
-        for (int f = 0; f < cells.NumberOfFaces(c); ++f)
+        this->HullSizes[slot] = nnsvolume::Hull(cells, *this, c,
+          reinterpret_cast<double(*)[2]>(this->HullPoints.data() + this->HullOffsets[slot]));
+        if (this->SignOffsets[slot] >= 0)
         {
-          const double facing = this->Facing(planes[f]);
-          signs[f] = facing > 0 ? 1 : (facing < 0 ? -1 : 0);
+          const FacePlane* planes = cells.Planes(c);
+          std::int8_t* signs = this->SignStore.data() + this->SignOffsets[slot];
+          for (int f = 0; f < cells.NumberOfFaces(c); ++f)
+          {
+            const double facing = this->Facing(planes[f]);
+            signs[f] = facing > 0 ? 1 : (facing < 0 ? -1 : 0);
+          }
         }
       }
     });

@@ -78,11 +78,14 @@ public:
 
   /**
    * Screen extents of every cell (no list), or of the listed cells only: each listed cell's
-   * per-view data -- its extent, and the hulls and facing signs made after -- then lies at
-   * its place in the list (its slot), so that the data of a few thousand cells scattered
-   * through a large mesh lies together in memory.  Forgets the hulls and facing signs.
+   * per-view data then lies at its place in the list (its slot), so that the data of a few
+   * thousand cells scattered through a large mesh lies together in memory.  With
+   * `forPairTests`, also each cell's projected hull and the facing signs of its face planes
+   * (Hull(), FacingSigns()), made once per view so that the pair tests, which meet a cell in
+   * many pairs, do not make them per pair; without, forgets them.
    */
-  void ComputeExtents(const ConvexCells& cells, const std::vector<std::int32_t>* list);
+  void ComputeExtents(
+    const ConvexCells& cells, const std::vector<std::int32_t>* list, bool forPairTests = false);
 
   bool Parallel = false;
   bool AnyBehindEye = false; // has any point Z = -infinity (on or behind the eye plane)?
@@ -130,13 +133,6 @@ public:
     return slot >= 0 ? this->Extents[slot] : this->NoExtent;
   }
 
-  /**
-   * The convex hulls of the projections of the cells ComputeExtents made extents for, made
-   * once per view (in parallel, each cell's in its slot) so that the pair tests, which meet
-   * a cell in many pairs, do not make one per pair.  Transform(), ComputeExtents() and
-   * ClearCaches() forget them.
-   */
-  void ComputeHulls(const ConvexCells& cells);
   /// Cell c's hull (counterclockwise, HullSize(c) points of 2 doubles), or nullptr if none.
   const double (*Hull(vtkIdType c) const)[2]
   {
@@ -149,12 +145,6 @@ public:
   }
   int HullSize(vtkIdType c) const { return this->HullSizes[this->Slot(c)]; }
 
-  /**
-   * The sign of Facing() of every face plane of the cells ComputeExtents made extents for
-   * and that have planes, made once per view for the pair tests.  Transform(),
-   * ComputeExtents() and ClearCaches() forget them.
-   */
-  void ComputeFacingSigns(const ConvexCells& cells);
   /// Cell c's facing signs (+1, -1, 0: edge-on or not a number), or nullptr if none.
   const std::int8_t* FacingSigns(vtkIdType c) const
   {
