@@ -1506,6 +1506,50 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
         }
       }
     });
+
+  // The shared triangles' planes (GetSharedPlanes()).
+  const float none = std::numeric_limits<float>::quiet_NaN();
+  this->SharedPlanes.assign(this->SharedFaces.size(), { none, none, none, none });
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->SharedFaces.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const SharedFace& shared = this->SharedFaces[i];
+        const int* local;
+        if (this->FaceVertices(shared.A, shared.FaceOfA, local) != 3)
+        {
+          continue;
+        }
+        double a[3], b[3], c[3], u[3], v[3], n[3];
+        input->GetPoint(this->Points(shared.A)[local[0]], a);
+        input->GetPoint(this->Points(shared.A)[local[1]], b);
+        input->GetPoint(this->Points(shared.A)[local[2]], c);
+        vtkMath::Subtract(b, a, u);
+        vtkMath::Subtract(c, a, v);
+        vtkMath::Cross(u, v, n);
+        const double length = vtkMath::Norm(n);
+        if (!(length > 1e-4 * vtkMath::Norm(u) * vtkMath::Norm(v)) || !std::isfinite(length))
+        {
+          continue;
+        }
+        const double scale = shared.Sign / length;
+        for (int k = 0; k < 3; ++k)
+        {
+          n[k] *= scale;
+        }
+        // The double plane is off by some 3e-12 |a| (3 roundings over the sine): within the
+        // per-view reach of the float plane's rounding, 2^-22 |d| at least, unless the plane
+        // passes this close to the origin.
+        const double d = -vtkMath::Dot(n, a);
+        if (!(std::abs(d) >= 1e-4 * (std::abs(a[0]) + std::abs(a[1]) + std::abs(a[2]))))
+        {
+          continue;
+        }
+        this->SharedPlanes[i] = { static_cast<float>(n[0]), static_cast<float>(n[1]),
+          static_cast<float>(n[2]), static_cast<float>(d) };
+      }
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -1517,6 +1561,7 @@ size_t ConvexCells::GetMemorySize() const
     this->PolyIndex.capacity() * sizeof(std::int32_t) + this->Boundary.capacity() +
     this->Pieces.capacity() * sizeof(std::int32_t) +
     this->SharedFaces.capacity() * sizeof(SharedFace) +
+    this->SharedPlanes.capacity() * sizeof(this->SharedPlanes[0]) +
     this->FoldedPairs.capacity() * sizeof(this->FoldedPairs[0]) +
     this->PlaneOffsets.capacity() * sizeof(vtkIdType) +
     this->PlaneStore.capacity() * sizeof(FacePlane) + this->Defects.capacity();

@@ -698,11 +698,38 @@ size_t SharedFaceDirections(
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   direction.assign(shared.size(), 0);
   const double* model = view.Model;
+  // A triangle's float plane (GetSharedPlanes()) decides where the eye lies farther from it
+  // than the plane's rounding (each coefficient within 2^-24 of its own size: off by at most
+  // 2^-24 (|e|_1 + |d|) at the eye e) could move it, with a factor 4 to spare; the points decide
+  // the rest, and every face when some point is behind the eye.  Where both decide they agree:
+  // a triangle in front of the eye turns on screen as the eye's side of its plane says.
+  const std::vector<std::array<float, 4>>& planes = cells.GetSharedPlanes();
+  const bool fast = !view.AnyBehindEye && planes.size() == shared.size();
+  double eye[4];
+  for (int k = 0; k < 3; ++k)
+  {
+    eye[k] = view.Parallel ? -view.Direction[k] : view.Eye[k];
+  }
+  eye[3] = view.Parallel ? 0 : 1; // (parallel: the direction towards the eye, no offset)
+  const double reach = 4 * std::ldexp(1.0, -24);
+  const double eyeSize = std::abs(eye[0]) + std::abs(eye[1]) + std::abs(eye[2]);
   vtkSMPTools::For(0, static_cast<vtkIdType>(shared.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
       {
+        if (fast)
+        {
+          const std::array<float, 4>& p = planes[i];
+          const double side = p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3] * eye[3];
+          const double error = reach * (eyeSize + std::abs(p[3]) * eye[3]);
+          // (No branch on the side: it goes either way as often.)
+          direction[i] = static_cast<std::int8_t>((side > error) - (side < -error));
+          if (direction[i] != 0)
+          {
+            continue;
+          }
+        }
         if (view.AnyBehindEye)
         {
           const int* local;

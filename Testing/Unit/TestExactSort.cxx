@@ -15,6 +15,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
 #include "vtkUnstructuredGrid.h"
@@ -321,6 +322,41 @@ TEST(ExactSort, HonoursAMirroringModelTransform)
     camera->SetClippingRange(1, 100);
     EXPECT_EQ(OrbitViolations(exact, grid, camera, model->GetMatrix(), 6, 60, 10), 0)
       << (parallel ? "parallel" : "perspective");
+  }
+}
+
+// The shared triangles' float planes (ConvexCells::GetSharedPlanes()) decide a face where the
+// eye is clearly off its plane, the points elsewhere.  A tetrahedral block centred on the
+// origin (faces whose planes pass through it: the points decide) and the same block far from
+// it (floats hold its planes' offsets to a few units in the seventh digit), each orbited
+// closely, perspective and parallel: no violation.
+TEST(ExactSort, SharedTrianglesNearAndFarFromTheOrigin)
+{
+  for (double offset : { -2.5, 1.0e5 })
+  {
+    auto grid = nnsscenes::FaceConnectedGrid(VTK_TETRA, 5);
+    vtkNew<vtkPoints> moved;
+    for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      grid->GetPoint(i, p);
+      moved->InsertNextPoint(p[0] + offset, p[1] - 2 * offset, p[2] + 3 * offset);
+    }
+    grid->SetPoints(moved);
+    double centre[3];
+    grid->GetCenter(centre);
+    for (bool parallel : { false, true })
+    {
+      vtkNew<vtkNNSVisibilitySort> exact;
+      vtkNew<vtkCamera> camera;
+      camera->SetFocalPoint(centre);
+      camera->SetPosition(centre[0] + 3, centre[1] - 14, centre[2] + 6);
+      camera->SetViewUp(0, 0, 1);
+      camera->SetParallelProjection(parallel);
+      camera->SetClippingRange(1, 100);
+      EXPECT_EQ(OrbitViolations(exact, grid, camera, nullptr, 6, 60, 10), 0)
+        << "offset " << offset << (parallel ? ", parallel" : ", perspective");
+    }
   }
 }
 
