@@ -1507,29 +1507,47 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
       }
     });
 
-  // The shared triangles' planes (GetSharedPlanes()).
+  // The shared faces' planes (GetSharedPlanes()).
   const float none = std::numeric_limits<float>::quiet_NaN();
   this->SharedPlanes.assign(this->SharedFaces.size(), { none, none, none, none });
   vtkSMPTools::For(0, static_cast<vtkIdType>(this->SharedFaces.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
+      std::vector<std::array<double, 3>> face;
       for (vtkIdType i = begin; i < end; ++i)
       {
         const SharedFace& shared = this->SharedFaces[i];
         const int* local;
-        if (this->FaceVertices(shared.A, shared.FaceOfA, local) != 3)
+        const int nv = this->FaceVertices(shared.A, shared.FaceOfA, local);
+        double n[3], a[3];
+        if (nv == 3)
         {
-          continue;
+          double b[3], c[3], u[3], v[3];
+          input->GetPoint(this->Points(shared.A)[local[0]], a);
+          input->GetPoint(this->Points(shared.A)[local[1]], b);
+          input->GetPoint(this->Points(shared.A)[local[2]], c);
+          vtkMath::Subtract(b, a, u);
+          vtkMath::Subtract(c, a, v);
+          vtkMath::Cross(u, v, n);
+          // (The per-view points' turn decides a triangle otherwise: the plane must be good to
+          // a float's precision, some 3e-12 off over the sine.)
+          if (!(vtkMath::Norm(n) > 1e-4 * vtkMath::Norm(u) * vtkMath::Norm(v)))
+          {
+            continue;
+          }
         }
-        double a[3], b[3], c[3], u[3], v[3], n[3];
-        input->GetPoint(this->Points(shared.A)[local[0]], a);
-        input->GetPoint(this->Points(shared.A)[local[1]], b);
-        input->GetPoint(this->Points(shared.A)[local[2]], c);
-        vtkMath::Subtract(b, a, u);
-        vtkMath::Subtract(c, a, v);
-        vtkMath::Cross(u, v, n);
+        else
+        {
+          // The plane SharedFaceNormal gives, the one the per-view pass otherwise evaluates.
+          face.resize(nv);
+          for (int k = 0; k < nv; ++k)
+          {
+            input->GetPoint(this->Points(shared.A)[local[k]], face[k].data());
+          }
+          NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), nv, n, a);
+        }
         const double length = vtkMath::Norm(n);
-        if (!(length > 1e-4 * vtkMath::Norm(u) * vtkMath::Norm(v)) || !std::isfinite(length))
+        if (!(length > 0) || !std::isfinite(length))
         {
           continue;
         }
@@ -1538,9 +1556,9 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
         {
           n[k] *= scale;
         }
-        // The double plane is off by some 3e-12 |a| (3 roundings over the sine): within the
-        // per-view reach of the float plane's rounding, 2^-22 |d| at least, unless the plane
-        // passes this close to the origin.
+        // The double plane is off by some 3e-12 |a| at most (a: the triangle's first vertex,
+        // the face's centroid): within the per-view reach of the float plane's rounding,
+        // 2^-22 |d| at least, unless the plane passes this close to the origin.
         const double d = -vtkMath::Dot(n, a);
         if (!(std::abs(d) >= 1e-4 * (std::abs(a[0]) + std::abs(a[1]) + std::abs(a[2]))))
         {

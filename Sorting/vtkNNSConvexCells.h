@@ -280,13 +280,14 @@ public:
   const std::vector<std::uint8_t>& GetBoundaryFlags() const { return this->Boundary; }
   /// The shared faces, by A then FaceOfA.
   const std::vector<SharedFace>& GetSharedFaces() const { return this->SharedFaces; }
-  /// Per shared face (in GetSharedFaces()' order), when it is a triangle: its plane in
-  /// floats, n.x + d with the unit normal n pointing out of A (positive on B's side), for the
-  /// sort's per-view pass, which then reads 16 bytes in order instead of three scattered
-  /// points.  Not numbers for other faces, for triangles so thin (the sine of their angle at
-  /// the first vertex below 1e-4) that the plane's direction is not good to a float's
-  /// precision, and for planes passing within 1e-4 |a|_1 of the origin (a: the first
-  /// vertex), whose offset d a float does not hold well enough.  Made by ComputePlanes().
+  /// Per shared face (in GetSharedFaces()' order), its plane in floats, n.x + d with the unit
+  /// normal n pointing out of A (positive on B's side): a triangle's own, another face's
+  /// Newell normal through its centroid (SharedFaceNormal(), the plane that orders its two
+  /// cells).  For the sort's per-view pass, which then reads 16 bytes in order instead of the
+  /// face's scattered points.  Not numbers where that plane is not good to a float's
+  /// precision: a triangle so thin that the sine of its angle at the first vertex is below
+  /// 1e-4, a plane passing within 1e-4 |a|_1 of the origin (a: the first vertex, or the
+  /// centroid), a face of no area.  Made by ComputePlanes().
   const std::vector<std::array<float, 4>>& GetSharedPlanes() const { return this->SharedPlanes; }
   /// Do cells a and b have a shared face (one oriented, in GetSharedFaces())?
   bool AreFaceNeighbours(std::int32_t a, std::int32_t b) const;

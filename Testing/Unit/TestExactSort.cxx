@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -325,16 +326,18 @@ TEST(ExactSort, HonoursAMirroringModelTransform)
   }
 }
 
-// The shared triangles' float planes (ConvexCells::GetSharedPlanes()) decide a face where the
-// eye is clearly off its plane, the points elsewhere.  A tetrahedral block centred on the
-// origin (faces whose planes pass through it: the points decide) and the same block far from
-// it (floats hold its planes' offsets to a few units in the seventh digit), each orbited
-// closely, perspective and parallel: no violation.
-TEST(ExactSort, SharedTrianglesNearAndFarFromTheOrigin)
+// The shared faces' float planes (ConvexCells::GetSharedPlanes()) decide a face where the
+// eye is clearly off its plane, the points elsewhere.  Blocks of tetrahedra and of hexahedra
+// centred on the origin (faces whose planes pass through it: the points decide) and the same
+// far from it (floats hold its planes' offsets to a few units in the seventh digit), each
+// orbited closely, perspective and parallel: no violation.
+TEST(ExactSort, SharedFacesNearAndFarFromTheOrigin)
 {
-  for (double offset : { -2.5, 1.0e5 })
+  for (const auto& block : { std::make_pair(VTK_TETRA, -2.5), std::make_pair(VTK_TETRA, 1.0e5),
+         std::make_pair(VTK_HEXAHEDRON, -2.0), std::make_pair(VTK_HEXAHEDRON, 1.0e5) })
   {
-    auto grid = nnsscenes::FaceConnectedGrid(VTK_TETRA, 5);
+    auto grid = nnsscenes::FaceConnectedGrid(block.first, block.first == VTK_TETRA ? 5 : 4);
+    const double offset = block.second;
     vtkNew<vtkPoints> moved;
     for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
     {
@@ -355,7 +358,8 @@ TEST(ExactSort, SharedTrianglesNearAndFarFromTheOrigin)
       camera->SetParallelProjection(parallel);
       camera->SetClippingRange(1, 100);
       EXPECT_EQ(OrbitViolations(exact, grid, camera, nullptr, 6, 60, 10), 0)
-        << "offset " << offset << (parallel ? ", parallel" : ", perspective");
+        << "cell type " << block.first << ", offset " << offset
+        << (parallel ? ", parallel" : ", perspective");
     }
   }
 }
