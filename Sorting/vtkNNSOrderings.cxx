@@ -1326,10 +1326,11 @@ bool ExteriorOrders(const ExteriorSpace* exterior, const ScreenView& view)
 }
 
 /**
- * The side of each piece of plane between two regions of the exterior space the eye is on:
- * +1, the front side (Back drawn first), -1 the back side, 0 in the plane.
+ * The side of each plane of the exterior space's pieces of plane the eye is on: +1, the
+ * front side (a piece's Back drawn first), -1 the back side, 0 in the plane.  (Per plane, not
+ * per piece: the relation reads a piece's through its plane.)
  */
-std::vector<std::int8_t> ExteriorDirections(const ExteriorSpace& exterior, const ScreenView& view)
+std::vector<std::int8_t> ExteriorPlaneSides(const ExteriorSpace& exterior, const ScreenView& view)
 {
   const std::vector<ExteriorSpace::Plane>& planes = exterior.GetPlanes();
   std::vector<std::int8_t> planeSide(planes.size());
@@ -1342,17 +1343,7 @@ std::vector<std::int8_t> ExteriorDirections(const ExteriorSpace& exterior, const
       view.Parallel ? -vtkMath::Dot(p.N, view.Direction) : vtkMath::Dot(p.N, view.Eye) + p.D;
     planeSide[k] = s > 1e-12 * scale ? 1 : s < -1e-12 * scale ? -1 : 0;
   }
-  const std::vector<ExteriorSpace::Adjacency>& adjacencies = exterior.GetAdjacencies();
-  std::vector<std::int8_t> direction(adjacencies.size());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(adjacencies.size()),
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        direction[i] = planeSide[adjacencies[i].Plane];
-      }
-    });
-  return direction;
+  return planeSide;
 }
 
 /**
@@ -1608,7 +1599,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   statistics.FaceRelations = static_cast<long long>(faceEdges);
   timer.Mark("shared-faces");
 
-  std::vector<std::int8_t> exteriorDirection = ExteriorDirections(exterior, view);
+  std::vector<std::int8_t> planeSide = ExteriorPlaneSides(exterior, view);
   timer.Mark("exterior-space");
 
   // The paper's tests on the pairs the exterior space cannot order.
@@ -1657,15 +1648,16 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
         add(pairs[k].second, pairs[k].first);
       }
     }
-    for (size_t i = 0; i < adjacencies.size(); ++i)
+    for (const ExteriorSpace::Adjacency& adjacency : adjacencies)
     {
-      if (exteriorDirection[i] > 0)
+      const std::int8_t side = planeSide[adjacency.Plane];
+      if (side > 0)
       {
-        add(adjacencies[i].Back, adjacencies[i].Front);
+        add(adjacency.Back, adjacency.Front);
       }
-      else if (exteriorDirection[i] < 0)
+      else if (side < 0)
       {
-        add(adjacencies[i].Front, adjacencies[i].Back);
+        add(adjacency.Front, adjacency.Back);
       }
     }
   };
@@ -1675,7 +1667,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   Predecessors graph;
   graph.BuildFrom(total, forEachEdge);
   std::vector<std::int8_t>().swap(direction);
-  std::vector<std::int8_t>().swap(exteriorDirection);
+  std::vector<std::int8_t>().swap(planeSide);
   timer.Mark("graph-build");
   // The components, back to front: a single cell or leaf as itself, a larger one as ~k
   // (components[k]).
