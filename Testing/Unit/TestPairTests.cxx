@@ -560,8 +560,8 @@ TEST(Orderings, RelationThenDepth)
 }
 
 // Many unrelated parts (OrderByRelationThenDepth's queue of ready parts in its largest form:
-// more parts than its 16,384 buckets, spread over many words): 4,000 thin boxes side by side,
-// in a random order of depths a 4,000th of the range apart, come out farthest first.
+// 16,384 buckets in 256 words): 4,000 thin boxes side by side, in a random order of depths a
+// 4,000th of the range apart, come out farthest first.
 TEST(Orderings, RelationThenDepthManyParts)
 {
   constexpr int Count = 4000;
