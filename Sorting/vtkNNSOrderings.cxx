@@ -1624,41 +1624,29 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   // no cell reaches behind the eye, see ExteriorOrders.)
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   const std::vector<ExteriorSpace::Adjacency>& adjacencies = exterior.GetAdjacencies();
+  // (An edge's way round by a select, not a branch: the faces and pieces of plane face the eye
+  // or away from it about as often, and a branch on it missed half the time.)
+  auto orient = [](std::int8_t side, std::int32_t back, std::int32_t front, auto&& add)
+  {
+    if (side != 0)
+    {
+      const bool forward = side > 0;
+      add(forward ? back : front, forward ? front : back);
+    }
+  };
   auto forEachEdge = [&](auto&& add)
   {
     for (size_t i = 0; i < shared.size(); ++i)
     {
-      if (direction[i] > 0)
-      {
-        add(shared[i].A, shared[i].B);
-      }
-      else if (direction[i] < 0)
-      {
-        add(shared[i].B, shared[i].A);
-      }
+      orient(direction[i], shared[i].A, shared[i].B, add);
     }
     for (size_t k = 0; k < pairs.size(); ++k)
     {
-      if (verdict[k] > 0)
-      {
-        add(pairs[k].first, pairs[k].second);
-      }
-      else if (verdict[k] < 0)
-      {
-        add(pairs[k].second, pairs[k].first);
-      }
+      orient(verdict[k], pairs[k].first, pairs[k].second, add);
     }
     for (const ExteriorSpace::Adjacency& adjacency : adjacencies)
     {
-      const std::int8_t side = planeSide[adjacency.Plane];
-      if (side > 0)
-      {
-        add(adjacency.Back, adjacency.Front);
-      }
-      else if (side < 0)
-      {
-        add(adjacency.Front, adjacency.Back);
-      }
+      orient(planeSide[adjacency.Plane], adjacency.Back, adjacency.Front, add);
     }
   };
   statistics.PairRelations += static_cast<long long>(
