@@ -487,11 +487,11 @@ namespace
 // OrderByRelationThenDepth: a bucket queue over the keys' range, eight buckets a part up to
 // 2^14 (on the decomposed flange-xl tetrahedralised, 225,000 parts with some 1,500 ready at
 // a time, a binary heap's compares -- each an unpredictable branch -- cost 19 ms of the
-// order's 58 per view; this, 5).  Keys in one bucket, closer than a 16,384th of the range
-// in a large component (much less than a cell's size), come out last in, first out; keys
-// that are not numbers, first of all (the nearest bucket).  A bit per bucket and the highest
-// word that may have one set find the farthest bucket: a word below it is scanned only when
-// the front of ready parts has passed it.
+// order's 58 per view over a plain stack's; this queue, about 5).  Keys in one bucket,
+// closer than a 16,384th of the range in a large component (much less than a cell's size),
+// come out last in, first out; keys that are not numbers, first of all (the nearest bucket).
+// A bit per bucket and the highest word that may have one set find the farthest bucket: a
+// word below it is scanned only when the front of ready parts has passed it.
 class DepthQueue
 {
 public:
@@ -698,11 +698,12 @@ size_t SharedFaceDirections(
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
   direction.assign(shared.size(), 0);
   const double* model = view.Model;
-  // A triangle's float plane (GetSharedPlanes()) decides where the eye lies farther from it
-  // than the plane's rounding (each coefficient within 2^-24 of its own size: off by at most
+  // A face's float plane (GetSharedPlanes()) decides where the eye lies farther from it than
+  // the plane's rounding (each coefficient within 2^-24 of its own size: off by at most
   // 2^-24 (|e|_1 + |d|) at the eye e) could move it, with a factor 4 to spare; the points decide
   // the rest, and every face when some point is behind the eye.  Where both decide they agree:
-  // a triangle in front of the eye turns on screen as the eye's side of its plane says.
+  // a triangle in front of the eye turns on screen as the eye's side of its plane says, and
+  // another face's plane is the one the points give below (SharedFaceNormal).
   const std::vector<std::array<float, 4>>& planes = cells.GetSharedPlanes();
   const bool fast = !view.AnyBehindEye && planes.size() == shared.size();
   double eye[4];
