@@ -82,7 +82,8 @@ public:
    * thousand cells scattered through a large mesh lies together in memory.  With
    * `forPairTests`, also each cell's projected hull and the facing signs of its face planes
    * (Hull(), FacingSigns()), made once per view so that the pair tests, which meet a cell in
-   * many pairs, do not make them per pair; without, forgets them.
+   * many pairs, do not make them per pair; without, forgets them (as Transform() and
+   * ClearCaches() do).
    */
   void ComputeExtents(
     const ConvexCells& cells, const std::vector<std::int32_t>* list, bool forPairTests = false);
