@@ -2,6 +2,8 @@
 #include "vtkNNSExteriorSpace.h"
 
 #include "vtkMath.h"
+#include "vtkNNSPairTests.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <array>
@@ -9,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
+#include <limits>
 #include <numeric>
 #include <tuple>
 #include <utility>
@@ -575,7 +578,8 @@ size_t ExteriorSpace::GetMemorySize() const
   return this->Adjacencies.capacity() * sizeof(Adjacency) +
     this->Planes.capacity() * sizeof(Plane) +
     this->TestedPairs.capacity() * sizeof(this->TestedPairs[0]) +
-    this->TestedCells.capacity() * sizeof(std::int32_t);
+    this->TestedCells.capacity() * sizeof(std::int32_t) +
+    this->SeparatingPlanes.capacity() * sizeof(this->SeparatingPlanes[0]);
 }
 
 //------------------------------------------------------------------------------
@@ -1027,6 +1031,22 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
       this->TestedCells.push_back(static_cast<std::int32_t>(c));
     }
   }
+  // Their separating planes, once (the pair tests in each view then need no tests 3 to 5).
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  this->SeparatingPlanes.assign(this->TestedPairs.size(), { none, none, none, none });
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->TestedPairs.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        std::array<double, 4> plane;
+        if (FindSeparatingPlane(
+              cells, model, this->TestedPairs[k].first, this->TestedPairs[k].second, plane.data()))
+        {
+          this->SeparatingPlanes[k] = plane;
+        }
+      }
+    });
 
   // The pieces of plane, in node ids (cells, then the empty leaves).
   for (const Touch& t : outer)

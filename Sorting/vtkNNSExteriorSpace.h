@@ -37,6 +37,7 @@
 
 #include "vtkNNSConvexCells.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -97,6 +98,13 @@ public:
   }
   /// The cells of the tested pairs, ascending.
   const std::vector<std::int32_t>& GetTestedCells() const { return this->TestedCells; }
+  /// Per tested pair, a plane with its first cell on the negative side and its second on
+  /// the positive (FindSeparatingPlane), or a NaN normal where the two have none (they
+  /// intersect): the pair's order in any view is then the eye's side of it, found once.
+  const std::vector<std::array<double, 4>>& GetSeparatingPlanes() const
+  {
+    return this->SeparatingPlanes;
+  }
 
   /// Counts for the profile: fragments, tree nodes, leaves, leaves found both inside and
   /// outside, pairs of boundary faces facing each other across an edge.
@@ -117,6 +125,7 @@ private:
   std::vector<Plane> Planes;
   std::vector<std::pair<std::int32_t, std::int32_t>> TestedPairs;
   std::vector<std::int32_t> TestedCells;
+  std::vector<std::array<double, 4>> SeparatingPlanes;
 };
 
 }

@@ -9,6 +9,7 @@
 #include "vtkTimerLog.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -1140,7 +1141,8 @@ std::vector<CellPair> UniqueCellPairs(vtkSMPThreadLocal<std::vector<CellPair>>& 
  * Tarjan walk follows the predecessors in the order they were added).
  */
 std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& view,
-  const std::vector<CellPair>& pairs, PairStatistics& statistics)
+  const std::vector<CellPair>& pairs, PairStatistics& statistics,
+  const std::vector<std::array<double, 4>>* planes = nullptr)
 {
   std::vector<std::int8_t> verdict(pairs.size(), 0);
   vtkSMPThreadLocal<PairStatistics> locals;
@@ -1156,7 +1158,11 @@ std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& v
         {
           continue;
         }
-        switch (CompareCells(cells, view, pairs[k].first, pairs[k].second, &local))
+        const double* plane = planes ? (*planes)[k].data() : nullptr;
+        const Order order = plane && !std::isnan(plane[0])
+          ? CompareSeparated(cells, view, pairs[k].first, pairs[k].second, plane, &local)
+          : CompareCells(cells, view, pairs[k].first, pairs[k].second, &local);
+        switch (order)
         {
           case Order::FirstBehind:
             verdict[k] = 1;
@@ -1614,7 +1620,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
       [&cells](std::int32_t c) { return cells.HasPlanes(c); });
     view.ComputeExtents(cells, &compared, true);
     timer.Mark("pair-data");
-    verdict = TestPairs(cells, view, pairs, statistics.Pairs);
+    verdict = TestPairs(cells, view, pairs, statistics.Pairs, &exterior.GetSeparatingPlanes());
     view.ClearCaches();
   }
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
@@ -1713,6 +1719,12 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
       exterior.Fragments, exterior.Nodes, exterior.AllLeaves, exterior.GetNumberOfLeaves(),
       exterior.Conflicts, exterior.FacingPairs, adjacencies.size(), tested.size(), pairs.size(),
       components.size(), inComponents);
+    std::fprintf(stderr, "NNSVOLUME_PROFILE stages");
+    for (int i = 0; i < PairStatistics::Stages; ++i)
+    {
+      std::fprintf(stderr, " %lld/%lld", statistics.Pairs.Decided[i], statistics.Pairs.Reached[i]);
+    }
+    std::fprintf(stderr, "\n");
   }
 }
 }

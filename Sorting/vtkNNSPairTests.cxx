@@ -770,4 +770,164 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
   return Order::None;
 }
 
+//------------------------------------------------------------------------------
+bool FindSeparatingPlane(
+  const ConvexCells& cells, const double* model, vtkIdType p, vtkIdType q, double plane[4])
+{
+  if (!cells.HasPlanes(p) || !cells.HasPlanes(q))
+  {
+    return false;
+  }
+  const int np = cells.NumberOfPoints(p), nq = cells.NumberOfPoints(q);
+  const ConvexCells::PointId* pIds = cells.Points(p);
+  const ConvexCells::PointId* qIds = cells.Points(q);
+  auto point = [model](ConvexCells::PointId id) { return model + 3 * id; };
+  // The tolerance: the smaller of the two cells' smallest face delta (on a cell with a
+  // planar face, the tolerance floor; section "Non-planar Faces").
+  double tolerance = Infinity;
+  for (vtkIdType c : { p, q })
+  {
+    for (int f = 0; f < cells.NumberOfFaces(c); ++f)
+    {
+      if (cells.Planes(c)[f].Delta >= 0)
+      {
+        tolerance = std::min(tolerance, cells.Planes(c)[f].Delta);
+      }
+    }
+  }
+  if (!(tolerance < Infinity))
+  {
+    return false;
+  }
+  // Along unit normal n: the span of each cell's vertices.  Apart (within the tolerance)
+  // when one ends where the other begins; the plane then lies halfway between, oriented
+  // towards q.  Each cell's own vertices are measured, not its faces' planes assumed, so a
+  // non-planar face's deviation cannot hide an overlap.
+  auto separates = [&](const double n[3])
+  {
+    double pLow = Infinity, pHigh = -Infinity, qLow = Infinity, qHigh = -Infinity;
+    for (int k = 0; k < np; ++k)
+    {
+      const double s = vtkMath::Dot(n, point(pIds[k]));
+      pLow = std::min(pLow, s);
+      pHigh = std::max(pHigh, s);
+    }
+    for (int k = 0; k < nq; ++k)
+    {
+      const double s = vtkMath::Dot(n, point(qIds[k]));
+      qLow = std::min(qLow, s);
+      qHigh = std::max(qHigh, s);
+    }
+    double sign = 0, middle = 0;
+    if (pHigh <= qLow + tolerance && !(qHigh <= pLow + tolerance))
+    {
+      sign = 1, middle = 0.5 * (pHigh + qLow);
+    }
+    else if (qHigh <= pLow + tolerance && !(pHigh <= qLow + tolerance))
+    {
+      sign = -1, middle = 0.5 * (qHigh + pLow);
+    }
+    else
+    {
+      return false; // overlapping spans (or both flat across n, or not numbers)
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      plane[k] = sign * n[k];
+    }
+    plane[3] = -sign * middle;
+    return true;
+  };
+  // The face normals of either cell (the planes of tests 3 and 4) ...
+  for (vtkIdType c : { p, q })
+  {
+    for (int f = 0; f < cells.NumberOfFaces(c); ++f)
+    {
+      const FacePlane& face = cells.Planes(c)[f];
+      if (face.Delta >= 0 && separates(face.N))
+      {
+        return true;
+      }
+    }
+  }
+  // ... then an edge of each (where test 5 decides): normal e_p x e_q.
+  const int pEdges = cells.NumberOfEdges(p), qEdges = cells.NumberOfEdges(q);
+  if (pEdges * qEdges > 4096)
+  {
+    return false;
+  }
+  for (int i = 0; i < pEdges; ++i)
+  {
+    const int* pe = cells.Edge(p, i);
+    double u[3];
+    vtkMath::Subtract(point(pIds[pe[1]]), point(pIds[pe[0]]), u);
+    for (int j = 0; j < qEdges; ++j)
+    {
+      const int* qe = cells.Edge(q, j);
+      double v[3], n[3];
+      vtkMath::Subtract(point(qIds[qe[1]]), point(qIds[qe[0]]), v);
+      vtkMath::Cross(u, v, n);
+      const double length = vtkMath::Norm(n);
+      // (Nearly) parallel edges: the plane through them is not defined well enough.
+      if (!(length > 1e-9 * vtkMath::Norm(u) * vtkMath::Norm(v)))
+      {
+        continue;
+      }
+      for (double& x : n)
+      {
+        x /= length;
+      }
+      if (separates(n))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
+  const double plane[4], PairStatistics* statistics)
+{
+  const ScreenView::Extent& ea = view.GetExtent(a);
+  const ScreenView::Extent& eb = view.GetExtent(b);
+  // The eye's side of the plane: (eye, 1) or, under parallel projection, the direction
+  // towards the eye (-Direction, 0); in front of a within round-off, CompareCells.
+  const double facing =
+    view.Parallel ? -vtkMath::Dot(plane, view.Direction) : vtkMath::Dot(plane, view.Eye) + plane[3];
+  const double roundOff = 1e-12 *
+    (view.Parallel ? 1.0
+                   : std::abs(plane[0] * view.Eye[0]) + std::abs(plane[1] * view.Eye[1]) +
+          std::abs(plane[2] * view.Eye[2]) + std::abs(plane[3]));
+  if (ea.BehindEye || eb.BehindEye || !(std::abs(facing) > roundOff))
+  {
+    return CompareCells(cells, view, a, b, statistics);
+  }
+  PairStatistics local;
+  PairStatistics& s = statistics ? *statistics : local;
+  ++s.Reached[0];
+  if (Disjoint(ea.X, eb.X))
+  {
+    ++s.Decided[0];
+    return Order::None;
+  }
+  ++s.Reached[1];
+  if (Disjoint(ea.Y, eb.Y))
+  {
+    ++s.Decided[1];
+    return Order::None;
+  }
+  ++s.Reached[6];
+  if (!SilhouettesOverlap(cells, view, a, b))
+  {
+    ++s.Decided[6];
+    return Order::None;
+  }
+  ++s.Reached[7];
+  ++s.Decided[7];
+  // The eye on b's side: b is in front, a is drawn first.
+  return facing > 0 ? Order::FirstBehind : Order::SecondBehind;
+}
+
 }

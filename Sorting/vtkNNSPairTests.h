@@ -55,10 +55,11 @@ inline bool NearerThan(double a, double b)
 struct PairStatistics
 {
   // [0..4]: tests 1 to 5; [5]: the ray through the overlap of the projections; [6]: the exact
-  // silhouette comparison of the graph sort.
-  static constexpr int Stages = 7;
-  long long Reached[Stages] = { 0, 0, 0, 0, 0, 0, 0 };
-  long long Decided[Stages] = { 0, 0, 0, 0, 0, 0, 0 };
+  // silhouette comparison of the graph sort; [7]: a separating plane found once per mesh
+  // (CompareSeparated).
+  static constexpr int Stages = 8;
+  long long Reached[Stages] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+  long long Decided[Stages] = { 0, 0, 0, 0, 0, 0, 0, 0 };
   void Add(const PairStatistics& o)
   {
     for (int i = 0; i < Stages; ++i)
@@ -218,6 +219,31 @@ bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view, vtkIdType p
  */
 Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
   PairStatistics* statistics);
+
+/**
+ * A plane n.x + d (plane[0..2] = n, unit, plane[3] = d) with all of cell p's vertices on its
+ * negative side and all of q's on its positive side, within the smaller of the two cells'
+ * smallest face delta (round-off): along a face normal of p or of q (the planes of tests 3
+ * and 4), else along the cross product of an edge of each (where test 5 decides), the two
+ * cells' spans of vertices are apart, and the plane lies halfway between them.  Two
+ * disjoint convex cells always have such a direction (the separating axis theorem for
+ * convex polyhedra); every ray that meets both then meets the one on the eye's side of the
+ * plane first, whatever the view.  Found once per mesh for the pairs the sort compares in
+ * every view (CompareSeparated).  False when there is none: the cells overlap (or do within
+ * a face's deviation from its plane), a cell has no planes, or more than 4,096 edge pairs
+ * would have to be tried.  `model`: 3 doubles per point.
+ */
+bool FindSeparatingPlane(
+  const ConvexCells& cells, const double* model, vtkIdType p, vtkIdType q, double plane[4]);
+
+/**
+ * CompareCells for cells a and b with a separating plane from FindSeparatingPlane(a, b):
+ * the screen tests as there (extents, silhouettes), then the eye's side of the plane in
+ * place of tests 3 to 5 -- one evaluation instead of every face plane and edge pair.  Where
+ * the eye lies in the plane, within round-off, or a vertex is behind the eye, CompareCells.
+ */
+Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
+  const double plane[4], PairStatistics* statistics);
 
 /// Tests 3 and 4 alone: is P behind a back-plane of Q, or Q in front of a front-plane of P?
 bool BehindBackPlane(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);

@@ -7,6 +7,7 @@
 
 #include "vtkCamera.h"
 #include "vtkCellType.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -17,7 +18,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
+#include <random>
 #include <set>
 #include <utility>
 #include <vector>
@@ -327,6 +330,125 @@ TEST_P(PairTests, EdgeOnView)
   EXPECT_TRUE(side.Test(0, 1));
   EXPECT_TRUE(side.Test(1, 0));
   EXPECT_EQ(side.Compare(0, 1), Order::None);
+}
+
+// A separating plane found once per mesh (FindSeparatingPlane) exists for every disjoint
+// pair -- also where only an edge of each separates -- and never for cells that share an
+// interior point; where it exists, the eye's side of it (CompareSeparated) gives the answer
+// of the five tests in every view.
+TEST_P(PairTests, SeparatingPlaneOncePerMesh)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1, 1), gap(0.02, 0.6);
+  auto direction = [&]()
+  {
+    std::array<double, 3> d;
+    do
+    {
+      d = { unit(random), unit(random), unit(random) };
+    } while (vtkMath::Norm(d.data()) < 0.2 || vtkMath::Norm(d.data()) > 1);
+    vtkMath::Normalize(d.data());
+    return d;
+  };
+  std::vector<std::array<double, 12>> tets;
+  // Pair 0: two wedges whose ridges cross, apart in z; no face plane of either separates them,
+  // only the plane through the two ridges' directions (z = 0).
+  tets.push_back({ -1, 0, 0.1, 1, 0, 0.1, 0, -1, 1, 0, 1, 1 });
+  tets.push_back({ 0, -1, -0.1, 0, 1, -0.1, -1, 0, -1, 1, 0, -1 });
+  const int disjoint = 60, intersecting = 60;
+  // Disjoint pairs: four random points on each side of a random plane through a random centre.
+  for (int k = 1; k < disjoint; ++k)
+  {
+    const std::array<double, 3> m = direction();
+    const double c[3] = { unit(random), unit(random), unit(random) };
+    for (double side : { -1.0, 1.0 })
+    {
+      std::array<double, 12> t;
+      for (int i = 0; i < 4; ++i)
+      {
+        std::array<double, 3> r = direction();
+        const double along = vtkMath::Dot(r.data(), m.data());
+        const double h = side * gap(random);
+        for (int j = 0; j < 3; ++j)
+        {
+          // (r moved into the plane, then h off it)
+          t[3 * i + j] = c[j] + 0.8 * (r[j] - along * m[j]) + h * m[j];
+        }
+      }
+      tets.push_back(t);
+    }
+  }
+  // Intersecting pairs: two random tetrahedra around one centre.
+  for (int k = 0; k < intersecting; ++k)
+  {
+    const double c[3] = { unit(random), unit(random), unit(random) };
+    for (int cell = 0; cell < 2; ++cell)
+    {
+      // A regular tetrahedron's corners, turned at random: the centre is inside.
+      const std::array<double, 3> a = direction();
+      std::array<double, 3> b = direction(), n;
+      vtkMath::Cross(a.data(), b.data(), n.data());
+      vtkMath::Normalize(n.data());
+      vtkMath::Cross(n.data(), a.data(), b.data());
+      const double corners[4][3] = { { 1, 1, 1 }, { 1, -1, -1 }, { -1, 1, -1 }, { -1, -1, 1 } };
+      std::array<double, 12> t;
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          t[3 * i + j] =
+            c[j] + 0.4 * (corners[i][0] * a[j] + corners[i][1] * b[j] + corners[i][2] * n[j]);
+        }
+      }
+      tets.push_back(t);
+    }
+  }
+  auto grid = Tetrahedra(tets);
+  const std::array<std::array<double, 3>, 6> eyes = { { { 0, 0, 12 }, { 12, 1, 0 }, { -3, 11, 2 },
+    { 2, -4, -11 }, { -8, -8, 5 }, { 7, 6, 7 } } };
+  int found = 0, agreed = 0, ordered = 0;
+  for (size_t e = 0; e < eyes.size(); ++e)
+  {
+    Scene scene(grid, Camera(eyes[e], { 0, 0, 0 }, GetParam(), { 0.3, 0.1, 0.9 }));
+    for (int k = 0; k < disjoint + intersecting; ++k)
+    {
+      const vtkIdType a = scene.Cell(2 * k), b = scene.Cell(2 * k + 1);
+      double plane[4];
+      const bool has = FindSeparatingPlane(scene.Cells, scene.View.Model, a, b, plane);
+      if (k >= disjoint)
+      {
+        EXPECT_FALSE(has) << "intersecting pair " << k;
+        continue;
+      }
+      EXPECT_TRUE(has) << "disjoint pair " << k;
+      if (!has)
+      {
+        continue;
+      }
+      ++found;
+      if (k == 0)
+      {
+        EXPECT_NEAR(std::abs(plane[2]), 1, 1e-12); // the ridges' plane
+      }
+      // a on the negative side, b on the positive.
+      for (int i = 0; i < 4; ++i)
+      {
+        EXPECT_LE(
+          vtkMath::Dot(plane, scene.View.ModelPoint(scene.Cells.Points(a)[i])) + plane[3], 1e-9);
+        EXPECT_GE(
+          vtkMath::Dot(plane, scene.View.ModelPoint(scene.Cells.Points(b)[i])) + plane[3], -1e-9);
+      }
+      const Order expected = CompareCells(scene.Cells, scene.View, a, b, nullptr);
+      PairStatistics s;
+      const Order order = CompareSeparated(scene.Cells, scene.View, a, b, plane, &s);
+      EXPECT_EQ(order, expected) << "pair " << k << " eye " << e;
+      agreed += order == expected;
+      ordered += order != Order::None;
+    }
+  }
+  EXPECT_EQ(found, disjoint * static_cast<int>(eyes.size()));
+  EXPECT_EQ(agreed, found);
+  EXPECT_GT(ordered, found / 4); // (many pairs overlap on screen: the plane decides them)
 }
 
 INSTANTIATE_TEST_SUITE_P(Projections, PairTests, ::testing::Values(false, true),
