@@ -460,7 +460,7 @@ void vtkNNSVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfCandidatePairs: " << this->GetNumberOfCandidatePairs() << "\n";
   static const char* names[nnsvolume::PairStatistics::Stages] = { "1 X extents", "2 Y extents",
     "3 behind a back plane", "4 in front of a front plane", "5 edge intersection", "6 ray probe",
-    "7 silhouettes" };
+    "7 silhouettes", "8 separating plane kept" };
   for (int t = 1; t <= nnsvolume::PairStatistics::Stages; ++t)
   {
     os << indent << "Test " << names[t - 1] << ": " << this->GetNumberOfPairsTested(t)

@@ -163,7 +163,9 @@ public:
    * Statistics of the last sort.  test is 1 to 5, the paper's tests: how many cell pairs
    * reached the test, and how many it decided.  Test 6 is the viewing ray through the
    * middle of two overlapping projections that settles pairs test 5 leaves open, test 7
-   * the EXACT method's exact comparison of silhouettes.
+   * the EXACT method's exact comparison of silhouettes, test 8 the EXACT method's plane
+   * found once per mesh between two cells it compares in every view (it stands in for
+   * tests 3 to 5 there).
    */
   vtkIdType GetNumberOfPairsTested(int test) const;
   vtkIdType GetNumberOfPairsDecided(int test) const;
