@@ -484,15 +484,16 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
 
 namespace
 {
-// The parts ready to be drawn, farthest first by their depth keys, for
-// OrderByRelationThenDepth: a bucket queue over the keys' range, eight buckets a part up to
-// 2^14 (on the decomposed flange-xl tetrahedralised, 225,000 parts with some 1,500 ready at
-// a time, a binary heap's compares -- each an unpredictable branch -- cost 19 ms of the
-// order's 58 per view over a plain stack's; this queue, about 5).  Keys in one bucket,
-// closer than a 16,384th of the range in a large component (much less than a cell's size),
-// come out last in, first out; keys that are not numbers, first of all (the nearest bucket).
-// A bit per bucket and the highest word that may have one set find the farthest bucket: a
-// word below it is scanned only when the front of ready parts has passed it.
+// The cells of a component, farthest first by their depth keys, for
+// OrderByRelationThenDepth: a bucket queue over the keys' range, eight buckets a cell up to
+// 2^14, which sorts without compares (at stop 18 it replaced a binary heap whose compares,
+// each an unpredictable branch, cost 19 ms per view on the decomposed flange-xl
+// tetrahedralised; its 228,000 cells in one component now take about 3).  Keys in one
+// bucket, closer than a 16,384th of the range in a large component (much less than a
+// cell's size), come out last in, first out; keys that are not numbers, first of all (the
+// nearest bucket).  A bit per bucket and the highest word that may have one set find the
+// farthest bucket: a word below it is scanned only when the front of the keys left has
+// passed it.
 class DepthQueue
 {
 public:
@@ -516,13 +517,13 @@ public:
     this->Scale = farthest > nearest ? (buckets - 1) / (farthest - nearest) : 0;
   }
   bool Empty() const { return this->Size == 0; }
-  void Push(std::int32_t part)
+  void Push(std::int32_t cell)
   {
-    const double at = (this->Key[part] - this->Nearest) * this->Scale;
+    const double at = (this->Key[cell] - this->Nearest) * this->Scale;
     const auto last = static_cast<double>(this->Head.size() - 1);
     const size_t bucket = at > 0 ? static_cast<size_t>(std::min(at, last)) : 0; // (NaN: 0)
-    this->Next[part] = this->Head[bucket];
-    this->Head[bucket] = part;
+    this->Next[cell] = this->Head[bucket];
+    this->Head[bucket] = cell;
     this->Occupied[bucket / 64] |= std::uint64_t{ 1 } << (bucket % 64);
     this->Top = std::max(this->Top, bucket / 64);
     ++this->Size;
@@ -535,14 +536,14 @@ public:
     }
     std::uint64_t& word = this->Occupied[this->Top];
     const size_t bucket = this->Top * 64 + HighestBit(word);
-    const std::int32_t part = this->Head[bucket];
-    this->Head[bucket] = this->Next[part];
+    const std::int32_t cell = this->Head[bucket];
+    this->Head[bucket] = this->Next[cell];
     if (this->Head[bucket] < 0)
     {
       word &= ~(std::uint64_t{ 1 } << (bucket % 64));
     }
     --this->Size;
-    return part;
+    return cell;
   }
 
 private:
@@ -577,97 +578,81 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
   OrderingStatistics& statistics)
 {
   const auto m = static_cast<vtkIdType>(kept.size());
-  Predecessors relation;
-  relation.Build(m, edges);
-  ComponentWalker walker(m);
-  std::vector<std::int32_t> roots(m);
-  std::iota(roots.begin(), roots.end(), 0);
-  // The relation's components (the parts), one after the other in `members`.
-  std::vector<std::int32_t> members, partOffsets(1, 0);
-  members.reserve(m);
-  walker.Walk(relation, roots, nullptr, 0,
-    [&](const std::vector<std::int32_t>& part)
-    {
-      members.insert(members.end(), part.begin(), part.end());
-      partOffsets.push_back(static_cast<std::int32_t>(members.size()));
-    });
-  const auto parts = static_cast<std::int32_t>(partOffsets.size()) - 1;
-  // The parts' relation (successors, in compressed rows) and each part's depth key: the
-  // farthest centre (screen Z grows away from the eye) of its cells.
-  std::vector<std::int32_t> partOf(m);
-  std::vector<double> key(parts, -Infinity);
-  for (std::int32_t p = 0; p < parts; ++p)
+  // Each cell's depth key: its centre's screen Z (grows away from the eye).
+  std::vector<double> depth(m);
+  for (vtkIdType i = 0; i < m; ++i)
   {
-    for (std::int32_t i = partOffsets[p]; i < partOffsets[p + 1]; ++i)
+    const ConvexCells::PointId* ids = cells.Points(kept[i]);
+    const int n = cells.NumberOfPoints(kept[i]);
+    double z = 0;
+    for (int k = 0; k < n; ++k)
     {
-      partOf[members[i]] = p;
-      const vtkIdType c = kept[members[i]];
-      const ConvexCells::PointId* ids = cells.Points(c);
-      double z = 0;
-      for (int k = 0; k < cells.NumberOfPoints(c); ++k)
-      {
-        z += view.Point(ids[k])[2] / cells.NumberOfPoints(c);
-      }
-      if (z > key[p]) // (a NaN never wins)
-      {
-        key[p] = z;
-      }
+      z += view.Point(ids[k])[2];
+    }
+    depth[i] = z / n;
+  }
+  // The cells nearest first: the depth queue's order (farthest first) backwards.
+  std::vector<std::int32_t> nearestFirst(m);
+  {
+    DepthQueue queue(depth);
+    for (vtkIdType i = 0; i < m; ++i)
+    {
+      queue.Push(static_cast<std::int32_t>(i));
+    }
+    for (vtkIdType i = m; i-- > 0;)
+    {
+      nearestFirst[i] = queue.Pop();
     }
   }
-  std::vector<std::pair<std::int32_t, std::int32_t>> between;
-  for (const auto& e : edges)
-  {
-    if (partOf[e.first] != partOf[e.second])
-    {
-      between.emplace_back(partOf[e.second], partOf[e.first]); // reversed: successors
-    }
-  }
+  // One depth-first walk of the successors (the cells to be drawn after a cell), from the
+  // nearest cell on: each of the relation's components comes out after every component to
+  // be drawn after it -- front to back -- and the cells the relation leaves unordered come
+  // out nearest first.  Backwards, that is a back-to-front order that keeps the depth order
+  // wherever the relation allows it.  A relation that holds a far cell until a near one is
+  // drawn draws the far one just after the near one, the near one at its own depth's place
+  // (as a queue of the ready cells, farthest first, would; the walk needs no queue, which on
+  // the decomposed flange-xl tetrahedralised cost 24 of the order's 40 ms per view).  A walk
+  // of the predecessors from the farthest cell on would draw the near one first of all
+  // instead, before every cell farther than it.
   Predecessors successors;
-  successors.Build(parts, between);
-  std::vector<std::int32_t> waiting(parts, 0); // predecessors not yet drawn
-  for (const auto& e : between)
-  {
-    ++waiting[e.first];
-  }
-  decltype(between)().swap(between);
-  // The ready parts, farthest first.
-  DepthQueue ready(key);
-  for (std::int32_t p = 0; p < parts; ++p)
-  {
-    if (waiting[p] == 0)
+  successors.BuildFrom(m,
+    [&edges](auto&& add)
     {
-      ready.Push(p);
-    }
-  }
+      for (const auto& e : edges)
+      {
+        add(e.second, e.first);
+      }
+    });
+  const size_t start = out.size();
+  ComponentWalker walker(m);
+  // A cycle: broken by the paper's rule (back to front, on the predecessors), appended
+  // backwards.
+  Predecessors relation;
+  std::unique_ptr<ComponentWalker> breaker;
   std::vector<std::int32_t> stamps;
   std::int32_t nextStamp = 1;
   const std::vector<std::pair<std::int32_t, std::int32_t>> noUncertain;
-  while (!ready.Empty())
-  {
-    const std::int32_t p = ready.Pop();
-    if (partOffsets[p + 1] - partOffsets[p] == 1)
+  std::vector<vtkIdType> broken;
+  walker.Walk(successors, nearestFirst, nullptr, 0,
+    [&](const std::vector<std::int32_t>& part)
     {
-      out.push_back(kept[members[partOffsets[p]]]);
-    }
-    else
-    {
-      if (stamps.empty())
+      if (part.size() == 1)
       {
+        out.push_back(kept[part[0]]);
+        return;
+      }
+      if (!breaker)
+      {
+        relation.Build(m, edges);
+        breaker.reset(new ComponentWalker(m));
         stamps.assign(m, -1);
       }
-      const std::vector<std::int32_t> cycle(
-        members.begin() + partOffsets[p], members.begin() + partOffsets[p + 1]);
-      BreakCycles(cells, view, relation, noUncertain, cycle, walker, stamps, nextStamp, out,
+      broken.clear();
+      BreakCycles(cells, view, relation, noUncertain, part, *breaker, stamps, nextStamp, broken,
         statistics, &kept);
-    }
-    for (std::int32_t e = successors.Offsets[p]; e < successors.Offsets[p + 1]; ++e)
-    {
-      if (--waiting[successors.Cells[e]] == 0)
-      {
-        ready.Push(successors.Cells[e]);
-      }
-    }
-  }
+      out.insert(out.end(), broken.rbegin(), broken.rend());
+    });
+  std::reverse(out.begin() + static_cast<std::ptrdiff_t>(start), out.end());
 }
 
 namespace

@@ -69,7 +69,8 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
  * relations -- shared faces, interfaces, tested pairs), in a topological order of that
  * relation, each of its cycles broken by the paper's rule, and where it leaves cells
  * unordered, the one whose centre is farthest from the eye first: a depth order wherever the
- * relation says nothing, as vtkCellCenterDepthSort's everywhere.  Appended to `out`.
+ * relation says nothing, as vtkCellCenterDepthSort's everywhere.  A cell the relation holds
+ * back is drawn right after the last cell it waits for.  Appended to `out`.
  */
 void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
   const std::vector<std::int32_t>& kept,
