@@ -1031,7 +1031,13 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
       this->TestedCells.push_back(static_cast<std::int32_t>(c));
     }
   }
-  // Their separating planes, once (the pair tests in each view then need no tests 3 to 5).
+  // Their planes, once (the pair tests in each view then need no tests 3 to 5): separating
+  // where the two are apart, else the plane of their least overlap.  An overlapping pair has
+  // no order right along every ray; one plane for all views gives the same answer from
+  // every eye on one side of it, where the tests' answer (the first projected edges found
+  // to cross) jumped between views and closed cycles with the pair's neighbours: on the
+  // decomposed flange tetrahedralised, 335 and 465 cycles became 8 and 34, and the ray
+  // oracle's violations 196 and 215 became 60 and 40 (TestNNSRealMeshes).
   const double none = std::numeric_limits<double>::quiet_NaN();
   this->SeparatingPlanes.assign(this->TestedPairs.size(), { none, none, none, none });
   vtkSMPTools::For(0, static_cast<vtkIdType>(this->TestedPairs.size()),
@@ -1039,12 +1045,10 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
     {
       for (vtkIdType k = begin; k < end; ++k)
       {
-        std::array<double, 4> plane;
-        if (FindSeparatingPlane(
-              cells, model, this->TestedPairs[k].first, this->TestedPairs[k].second, plane.data()))
-        {
-          this->SeparatingPlanes[k] = plane;
-        }
+        std::array<double, 4> plane, least;
+        const bool apart = FindSeparatingPlane(cells, model, this->TestedPairs[k].first,
+          this->TestedPairs[k].second, plane.data(), least.data());
+        this->SeparatingPlanes[k] = apart ? plane : least;
       }
     });
 

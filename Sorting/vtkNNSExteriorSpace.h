@@ -99,8 +99,9 @@ public:
   /// The cells of the tested pairs, ascending.
   const std::vector<std::int32_t>& GetTestedCells() const { return this->TestedCells; }
   /// Per tested pair, a plane with its first cell on the negative side and its second on
-  /// the positive (FindSeparatingPlane), or a NaN normal where the two have none (they
-  /// intersect): the pair's order in any view is then the eye's side of it, found once.
+  /// the positive (FindSeparatingPlane); where the two overlap, the plane of their least
+  /// overlap; a NaN normal where neither exists (no planes, points not numbers).  The
+  /// pair's order in any view is the eye's side of it (CompareSeparated).
   const std::vector<std::array<double, 4>>& GetSeparatingPlanes() const
   {
     return this->SeparatingPlanes;

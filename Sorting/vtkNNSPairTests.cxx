@@ -771,9 +771,13 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
 }
 
 //------------------------------------------------------------------------------
-bool FindSeparatingPlane(
-  const ConvexCells& cells, const double* model, vtkIdType p, vtkIdType q, double plane[4])
+bool FindSeparatingPlane(const ConvexCells& cells, const double* model, vtkIdType p, vtkIdType q,
+  double plane[4], double* least)
 {
+  if (least)
+  {
+    std::fill(least, least + 4, std::numeric_limits<double>::quiet_NaN());
+  }
   if (!cells.HasPlanes(p) || !cells.HasPlanes(q))
   {
     return false;
@@ -803,6 +807,7 @@ bool FindSeparatingPlane(
   // when one ends where the other begins; the plane then lies halfway between, oriented
   // towards q.  Each cell's own vertices are measured, not its faces' planes assumed, so a
   // non-planar face's deviation cannot hide an overlap.
+  double bestOverlap = Infinity;
   auto separates = [&](const double n[3])
   {
     double pLow = Infinity, pHigh = -Infinity, qLow = Infinity, qHigh = -Infinity;
@@ -817,6 +822,22 @@ bool FindSeparatingPlane(
       const double s = vtkMath::Dot(n, point(qIds[k]));
       qLow = std::min(qLow, s);
       qHigh = std::max(qHigh, s);
+    }
+    if (least) // (the least overlap so far: how far q would have to move up, or down)
+    {
+      const double forward = pHigh - qLow, backward = qHigh - pLow;
+      const double overlap = std::min(forward, backward);
+      if (overlap < bestOverlap)
+      {
+        bestOverlap = overlap;
+        const double sign = forward <= backward ? 1 : -1;
+        const double middle = forward <= backward ? 0.5 * (pHigh + qLow) : 0.5 * (qHigh + pLow);
+        for (int k = 0; k < 3; ++k)
+        {
+          least[k] = sign * n[k];
+        }
+        least[3] = -sign * middle;
+      }
     }
     double sign = 0, middle = 0;
     if (pHigh <= qLow + tolerance && !(qHigh <= pLow + tolerance))
@@ -838,6 +859,14 @@ bool FindSeparatingPlane(
     plane[3] = -sign * middle;
     return true;
   };
+  auto apart = [plane, least]()
+  {
+    if (least)
+    {
+      std::copy(plane, plane + 4, least);
+    }
+    return true;
+  };
   // The face normals of either cell (the planes of tests 3 and 4) ...
   for (vtkIdType c : { p, q })
   {
@@ -846,7 +875,7 @@ bool FindSeparatingPlane(
       const FacePlane& face = cells.Planes(c)[f];
       if (face.Delta >= 0 && separates(face.N))
       {
-        return true;
+        return apart();
       }
     }
   }
@@ -879,7 +908,7 @@ bool FindSeparatingPlane(
       }
       if (separates(n))
       {
-        return true;
+        return apart();
       }
     }
   }

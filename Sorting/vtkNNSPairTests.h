@@ -232,15 +232,22 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
  * every view (CompareSeparated).  False when there is none: the cells overlap (or do within
  * a face's deviation from its plane), a cell has no planes, or more than 4,096 edge pairs
  * would have to be tried.  `model`: 3 doubles per point.
+ *
+ * With `least` (4 doubles), also the plane of least overlap: among the same directions, the
+ * one along which the two spans overlap least (for two convex polyhedra, the direction of
+ * their penetration depth), through the middle of that overlap, oriented as the smaller
+ * of the two ways apart; NaN when no direction has numbers.  The separating plane itself
+ * when there is one.
  */
-bool FindSeparatingPlane(
-  const ConvexCells& cells, const double* model, vtkIdType p, vtkIdType q, double plane[4]);
+bool FindSeparatingPlane(const ConvexCells& cells, const double* model, vtkIdType p, vtkIdType q,
+  double plane[4], double* least = nullptr);
 
 /**
- * CompareCells for cells a and b with a separating plane from FindSeparatingPlane(a, b):
- * the screen tests as there (extents, silhouettes), then the eye's side of the plane in
- * place of tests 3 to 5 -- one evaluation instead of every face plane and edge pair.  Where
- * the eye lies in the plane, within round-off, or a vertex is behind the eye, CompareCells.
+ * CompareCells for cells a and b with a plane from FindSeparatingPlane(a, b) (separating, or
+ * of least overlap): the screen tests as there (extents, silhouettes), then the eye's side
+ * of the plane in place of tests 3 to 5 -- one evaluation instead of every face plane and
+ * edge pair.  Where the eye lies in the plane, within round-off, or a vertex is behind the
+ * eye, CompareCells.
  */
 Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
   const double plane[4], PairStatistics* statistics);

@@ -9,6 +9,7 @@
 
 #include "vtkNNSConvexCells.h"
 #include "vtkNNSExteriorSpace.h"
+#include "vtkNNSPairTests.h"
 #include "vtkNNSPistonSource.h"
 
 #include "vtkCellArray.h"
@@ -22,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -138,4 +140,22 @@ TEST(ExteriorSpace, TestsTheCellsOnTheTwoSidesOfAQuadrilateralSplitTwoWays)
     }
   }
   EXPECT_EQ(exterior.FacingPairs, 4);
+  // Each tested pair's plane, found once: separating where the two are apart, else the plane
+  // of their least overlap (the two triangulations of the quadrilateral overlap).
+  const auto& planes = exterior.GetSeparatingPlanes();
+  ASSERT_EQ(planes.size(), pairs.size());
+  int overlapping = 0;
+  for (size_t k = 0; k < pairs.size(); ++k)
+  {
+    double plane[4], least[4];
+    const bool apart = nnsvolume::FindSeparatingPlane(
+      cells, model.Read(grid), pairs[k].first, pairs[k].second, plane, least);
+    overlapping += !apart;
+    for (int i = 0; i < 4; ++i)
+    {
+      EXPECT_TRUE(std::isfinite(planes[k][i])) << "pair " << k;
+      EXPECT_EQ(planes[k][i], apart ? plane[i] : least[i]) << "pair " << k;
+    }
+  }
+  EXPECT_GT(overlapping, 0);
 }

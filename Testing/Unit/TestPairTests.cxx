@@ -451,6 +451,51 @@ TEST_P(PairTests, SeparatingPlaneOncePerMesh)
   EXPECT_GT(ordered, found / 4); // (many pairs overlap on screen: the plane decides them)
 }
 
+// Two cells that overlap in a thin slab (one pushed 0.02 into the other across its slanted
+// face): no separating plane, and the plane of least overlap is that face's, through the
+// middle of the slab; the eye's side of it orders the pair the same way from every eye on
+// one side -- the order of every ray that misses the slab.
+TEST_P(PairTests, LeastOverlapPlaneOfOverlappingCells)
+{
+  const double push = 0.02, root3 = std::sqrt(3.0);
+  const double in = push / root3; // along each axis, for a push along (1, 1, 1) / sqrt(3)
+  auto grid = Tetrahedra({ { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 },
+    { 1 - in, -in, -in, -in, 1 - in, -in, -in, -in, 1 - in, 1, 1, 1 } });
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int decided = 0;
+  for (int e = 0; e < 40; ++e)
+  {
+    std::array<double, 3> d;
+    do
+    {
+      d = { unit(random), unit(random), unit(random) };
+    } while (vtkMath::Norm(d.data()) < 0.2 || vtkMath::Norm(d.data()) > 1 ||
+      std::abs(d[0] + d[1] + d[2]) < 0.3 * root3 * vtkMath::Norm(d.data()));
+    vtkMath::Normalize(d.data());
+    const std::array<double, 3> eye = { 0.4 + 15 * d[0], 0.4 + 15 * d[1], 0.4 + 15 * d[2] };
+    const std::array<double, 3> up = { d[1] - d[2], d[2] - d[0], d[0] - d[1] };
+    Scene scene(grid, Camera(eye, { 0.4, 0.4, 0.4 }, GetParam(), up));
+    const vtkIdType a = scene.Cell(0), b = scene.Cell(1);
+    double plane[4], least[4];
+    EXPECT_FALSE(FindSeparatingPlane(scene.Cells, scene.View.Model, a, b, plane, least));
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(least[k], 1 / root3, 1e-6); // the face's normal, from a towards b
+    }
+    EXPECT_NEAR(least[3], -(1 / root3 - push / 2), 1e-6); // the middle of the slab (float points)
+    const Order order = CompareSeparated(scene.Cells, scene.View, a, b, least, nullptr);
+    if (order == Order::None)
+    {
+      continue; // (projections apart)
+    }
+    ++decided;
+    const bool onB = d[0] + d[1] + d[2] > 0;
+    EXPECT_EQ(order, onB ? Order::FirstBehind : Order::SecondBehind) << "eye " << e;
+  }
+  EXPECT_GT(decided, 20);
+}
+
 INSTANTIATE_TEST_SUITE_P(Projections, PairTests, ::testing::Values(false, true),
   [](const ::testing::TestParamInfo<bool>& info)
   { return info.param ? "Parallel" : "Perspective"; });
