@@ -1603,7 +1603,9 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     std::vector<std::int32_t> compared;
     std::copy_if(tested.begin(), tested.end(), std::back_inserter(compared),
       [&cells](std::int32_t c) { return cells.HasPlanes(c); });
-    view.ComputeExtents(cells, &compared, true);
+    // (Every pair has its plane but where a cell has no planes or its points are not
+    // numbers: no facing signs, CompareCells makes them where it needs them.)
+    view.ComputeExtents(cells, &compared, true, false);
     timer.Mark("pair-data");
     verdict = TestPairs(cells, view, pairs, statistics.Pairs, &exterior.GetSeparatingPlanes());
     view.ClearCaches();

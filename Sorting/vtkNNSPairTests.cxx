@@ -357,8 +357,8 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
 }
 
 //------------------------------------------------------------------------------
-void ScreenView::ComputeExtents(
-  const ConvexCells& cells, const std::vector<std::int32_t>* list, bool forPairTests)
+void ScreenView::ComputeExtents(const ConvexCells& cells, const std::vector<std::int32_t>* list,
+  bool forPairTests, bool facingSigns)
 {
   this->ForgetCaches();
   const vtkIdType n = cells.GetNumberOfCells();
@@ -401,8 +401,9 @@ void ScreenView::ComputeExtents(
       const vtkIdType c = list ? (*list)[slot] : slot;
       this->HullOffsets[slot] = hullTotal;
       hullTotal += 2 * HullRoom(cells.NumberOfPoints(c));
-      this->SignOffsets[slot] = cells.HasPlanes(c) ? signTotal : -1;
-      signTotal += cells.HasPlanes(c) ? cells.NumberOfFaces(c) : 0;
+      const bool signs = facingSigns && cells.HasPlanes(c);
+      this->SignOffsets[slot] = signs ? signTotal : -1;
+      signTotal += signs ? cells.NumberOfFaces(c) : 0;
     }
     this->HullPoints.resize(hullTotal);
     this->SignStore.resize(signTotal);

@@ -84,10 +84,11 @@ public:
    * `forPairTests`, also each cell's projected hull and the facing signs of its face planes
    * (Hull(), FacingSigns()), made once per view so that the pair tests, which meet a cell in
    * many pairs, do not make them per pair; without, forgets them (as Transform() and
-   * ClearCaches() do).
+   * ClearCaches() do).  Without `facingSigns`, the hulls only: for pairs that kept a plane
+   * (CompareSeparated), which need no face's facing but where the eye lies in the plane.
    */
-  void ComputeExtents(
-    const ConvexCells& cells, const std::vector<std::int32_t>* list, bool forPairTests = false);
+  void ComputeExtents(const ConvexCells& cells, const std::vector<std::int32_t>* list,
+    bool forPairTests = false, bool facingSigns = true);
 
   bool Parallel = false;
   bool AnyBehindEye = false; // has any point Z = -infinity (on or behind the eye plane)?
