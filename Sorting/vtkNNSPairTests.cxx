@@ -633,6 +633,55 @@ int ProbeOverlap(const ConvexCells& cells, const ScreenView& view, vtkIdType p, 
   return 0;
 }
 
+// Are the projections of cells a and b apart or touching only -- a line parallel to an edge
+// of one hull with the other hull on its outer side, within `slack` of it?  Two convex
+// polygons that meet with no area always have one (the edges of their Minkowski difference
+// are theirs).  Within slack 1e-13 of the cells' projected size, an overlap there has
+// less area than OverlapCentroid's least (1e-12 of the size squared): where this says
+// apart, OverlapCentroid says so too.
+bool HullsApart(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b)
+{
+  const double(*hullA)[2] = view.Hull(a);
+  const double(*hullB)[2] = view.Hull(b);
+  if (!hullA || !hullB)
+  {
+    return !SilhouettesOverlap(cells, view, a, b);
+  }
+  const int na = view.HullSize(a), nb = view.HullSize(b);
+  if (na < 3 || nb < 3)
+  {
+    return true; // seen edge-on: the projection has no area
+  }
+  const ScreenView::Extent& ea = view.GetExtent(a);
+  const ScreenView::Extent& eb = view.GetExtent(b);
+  const double size =
+    std::max({ ea.X[1] - ea.X[0], ea.Y[1] - ea.Y[0], eb.X[1] - eb.X[0], eb.Y[1] - eb.Y[0] });
+  const double slack = 1e-13 * size;
+  // An edge of `hull` (counterclockwise: its inside on the left) with all of `other` on its
+  // right, within the slack?
+  auto apart = [slack](const double(*hull)[2], int n, const double(*other)[2], int m)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double* p = hull[i];
+      const double* q = hull[i + 1 < n ? i + 1 : 0];
+      const double ex = q[0] - p[0], ey = q[1] - p[1];
+      const double room = slack * std::sqrt(ex * ex + ey * ey);
+      int j = 0;
+      while (j < m && ex * (other[j][1] - p[1]) - ey * (other[j][0] - p[0]) <= room)
+      {
+        ++j;
+      }
+      if (j == m)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  return apart(hullA, na, hullB, nb) || apart(hullB, nb, hullA, na);
+}
+
 bool Disjoint(const double* a, const double* b)
 {
   return a[1] < b[0] || b[1] < a[0];
@@ -722,7 +771,7 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
   if (screen)
   {
     ++s.Reached[6];
-    if (!SilhouettesOverlap(cells, view, a, b))
+    if (HullsApart(cells, view, a, b) || !SilhouettesOverlap(cells, view, a, b))
     {
       ++s.Decided[6];
       return Order::None;
@@ -949,7 +998,9 @@ Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdTy
     return Order::None;
   }
   ++s.Reached[6];
-  if (!SilhouettesOverlap(cells, view, a, b))
+  // (Where the hulls are not apart they overlap, or touch within the slack: a sliver the
+  // plane orders rightly, where OverlapCentroid might find too little area to order.)
+  if (HullsApart(cells, view, a, b))
   {
     ++s.Decided[6];
     return Order::None;
