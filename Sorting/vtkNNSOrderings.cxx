@@ -1453,6 +1453,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   };
 
   std::vector<std::vector<std::int32_t>> kept(components.size());
+  std::vector<std::int32_t> local; // a cell's index in the component being ordered, or -1
   for (size_t k = 0; k < components.size(); ++k)
   {
     const std::vector<std::int32_t>& component = components[k];
@@ -1466,9 +1467,34 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     if (cellsOnly.size() < component.size() &&
       std::any_of(cellsOnly.begin(), cellsOnly.end(), overlapping))
     {
-      // (In the walk's order: this order needs no sorted cells.)
-      OrderByRelationThenDepth(
-        cells, view, cellsOnly, localRelation(component, cellsOnly, false), ordered[k], statistics);
+      // (In the walk's order: this order needs no sorted cells.)  Its cells' own relations
+      // from the graph's rows, in local indices (an edge may repeat: no harm to the order).
+      if (local.empty())
+      {
+        local.assign(n, -1);
+      }
+      for (size_t i = 0; i < cellsOnly.size(); ++i)
+      {
+        local[cellsOnly[i]] = static_cast<std::int32_t>(i);
+      }
+      std::vector<Edge> edges;
+      for (size_t i = 0; i < cellsOnly.size(); ++i)
+      {
+        const std::int32_t v = cellsOnly[i];
+        for (std::int32_t e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
+        {
+          const std::int32_t w = graph.Cells[e];
+          if (w < n && local[w] >= 0)
+          {
+            edges.emplace_back(local[w], static_cast<std::int32_t>(i));
+          }
+        }
+      }
+      for (std::int32_t c : cellsOnly)
+      {
+        local[c] = -1;
+      }
+      OrderByRelationThenDepth(cells, view, cellsOnly, edges, ordered[k], statistics);
       continue;
     }
     std::sort(cellsOnly.begin(), cellsOnly.end());
