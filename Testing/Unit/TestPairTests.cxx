@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The paper's five tests ("The Sorting Algorithm") and the tolerance delta ("Non-planar
 // Faces") on hand-made pairs of cells whose answer is known.
+#include "NNSTestScenes.h"
+
 #include "vtkNNSConvexCells.h"
 #include "vtkNNSOrderings.h"
 #include "vtkNNSPairTests.h"
@@ -494,6 +496,55 @@ TEST_P(PairTests, LeastOverlapPlaneOfOverlappingCells)
     EXPECT_EQ(order, onB ? Order::FirstBehind : Order::SecondBehind) << "eye " << e;
   }
   EXPECT_GT(decided, 20);
+}
+
+// Cells larger than any fixed buffer (prisms over a 70-gon: 140 points, caps of 70 vertices,
+// 44,100 edge pairs, more than FindSeparatingPlane tries): planes from their faces alone.
+TEST(PairTests, SeparatingPlaneOfLargePolyhedra)
+{
+  const int sides = 70;
+  auto grid = nnsscenes::LargePolyhedra(sides, 2); // 4 columns of 2, input cells 0-1, 2-3, ...
+  auto camera = Camera({ 1, 1, 12 }, { 1, 1, 0 }, false);
+  {
+    Scene scene(grid, camera);
+    double plane[4], least[4];
+    // Two columns apart (centres 2.33 apart, radius 1): a side face's normal separates them.
+    const vtkIdType a = scene.Cell(0), b = scene.Cell(2);
+    ASSERT_TRUE(FindSeparatingPlane(scene.Cells, scene.View.Model, a, b, plane, least));
+    for (int i = 0; i < scene.Cells.NumberOfPoints(a); ++i)
+    {
+      EXPECT_LE(
+        vtkMath::Dot(plane, scene.View.ModelPoint(scene.Cells.Points(a)[i])) + plane[3], 1e-9);
+    }
+    for (int i = 0; i < scene.Cells.NumberOfPoints(b); ++i)
+    {
+      EXPECT_GE(
+        vtkMath::Dot(plane, scene.View.ModelPoint(scene.Cells.Points(b)[i])) + plane[3], -1e-9);
+    }
+    // One on the other in a column, touching across the 70-gon: the cap's plane z = 0.8.
+    ASSERT_TRUE(FindSeparatingPlane(
+      scene.Cells, scene.View.Model, scene.Cell(0), scene.Cell(1), plane, least));
+    EXPECT_NEAR(plane[2], 1, 1e-6);
+    EXPECT_NEAR(plane[3], -0.8, 1e-6);
+  }
+  // The second column moved 1 towards the first: they overlap, least (0.45) along z, where the
+  // second column (raised 0.35) lies above: the plane z = (0.35 + 0.8) / 2.
+  vtkPoints* points = grid->GetPoints();
+  const vtkIdType first = 3 * sides, last = 6 * sides; // the second column's three rings
+  for (vtkIdType i = first; i < last; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    points->SetPoint(i, p[0] - 1, p[1], p[2]);
+  }
+  Scene scene(grid, camera);
+  double plane[4], least[4];
+  EXPECT_FALSE(
+    FindSeparatingPlane(scene.Cells, scene.View.Model, scene.Cell(0), scene.Cell(2), plane, least));
+  EXPECT_NEAR(least[0], 0, 1e-6);
+  EXPECT_NEAR(least[1], 0, 1e-6);
+  EXPECT_NEAR(least[2], 1, 1e-6);
+  EXPECT_NEAR(least[3], -(0.35 + 0.8) / 2, 1e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(Projections, PairTests, ::testing::Values(false, true),
