@@ -1123,7 +1123,9 @@ std::vector<CellPair> UniqueCellPairs(vtkSMPThreadLocal<std::vector<CellPair>>& 
  * second is, 0 when neither must be.  Each verdict goes to its own slot, and the edges are
  * later gathered from the slots in pair order: the graph, and so the order, must not depend
  * on how the threads split the pairs (thread-local edge lists, concatenated, did: the
- * Tarjan walk follows the predecessors in the order they were added).
+ * Tarjan walk follows the predecessors in the order they were added).  With `planes` (one
+ * per pair: ExteriorSpace::GetSeparatingPlanes()), a pair with a plane is compared by it
+ * (CompareSeparated).
  */
 std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& view,
   const std::vector<CellPair>& pairs, PairStatistics& statistics,
