@@ -625,12 +625,9 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
     });
   const size_t start = out.size();
   ComponentWalker walker(m);
-  // A cycle: broken by the paper's rule (back to front, on the predecessors), appended
-  // backwards.
-  Predecessors relation;
-  std::unique_ptr<ComponentWalker> breaker;
-  std::vector<std::int32_t> stamps;
-  std::int32_t nextStamp = 1;
+  // A cycle: broken by the paper's rule (back to front, on its own predecessors, gathered
+  // from the successors of its cells), appended backwards.
+  std::vector<std::int32_t> localOf;
   const std::vector<std::pair<std::int32_t, std::int32_t>> noUncertain;
   std::vector<vtkIdType> broken;
   walker.Walk(successors, nearestFirst, nullptr, 0,
@@ -641,15 +638,45 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
         out.push_back(kept[part[0]]);
         return;
       }
-      if (!breaker)
+      if (localOf.empty())
       {
-        relation.Build(m, edges);
-        breaker.reset(new ComponentWalker(m));
-        stamps.assign(m, -1);
+        localOf.assign(m, -1);
       }
+      const auto size = static_cast<std::int32_t>(part.size());
+      std::vector<std::int32_t> ids(size), members(size);
+      for (std::int32_t i = 0; i < size; ++i)
+      {
+        localOf[part[i]] = i;
+        ids[i] = kept[part[i]];
+        members[i] = i;
+      }
+      Predecessors relation;
+      relation.BuildFrom(size,
+        [&](auto&& add)
+        {
+          for (std::int32_t i = 0; i < size; ++i)
+          {
+            for (std::int32_t e = successors.Offsets[part[i]]; e < successors.Offsets[part[i] + 1];
+                 ++e)
+            {
+              const std::int32_t j = localOf[successors.Cells[e]];
+              if (j >= 0)
+              {
+                add(i, j);
+              }
+            }
+          }
+        });
+      for (std::int32_t v : part)
+      {
+        localOf[v] = -1;
+      }
+      ComponentWalker breaker(size);
+      std::vector<std::int32_t> stamps(size, -1);
+      std::int32_t nextStamp = 1;
       broken.clear();
-      BreakCycles(cells, view, relation, noUncertain, part, *breaker, stamps, nextStamp, broken,
-        statistics, &kept);
+      BreakCycles(cells, view, relation, noUncertain, members, breaker, stamps, nextStamp, broken,
+        statistics, &ids);
       out.insert(out.end(), broken.rbegin(), broken.rend());
     });
   std::reverse(out.begin() + static_cast<std::ptrdiff_t>(start), out.end());
