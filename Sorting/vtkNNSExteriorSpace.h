@@ -23,7 +23,8 @@
  * What it cannot see: cells that overlap each other (a leaf found both outside one cell's
  * face and inside another's) and the faces ConvexCells could not orient (a decomposed
  * polyhedron folded over its neighbour).  Their cells are listed (GetTestedCells()); the
- * sort compares them with the paper's tests as before.  The tree is not built (IsBuilt()
+ * sort compares them with the screen tests and a plane each pair keeps, found once
+ * (GetSeparatingPlanes()) in place of the paper's tests 3 to 5.  The tree is not built (IsBuilt()
  * false, and the sort compares all boundary pairs as before) when the mesh has no boundary
  * face with a plane, when the tree would grow beyond a bounded size, or when faces are too
  * small for its tolerance.

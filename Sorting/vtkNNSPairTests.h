@@ -55,8 +55,8 @@ inline bool NearerThan(double a, double b)
 struct PairStatistics
 {
   // [0..4]: tests 1 to 5; [5]: the ray through the overlap of the projections; [6]: the exact
-  // silhouette comparison of the graph sort; [7]: a separating plane found once per mesh
-  // (CompareSeparated).
+  // silhouette comparison of the graph sort; [7]: a pair's plane found once per mesh,
+  // separating or of least overlap (CompareSeparated).
   static constexpr int Stages = 8;
   long long Reached[Stages] = { 0, 0, 0, 0, 0, 0, 0, 0 };
   long long Decided[Stages] = { 0, 0, 0, 0, 0, 0, 0, 0 };
@@ -84,8 +84,9 @@ public:
    * `forPairTests`, also each cell's projected hull and the facing signs of its face planes
    * (Hull(), FacingSigns()), made once per view so that the pair tests, which meet a cell in
    * many pairs, do not make them per pair; without, forgets them (as Transform() and
-   * ClearCaches() do).  Without `facingSigns`, the hulls only: for pairs that kept a plane
-   * (CompareSeparated), which need no face's facing but where the eye lies in the plane.
+   * ClearCaches() do).  Without `facingSigns`, no facing signs: for pairs with a kept plane
+   * (CompareSeparated), which need them only where the eye lies in the plane (and
+   * SeparatedByFace then evaluates the planes itself).
    */
   void ComputeExtents(const ConvexCells& cells, const std::vector<std::int32_t>* list,
     bool forPairTests = false, bool facingSigns = true);
@@ -231,8 +232,8 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
  * convex polyhedra); every ray that meets both then meets the one on the eye's side of the
  * plane first, whatever the view.  Found once per mesh for the pairs the sort compares in
  * every view (CompareSeparated).  False when there is none: the cells overlap (or do within
- * a face's deviation from its plane), a cell has no planes, or more than 4,096 edge pairs
- * would have to be tried.  `model`: 3 doubles per point.
+ * a face's deviation from its plane), or a cell has no planes; cells with more than 4,096
+ * edge pairs are tried along their face normals only.  `model`: 3 doubles per point.
  *
  * With `least` (4 doubles), also the plane of least overlap: among the same directions, the
  * one along which the two spans overlap least (for two convex polyhedra, the direction of
