@@ -507,7 +507,8 @@ class CommandLine(unittest.TestCase):
         for name in ("test 1, x extents overlap", "test 2, y extents overlap",
                      "test 3, P behind a back-facing face plane of Q",
                      "test 4, Q in front of a front-facing face plane of P",
-                     "test 5, projected edges intersect"):
+                     "test 5, projected edges intersect",
+                     "beyond the paper: the pair's plane kept, separating or of least overlap"):
             self.assertIn(name, out)
         self.assertNotIn("test 6", out)
         self.assertNotIn("test 7", out)

@@ -542,13 +542,14 @@ def _check_size(args):
 def _statistics(grid, sort, mapper):
     """The sort's and the mapper's statistics, as lines."""
     # The counters of vtkNNSVisibilitySort: 1 to 5 are the paper's fine-tuning tests
-    # (section "The Sorting Algorithm"), 6 and 7 this project's settling of what they leave.
+    # (section "The Sorting Algorithm"), 6 to 8 this project's settling of what they leave.
     tests = ("test 1, x extents overlap", "test 2, y extents overlap",
              "test 3, P behind a back-facing face plane of Q",
              "test 4, Q in front of a front-facing face plane of P",
              "test 5, projected edges intersect",
              "beyond the paper: ray through the overlap",
-             "beyond the paper: exact silhouette comparison")
+             "beyond the paper: exact silhouette comparison",
+             "beyond the paper: the pair's plane kept, separating or of least overlap")
     lines = [f"cells: {grid.GetNumberOfCells()} ({sort.GetNumberOfSortedCells()} sorted, "
              f"{sort.GetNumberOfSkippedCells()} skipped)",
              f"sort: {sort.GetMethodAsString()}, cycles broken {sort.GetNumberOfCyclesBroken()}, "
