@@ -686,6 +686,40 @@ bool Disjoint(const double* a, const double* b)
 {
   return a[1] < b[0] || b[1] < a[0];
 }
+
+// The graph sort's screen tests, counted as tests 1, 2 and 7 (PairStatistics): are the
+// projections of a and b apart -- X extents, Y extents, then the hulls (HullsApart; with
+// `exactArea`, also an overlap of too little area, !SilhouettesOverlap)?  Without `screen`
+// (a vertex behind the eye) they do not apply: tests 1 and 2 are counted as reached only.
+bool ProjectionsApart(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
+  bool screen, bool exactArea, PairStatistics& s)
+{
+  const ScreenView::Extent& ea = view.GetExtent(a);
+  const ScreenView::Extent& eb = view.GetExtent(b);
+  ++s.Reached[0];
+  if (screen && Disjoint(ea.X, eb.X))
+  {
+    ++s.Decided[0];
+    return true;
+  }
+  ++s.Reached[1];
+  if (screen && Disjoint(ea.Y, eb.Y))
+  {
+    ++s.Decided[1];
+    return true;
+  }
+  if (!screen)
+  {
+    return false;
+  }
+  ++s.Reached[6];
+  if (HullsApart(cells, view, a, b) || (exactArea && !SilhouettesOverlap(cells, view, a, b)))
+  {
+    ++s.Decided[6];
+    return true;
+  }
+  return false;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -756,26 +790,9 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
   const ScreenView::Extent& ea = view.GetExtent(a);
   const ScreenView::Extent& eb = view.GetExtent(b);
   const bool screen = !ea.BehindEye && !eb.BehindEye;
-  ++s.Reached[0];
-  if (screen && Disjoint(ea.X, eb.X))
+  if (ProjectionsApart(cells, view, a, b, screen, true, s))
   {
-    ++s.Decided[0];
     return Order::None;
-  }
-  ++s.Reached[1];
-  if (screen && Disjoint(ea.Y, eb.Y))
-  {
-    ++s.Decided[1];
-    return Order::None;
-  }
-  if (screen)
-  {
-    ++s.Reached[6];
-    if (HullsApart(cells, view, a, b) || !SilhouettesOverlap(cells, view, a, b))
-    {
-      ++s.Decided[6];
-      return Order::None;
-    }
   }
   ++s.Reached[2];
   if (BehindBackPlane(cells, view, a, b))
@@ -985,24 +1002,11 @@ Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdTy
   }
   PairStatistics local;
   PairStatistics& s = statistics ? *statistics : local;
-  ++s.Reached[0];
-  if (Disjoint(ea.X, eb.X))
+  // (Without the exact area: where the hulls are not apart they overlap, or touch within
+  // the slack, a sliver the plane orders rightly where OverlapCentroid might find too little
+  // area to order.)
+  if (ProjectionsApart(cells, view, a, b, true, false, s))
   {
-    ++s.Decided[0];
-    return Order::None;
-  }
-  ++s.Reached[1];
-  if (Disjoint(ea.Y, eb.Y))
-  {
-    ++s.Decided[1];
-    return Order::None;
-  }
-  ++s.Reached[6];
-  // (Where the hulls are not apart they overlap, or touch within the slack: a sliver the
-  // plane orders rightly, where OverlapCentroid might find too little area to order.)
-  if (HullsApart(cells, view, a, b))
-  {
-    ++s.Decided[6];
     return Order::None;
   }
   ++s.Reached[7];
