@@ -1397,10 +1397,44 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   std::vector<std::int32_t> position;
   std::vector<std::int32_t> stamps;
   std::int32_t nextStamp = 1;
-  // Each component's relation in local indices: the edges among its cells, with `through`
-  // the paths through its leaves contracted.
-  auto localRelation =
-    [&](const std::vector<std::int32_t>& nodes, const std::vector<std::int32_t>& kept, bool through)
+  // A component's cells' own relation in local indices (into `members`, its cells): the
+  // graph's edges among them, straight from their rows through one cell-to-index map (an
+  // edge may repeat: no harm to an order).
+  std::vector<std::int32_t> local; // a cell's index in the component being ordered, or -1
+  auto cellRelation = [&](const std::vector<std::int32_t>& members)
+  {
+    if (local.empty())
+    {
+      local.assign(n, -1);
+    }
+    for (size_t i = 0; i < members.size(); ++i)
+    {
+      local[members[i]] = static_cast<std::int32_t>(i);
+    }
+    std::vector<Edge> edges;
+    for (size_t i = 0; i < members.size(); ++i)
+    {
+      const std::int32_t v = members[i];
+      for (std::int32_t e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
+      {
+        const std::int32_t w = graph.Cells[e];
+        if (w < n && local[w] >= 0)
+        {
+          edges.emplace_back(local[w], static_cast<std::int32_t>(i));
+        }
+      }
+    }
+    for (std::int32_t c : members)
+    {
+      local[c] = -1;
+    }
+    return edges;
+  };
+  // A component's relation in local indices (into `kept`, its cells) with the paths through
+  // its leaves contracted: an edge between two cells wherever one reaches the other directly
+  // or through leaves only.
+  auto contractedRelation =
+    [&](const std::vector<std::int32_t>& nodes, const std::vector<std::int32_t>& kept)
   {
     if (position.empty())
     {
@@ -1439,7 +1473,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
           {
             edges.emplace_back(keptIndex[p], c);
           }
-          else if (through)
+          else
           {
             stack.push_back(w);
           }
@@ -1482,7 +1516,6 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   };
 
   std::vector<std::vector<std::int32_t>> kept(components.size());
-  std::vector<std::int32_t> local; // a cell's index in the component being ordered, or -1
   for (size_t k = 0; k < components.size(); ++k)
   {
     const std::vector<std::int32_t>& component = components[k];
@@ -1496,46 +1529,21 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     if (cellsOnly.size() < component.size() &&
       std::any_of(cellsOnly.begin(), cellsOnly.end(), overlapping))
     {
-      // (In the walk's order: this order needs no sorted cells.)  Its cells' own relations
-      // from the graph's rows, in local indices (an edge may repeat: no harm to the order).
-      if (local.empty())
-      {
-        local.assign(n, -1);
-      }
-      for (size_t i = 0; i < cellsOnly.size(); ++i)
-      {
-        local[cellsOnly[i]] = static_cast<std::int32_t>(i);
-      }
-      std::vector<Edge> edges;
-      for (size_t i = 0; i < cellsOnly.size(); ++i)
-      {
-        const std::int32_t v = cellsOnly[i];
-        for (std::int32_t e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
-        {
-          const std::int32_t w = graph.Cells[e];
-          if (w < n && local[w] >= 0)
-          {
-            edges.emplace_back(local[w], static_cast<std::int32_t>(i));
-          }
-        }
-      }
-      for (std::int32_t c : cellsOnly)
-      {
-        local[c] = -1;
-      }
-      OrderByRelationThenDepth(cells, view, cellsOnly, edges, ordered[k], statistics);
+      // (In the walk's order: this order needs no sorted cells.)
+      OrderByRelationThenDepth(
+        cells, view, cellsOnly, cellRelation(cellsOnly), ordered[k], statistics);
       continue;
     }
     std::sort(cellsOnly.begin(), cellsOnly.end());
     if (cellsOnly.size() == component.size())
     {
       // Cells only: a cycle of the mesh itself.
-      orderLocal(cellsOnly, localRelation(component, cellsOnly, false), ordered[k]);
+      orderLocal(cellsOnly, cellRelation(cellsOnly), ordered[k]);
       continue;
     }
     if (component.size() <= ContractionLimit)
     {
-      const std::vector<Edge> contracted = localRelation(component, cellsOnly, true);
+      const std::vector<Edge> contracted = contractedRelation(component, cellsOnly);
       Predecessors relation;
       relation.Build(static_cast<vtkIdType>(cellsOnly.size()), contracted);
       ComponentWalker walker(static_cast<vtkIdType>(cellsOnly.size()));
@@ -1600,7 +1608,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   {
     if (tested[k])
     {
-      edges[k] = localRelation(components[k], kept[k], false);
+      edges[k] = cellRelation(kept[k]);
     }
   }
   for (size_t p = 0; p < pairs.size(); ++p)
