@@ -1398,22 +1398,44 @@ bool ConvexCells::AreFaceNeighbours(std::int32_t a, std::int32_t b) const
 }
 
 //------------------------------------------------------------------------------
-bool ConvexCells::SharedFaceNormal(
-  const SharedFace& s, const double* model, double normal[3], double centroid[3]) const
+namespace
+{
+// SharedFaceNormal with the points read by read(id, x) (x: 3 doubles): one form for the
+// per-view pass (the model points) and the shared planes kept (the input's), so that the
+// two give the same plane.
+template <typename Read>
+bool SharedNewell(
+  const ConvexCells& cells, const SharedFace& s, Read&& read, double normal[3], double centroid[3])
 {
   const int* local;
-  const int n = this->FaceVertices(s.A, s.FaceOfA, local);
+  const int n = cells.FaceVertices(s.A, s.FaceOfA, local);
   ScratchArray<std::array<double, 3>, 64> p(n);
   for (int k = 0; k < n; ++k)
   {
-    const double* x = model + 3 * this->Points(s.A)[local[k]];
-    p[k] = { x[0], x[1], x[2] };
+    read(cells.Points(s.A)[local[k]], p[k].data());
   }
   NewellNormal(reinterpret_cast<const double(*)[3]>(p.data()), n, normal, centroid);
   normal[0] *= s.Sign;
   normal[1] *= s.Sign;
   normal[2] *= s.Sign;
   return normal[0] != 0 || normal[1] != 0 || normal[2] != 0;
+}
+}
+
+//------------------------------------------------------------------------------
+bool ConvexCells::SharedFaceNormal(
+  const SharedFace& s, const double* model, double normal[3], double centroid[3]) const
+{
+  return SharedNewell(
+    *this, s,
+    [model](PointId id, double x[3])
+    {
+      const double* m = model + 3 * static_cast<vtkIdType>(id);
+      x[0] = m[0];
+      x[1] = m[1];
+      x[2] = m[2];
+    },
+    normal, centroid);
 }
 
 //------------------------------------------------------------------------------
@@ -1513,13 +1535,13 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
   vtkSMPTools::For(0, static_cast<vtkIdType>(this->SharedFaces.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
-      std::vector<std::array<double, 3>> face;
       for (vtkIdType i = begin; i < end; ++i)
       {
         const SharedFace& shared = this->SharedFaces[i];
         const int* local;
         const int nv = this->FaceVertices(shared.A, shared.FaceOfA, local);
         double n[3], a[3];
+        double sign = shared.Sign; // (SharedNewell has turned a polygon's normal already)
         if (nv == 3)
         {
           double b[3], c[3], u[3], v[3];
@@ -1539,19 +1561,16 @@ void ConvexCells::ComputePlanes(vtkDataSet* input, bool allCells, double deltaFl
         else
         {
           // The plane SharedFaceNormal gives, the one the per-view pass otherwise evaluates.
-          face.resize(nv);
-          for (int k = 0; k < nv; ++k)
-          {
-            input->GetPoint(this->Points(shared.A)[local[k]], face[k].data());
-          }
-          NewellNormal(reinterpret_cast<const double(*)[3]>(face.data()), nv, n, a);
+          SharedNewell(
+            *this, shared, [input](PointId id, double x[3]) { input->GetPoint(id, x); }, n, a);
+          sign = 1;
         }
         const double length = vtkMath::Norm(n);
         if (!(length > 0) || !std::isfinite(length))
         {
           continue;
         }
-        const double scale = shared.Sign / length;
+        const double scale = sign / length;
         for (int k = 0; k < 3; ++k)
         {
           n[k] *= scale;
