@@ -148,11 +148,19 @@ public:
       this->Open(root, graph);
       while (!this->Calls.empty())
       {
+        // The top node's row, scanned in registers up to the first node not yet visited
+        // (the loads of its predecessors' numbers then overlap; the frame is written back
+        // once, when the walk goes down or the row ends).
         Frame& top = this->Calls.back();
         const std::int32_t v = top.Cell;
-        if (top.Next < graph.Offsets[v + 1])
+        const std::int32_t end = graph.Offsets[v + 1];
+        std::int32_t next = top.Next;
+        std::int32_t lowest = this->Rindex[v];
+        bool isRoot = top.Root;
+        std::int32_t down = -1;
+        while (next < end)
         {
-          const std::int32_t w = graph.Cells[top.Next++];
+          const std::int32_t w = graph.Cells[next++];
           if (member && (*member)[w] != stamp)
           {
             continue;
@@ -162,15 +170,24 @@ public:
           {
             continue;
           }
-          if (this->Rindex[w] == 0)
+          const std::int32_t rw = this->Rindex[w];
+          if (rw == 0)
           {
-            this->Open(w, graph);
+            down = w;
+            break;
           }
-          else if (this->Rindex[w] < this->Rindex[v])
+          if (rw < lowest)
           {
-            this->Rindex[v] = this->Rindex[w];
-            top.Root = false;
+            lowest = rw;
+            isRoot = false;
           }
+        }
+        this->Rindex[v] = lowest;
+        top.Next = next;
+        top.Root = isRoot;
+        if (down >= 0)
+        {
+          this->Open(down, graph);
           continue;
         }
         const bool root = top.Root;
@@ -484,91 +501,47 @@ void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtk
 
 namespace
 {
-// The cells of a component, farthest first by their depth keys, for
-// OrderByRelationThenDepth: a bucket queue over the keys' range, eight buckets a cell up to
-// 2^14, which sorts without compares (at stop 18 it replaced a binary heap whose compares,
-// each an unpredictable branch, cost 19 ms per view on the decomposed flange-xl
-// tetrahedralised; its 228,000 cells in one component now take about 3).  Keys in one
-// bucket, closer than a 16,384th of the range in a large component (much less than a
-// cell's size), come out last in, first out; keys that are not numbers, first of all (the
-// nearest bucket).  A bit per bucket and the highest word that may have one set find the
-// farthest bucket: a word below it is scanned only when the front of the keys left has
-// passed it.
-class DepthQueue
+// The indices of `key`, nearest first, for OrderByRelationThenDepth: a counting sort into
+// buckets over the keys' range, eight buckets a cell up to 2^14, which sorts without
+// compares (at stop 18 a bucket queue replaced a binary heap whose compares, each an
+// unpredictable branch, cost 19 ms per view on the decomposed flange-xl tetrahedralised;
+// the counting sort, stop 20, gives the queue's order in three passes instead of a linked
+// list per bucket).  Keys in one bucket, closer than a 16,384th of the range in a large
+// component (much less than a cell's size), keep their index order; keys that are not
+// numbers come first of all (the nearest bucket).
+std::vector<std::int32_t> NearestFirst(const std::vector<double>& key)
 {
-public:
-  explicit DepthQueue(const std::vector<double>& key)
-    : Key(key)
-    , Next(key.size(), -1)
+  constexpr size_t MaximumBuckets = 16384;
+  double nearest = Infinity, farthest = -Infinity;
+  for (double k : key)
   {
-    double nearest = Infinity, farthest = -Infinity;
-    for (double k : key)
+    if (std::isfinite(k))
     {
-      if (std::isfinite(k))
-      {
-        nearest = std::min(nearest, k);
-        farthest = std::max(farthest, k);
-      }
+      nearest = std::min(nearest, k);
+      farthest = std::max(farthest, k);
     }
-    const size_t buckets = 64 * std::min<size_t>(MaximumWords, std::max<size_t>(1, key.size() / 8));
-    this->Head.assign(buckets, -1);
-    this->Occupied.assign(buckets / 64, 0);
-    this->Nearest = nearest;
-    this->Scale = farthest > nearest ? (buckets - 1) / (farthest - nearest) : 0;
   }
-  bool Empty() const { return this->Size == 0; }
-  void Push(std::int32_t cell)
+  const size_t buckets =
+    64 * std::min<size_t>(MaximumBuckets / 64, std::max<size_t>(1, key.size() / 8));
+  const double scale = farthest > nearest ? (buckets - 1) / (farthest - nearest) : 0;
+  const auto last = static_cast<double>(buckets - 1);
+  std::vector<std::uint16_t> bucketOf(key.size());
+  std::vector<std::int32_t> start(buckets + 1, 0);
+  for (size_t i = 0; i < key.size(); ++i)
   {
-    const double at = (this->Key[cell] - this->Nearest) * this->Scale;
-    const auto last = static_cast<double>(this->Head.size() - 1);
+    const double at = (key[i] - nearest) * scale;
     const size_t bucket = at > 0 ? static_cast<size_t>(std::min(at, last)) : 0; // (NaN: 0)
-    this->Next[cell] = this->Head[bucket];
-    this->Head[bucket] = cell;
-    this->Occupied[bucket / 64] |= std::uint64_t{ 1 } << (bucket % 64);
-    this->Top = std::max(this->Top, bucket / 64);
-    ++this->Size;
+    bucketOf[i] = static_cast<std::uint16_t>(bucket);
+    ++start[bucket + 1];
   }
-  std::int32_t Pop() // (not empty)
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::int32_t> order(key.size());
+  for (size_t i = 0; i < key.size(); ++i)
   {
-    while (this->Occupied[this->Top] == 0)
-    {
-      --this->Top;
-    }
-    std::uint64_t& word = this->Occupied[this->Top];
-    const size_t bucket = this->Top * 64 + HighestBit(word);
-    const std::int32_t cell = this->Head[bucket];
-    this->Head[bucket] = this->Next[cell];
-    if (this->Head[bucket] < 0)
-    {
-      word &= ~(std::uint64_t{ 1 } << (bucket % 64));
-    }
-    --this->Size;
-    return cell;
+    order[start[bucketOf[i]]++] = static_cast<std::int32_t>(i);
   }
-
-private:
-  static int HighestBit(std::uint64_t word) // (word not 0)
-  {
-#if defined(__GNUC__) || defined(__clang__)
-    return 63 - __builtin_clzll(word);
-#else
-    int bit = 0;
-    while (word >>= 1)
-    {
-      ++bit;
-    }
-    return bit;
-#endif
-  }
-
-  static constexpr size_t MaximumWords = 256; // 2^14 buckets
-  const std::vector<double>& Key;
-  std::vector<std::int32_t> Head, Next; // each bucket's last part in, each part's next
-  std::vector<std::uint64_t> Occupied;
-  double Nearest = 0, Scale = 0;
-  size_t Top = 0;
-  size_t Size = 0;
-};
+  return order;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -591,19 +564,7 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
     }
     depth[i] = z / n;
   }
-  // The cells nearest first: the depth queue's order (farthest first) backwards.
-  std::vector<std::int32_t> nearestFirst(m);
-  {
-    DepthQueue queue(depth);
-    for (vtkIdType i = 0; i < m; ++i)
-    {
-      queue.Push(static_cast<std::int32_t>(i));
-    }
-    for (vtkIdType i = m; i-- > 0;)
-    {
-      nearestFirst[i] = queue.Pop();
-    }
-  }
+  const std::vector<std::int32_t> nearestFirst = NearestFirst(depth);
   // One depth-first walk of the successors (the cells to be drawn after a cell), from the
   // nearest cell on: each of the relation's components comes out after every component to
   // be drawn after it -- front to back -- and the cells the relation leaves unordered come
