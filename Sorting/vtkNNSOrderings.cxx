@@ -77,7 +77,9 @@ void ZExtent(
 }
 
 // "Must be drawn before" edges in compressed rows: for each cell, the cells to draw first.
-struct Predecessors
+// A graph in compressed rows: node v's row is Cells[Offsets[v] .. Offsets[v + 1]), its
+// predecessors or its successors as built.
+struct CompressedRows
 {
   std::vector<std::int32_t> Offsets;
   std::vector<std::int32_t> Cells;
@@ -115,11 +117,15 @@ struct Predecessors
 // node -- 0 unvisited, then its depth-first index lowered to the least index it reaches on
 // the stack, then, once its component is emitted, a component number above every index --
 // instead of Tarjan's index, low link and on-stack flag.  The components come out in
-// Tarjan's order: each after every component of cells that must be drawn before it, so
-// back to front.  A walk visits its roots, first marked unvisited, and what they reach;
+// Tarjan's order: each after every component its row's nodes reach -- on rows of
+// predecessors, after every component to be drawn before it, so back to front; on rows of
+// successors, front to back.  A walk visits its roots, first marked unvisited, and what they reach;
 // `member` limits it to one subset (the nodes whose member stamp equals `stamp`, which
-// must be the roots).  A walk must not be started from inside another walk's emit on the
-// same walker.
+// must be the roots).  A node an earlier walk on the same walker finished keeps its
+// component number, which no later walk's index reaches: a later walk passes over it as
+// done unless it is one of the roots.  So a walk from the nodes of one component an earlier
+// walk found sees only them.  A walk must not be started from inside another walk's emit on
+// the same walker.
 class ComponentWalker
 {
 public:
@@ -129,7 +135,7 @@ public:
   }
 
   template <typename Emit>
-  void Walk(const Predecessors& graph, const std::vector<std::int32_t>& roots,
+  void Walk(const CompressedRows& graph, const std::vector<std::int32_t>& roots,
     const std::vector<std::int32_t>* member, std::int32_t stamp, Emit&& emit,
     const std::vector<std::pair<std::int32_t, std::int32_t>>* skip = nullptr)
   {
@@ -234,7 +240,7 @@ private:
     bool Root;
   };
 
-  void Open(std::int32_t v, const Predecessors& graph)
+  void Open(std::int32_t v, const CompressedRows& graph)
   {
     this->Rindex[v] = this->Index++;
     this->Calls.push_back({ v, graph.Offsets[v], true });
@@ -254,7 +260,7 @@ private:
 // splits the component, its parts are ordered as they come.  Otherwise the paper's rule
 // takes out first the cell whose nearest vertex is farthest from the eye, and what is left
 // is ordered again (it may still hold smaller cycles).
-void BreakCycles(const ConvexCells& cells, const ScreenView& view, const Predecessors& graph,
+void BreakCycles(const ConvexCells& cells, const ScreenView& view, const CompressedRows& graph,
   const std::vector<std::pair<std::int32_t, std::int32_t>>& uncertain,
   const std::vector<std::int32_t>& component, ComponentWalker& walker,
   std::vector<std::int32_t>& stamps, std::int32_t& nextStamp, std::vector<vtkIdType>& order,
@@ -544,19 +550,30 @@ std::vector<std::int32_t> NearestFirst(const std::vector<double>& key)
 }
 }
 
-//------------------------------------------------------------------------------
-void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
-  const std::vector<std::int32_t>& kept,
-  const std::vector<std::pair<std::int32_t, std::int32_t>>& edges, std::vector<vtkIdType>& out,
+namespace
+{
+/**
+ * OrderByRelationThenDepth on any graph of successors: `nodes` are the component's cells as
+ * nodes of `successors` (each node's row: the nodes to be drawn after it), `walker` is sized
+ * for the graph's nodes and walks from `nodes` only what they reach (all of the graph, or
+ * a walker that has finished every other node: see ComponentWalker), and cellOf(node) is a
+ * node's cell id.  `localOf` is scratch, empty or one -1 per node of the graph (and left
+ * so).
+ */
+template <typename CellOf>
+void RelationThenDepth(const ConvexCells& cells, const ScreenView& view,
+  const std::vector<std::int32_t>& nodes, const CompressedRows& successors, ComponentWalker& walker,
+  CellOf&& cellOf, std::vector<std::int32_t>& localOf, std::vector<vtkIdType>& out,
   OrderingStatistics& statistics)
 {
-  const auto m = static_cast<vtkIdType>(kept.size());
+  const auto m = static_cast<vtkIdType>(nodes.size());
   // Each cell's depth key: its centre's screen Z (grows away from the eye).
   std::vector<double> depth(m);
   for (vtkIdType i = 0; i < m; ++i)
   {
-    const ConvexCells::PointId* ids = cells.Points(kept[i]);
-    const int n = cells.NumberOfPoints(kept[i]);
+    const std::int32_t c = cellOf(nodes[i]);
+    const ConvexCells::PointId* ids = cells.Points(c);
+    const int n = cells.NumberOfPoints(c);
     double z = 0;
     for (int k = 0; k < n; ++k)
     {
@@ -564,7 +581,12 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
     }
     depth[i] = z / n;
   }
-  const std::vector<std::int32_t> nearestFirst = NearestFirst(depth);
+  std::vector<std::int32_t> nearestFirst = NearestFirst(depth);
+  std::vector<double>().swap(depth);
+  for (std::int32_t& i : nearestFirst)
+  {
+    i = nodes[i];
+  }
   // One depth-first walk of the successors (the cells to be drawn after a cell), from the
   // nearest cell on: each of the relation's components comes out after every component to
   // be drawn after it -- front to back -- and the cells the relation leaves unordered come
@@ -575,20 +597,9 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
   // the decomposed flange-xl tetrahedralised cost 24 of the order's 40 ms per view).  A walk
   // of the predecessors from the farthest cell on would draw the near one first of all
   // instead, before every cell farther than it.
-  Predecessors successors;
-  successors.BuildFrom(m,
-    [&edges](auto&& add)
-    {
-      for (const auto& e : edges)
-      {
-        add(e.second, e.first);
-      }
-    });
   const size_t start = out.size();
-  ComponentWalker walker(m);
   // A cycle: broken by the paper's rule (back to front, on its own predecessors, gathered
   // from the successors of its cells), appended backwards.
-  std::vector<std::int32_t> localOf;
   const std::vector<std::pair<std::int32_t, std::int32_t>> noUncertain;
   std::vector<vtkIdType> broken;
   walker.Walk(successors, nearestFirst, nullptr, 0,
@@ -596,22 +607,22 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
     {
       if (part.size() == 1)
       {
-        out.push_back(kept[part[0]]);
+        out.push_back(cellOf(part[0]));
         return;
       }
       if (localOf.empty())
       {
-        localOf.assign(m, -1);
+        localOf.assign(successors.Offsets.size() - 1, -1);
       }
       const auto size = static_cast<std::int32_t>(part.size());
       std::vector<std::int32_t> ids(size), members(size);
       for (std::int32_t i = 0; i < size; ++i)
       {
         localOf[part[i]] = i;
-        ids[i] = kept[part[i]];
+        ids[i] = cellOf(part[i]);
         members[i] = i;
       }
-      Predecessors relation;
+      CompressedRows relation;
       relation.BuildFrom(size,
         [&](auto&& add)
         {
@@ -641,6 +652,32 @@ void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
       out.insert(out.end(), broken.rbegin(), broken.rend());
     });
   std::reverse(out.begin() + static_cast<std::ptrdiff_t>(start), out.end());
+}
+}
+
+//------------------------------------------------------------------------------
+void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
+  const std::vector<std::int32_t>& kept,
+  const std::vector<std::pair<std::int32_t, std::int32_t>>& edges, std::vector<vtkIdType>& out,
+  OrderingStatistics& statistics)
+{
+  const auto m = static_cast<vtkIdType>(kept.size());
+  CompressedRows successors;
+  successors.BuildFrom(m,
+    [&edges](auto&& add)
+    {
+      for (const auto& e : edges)
+      {
+        add(e.second, e.first);
+      }
+    });
+  std::vector<std::int32_t> nodes(m);
+  std::iota(nodes.begin(), nodes.end(), 0);
+  ComponentWalker walker(m);
+  std::vector<std::int32_t> localOf;
+  RelationThenDepth(
+    cells, view, nodes, successors, walker, [&kept](std::int32_t i) { return kept[i]; }, localOf,
+    out, statistics);
 }
 
 namespace
@@ -1202,7 +1239,7 @@ void OrderComponents(const ConvexCells& cells, const ScreenView& view, std::vect
   PhaseTimer& timer)
 {
   const vtkIdType n = cells.GetNumberOfCells();
-  Predecessors graph;
+  CompressedRows graph;
   graph.Build(n, edges);
   std::vector<Edge>().swap(edges);
   std::vector<std::int32_t> roots(n);
@@ -1342,13 +1379,14 @@ std::vector<std::int8_t> ExteriorPlaneSides(const ExteriorSpace& exterior, const
  * cell of a tested pair, `overlappingCells`): no exact order exists there, and its boundary
  * pairs can be many (the decomposed flange tetrahedralised: one component of 235,108 cells
  * with 445,316 boundary pairs) -- it is ordered by its cells' own relations and, where they
- * say nothing, by depth (OrderByRelationThenDepth).  Returns each component's cells in order
- * (no leaves).
+ * say nothing, by depth (OrderByRelationThenDepth, walked on the graph's own rows with
+ * `graphWalker`, the graph's).  `graph` holds each node's successors.  Returns each component's
+ * cells in order (no leaves).
  */
 std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells, ScreenView& view,
-  const Predecessors& graph, vtkIdType n, std::vector<std::vector<std::int32_t>>& components,
-  const std::vector<CellPair>& testedPairs, const std::vector<std::int32_t>& overlappingCells,
-  OrderingStatistics& statistics)
+  const CompressedRows& graph, ComponentWalker& graphWalker, vtkIdType n,
+  std::vector<std::vector<std::int32_t>>& components, const std::vector<CellPair>& testedPairs,
+  const std::vector<std::int32_t>& overlappingCells, OrderingStatistics& statistics)
 {
   std::vector<std::vector<vtkIdType>> ordered(components.size());
   constexpr size_t ContractionLimit = 4096; // nodes of a component
@@ -1359,8 +1397,8 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   std::vector<std::int32_t> stamps;
   std::int32_t nextStamp = 1;
   // A component's cells' own relation in local indices (into `members`, its cells): the
-  // graph's edges among them, straight from their rows through one cell-to-index map (an
-  // edge may repeat: no harm to an order).
+  // graph's edges among them, straight from their rows of successors through one
+  // cell-to-index map (an edge may repeat: no harm to an order).
   std::vector<std::int32_t> local; // a cell's index in the component being ordered, or -1
   auto cellRelation = [&](const std::vector<std::int32_t>& members)
   {
@@ -1381,7 +1419,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
         const std::int32_t w = graph.Cells[e];
         if (w < n && local[w] >= 0)
         {
-          edges.emplace_back(local[w], static_cast<std::int32_t>(i));
+          edges.emplace_back(static_cast<std::int32_t>(i), local[w]);
         }
       }
     }
@@ -1393,7 +1431,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
   };
   // A component's relation in local indices (into `kept`, its cells) with the paths through
   // its leaves contracted: an edge between two cells wherever one reaches the other directly
-  // or through leaves only.
+  // or through leaves only (along the rows of successors).
   auto contractedRelation =
     [&](const std::vector<std::int32_t>& nodes, const std::vector<std::int32_t>& kept)
   {
@@ -1432,7 +1470,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
           seen[p] = c;
           if (keptIndex[p] >= 0)
           {
-            edges.emplace_back(keptIndex[p], c);
+            edges.emplace_back(c, keptIndex[p]);
           }
           else
           {
@@ -1452,7 +1490,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
                       std::vector<vtkIdType>& out)
   {
     const auto m = static_cast<vtkIdType>(kept.size());
-    Predecessors relation;
+    CompressedRows relation;
     relation.Build(m, edges);
     ComponentWalker walker(m);
     stamps.assign(m, -1);
@@ -1490,9 +1528,16 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     if (cellsOnly.size() < component.size() &&
       std::any_of(cellsOnly.begin(), cellsOnly.end(), overlapping))
     {
-      // (In the walk's order: this order needs no sorted cells.)
-      OrderByRelationThenDepth(
-        cells, view, cellsOnly, cellRelation(cellsOnly), ordered[k], statistics);
+      // (In the walk's order: this order needs no sorted cells.)  Walked on the graph's rows
+      // by the graph's walker, which has finished every node: a walk from the component's
+      // cells sees only them, their own relation with no leaf.
+      if (position.empty())
+      {
+        position.assign(graph.Offsets.size() - 1, -1);
+      }
+      RelationThenDepth(
+        cells, view, cellsOnly, graph, graphWalker, [](std::int32_t c) { return c; }, position,
+        ordered[k], statistics);
       continue;
     }
     std::sort(cellsOnly.begin(), cellsOnly.end());
@@ -1505,7 +1550,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
     if (component.size() <= ContractionLimit)
     {
       const std::vector<Edge> contracted = contractedRelation(component, cellsOnly);
-      Predecessors relation;
+      CompressedRows relation;
       relation.Build(static_cast<vtkIdType>(cellsOnly.size()), contracted);
       ComponentWalker walker(static_cast<vtkIdType>(cellsOnly.size()));
       std::vector<std::int32_t> roots(cellsOnly.size());
@@ -1670,17 +1715,22 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   statistics.PairRelations += static_cast<long long>(
     std::count_if(verdict.begin(), verdict.end(), [](std::int8_t v) { return v != 0; }));
   const vtkIdType total = n + exterior.GetNumberOfLeaves();
-  Predecessors graph;
-  graph.BuildFrom(total, forEachEdge);
+  // (Rows of successors, the nodes to be drawn after each: the components of overlapping
+  // cells are then walked on these rows, OrderByRelationThenDepth's, with no relation of
+  // their own gathered.)
+  CompressedRows graph;
+  graph.BuildFrom(total,
+    [&forEachEdge](auto&& add)
+    { forEachEdge([&add](std::int32_t first, std::int32_t second) { add(second, first); }); });
   std::vector<std::int8_t>().swap(direction);
   std::vector<std::int8_t>().swap(planeSide);
   timer.Mark("graph-build");
-  // The components, back to front: a single cell or leaf as itself, a larger one as ~k
-  // (components[k]).
+  // The components, front to back (a walk of the successors), then back to front: a single
+  // cell or leaf as itself, a larger one as ~k (components[k]).
   std::vector<std::int32_t> sequence;
   std::vector<std::vector<std::int32_t>> components;
+  ComponentWalker walker(total);
   {
-    ComponentWalker walker(total);
     std::vector<std::int32_t> roots(total);
     std::iota(roots.begin(), roots.end(), 0);
     walker.Walk(graph, roots, nullptr, 0,
@@ -1697,6 +1747,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
         }
       });
   }
+  std::reverse(sequence.begin(), sequence.end());
   timer.Mark("components");
   size_t inComponents = 0;
   for (const auto& component : components)
@@ -1704,9 +1755,9 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     inComponents += component.size();
   }
   std::vector<std::vector<vtkIdType>> ordered =
-    OrderExteriorCycles(cells, view, graph, n, components, pairs, tested, statistics);
+    OrderExteriorCycles(cells, view, graph, walker, n, components, pairs, tested, statistics);
   timer.Mark("exterior-cycles");
-  graph = Predecessors(); // freed before the order is made (the sort's memory peak)
+  graph = CompressedRows(); // freed before the order is made (the sort's memory peak)
   order.clear();
   order.reserve(n);
   for (std::int32_t entry : sequence)
