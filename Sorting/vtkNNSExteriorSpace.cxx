@@ -579,7 +579,8 @@ size_t ExteriorSpace::GetMemorySize() const
     this->Planes.capacity() * sizeof(Plane) +
     this->TestedPairs.capacity() * sizeof(this->TestedPairs[0]) +
     this->TestedCells.capacity() * sizeof(std::int32_t) +
-    this->SeparatingPlanes.capacity() * sizeof(this->SeparatingPlanes[0]);
+    this->SeparatingPlanes.capacity() * sizeof(this->SeparatingPlanes[0]) +
+    this->PairsOverlap.capacity() + this->ScreenTestedCells.capacity() * sizeof(std::int32_t);
 }
 
 //------------------------------------------------------------------------------
@@ -1040,17 +1041,35 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
   // oracle's violations 196 and 215 became 60 and 40 (TestNNSRealMeshes).
   const double none = std::numeric_limits<double>::quiet_NaN();
   this->SeparatingPlanes.assign(this->TestedPairs.size(), { none, none, none, none });
+  this->PairsOverlap.assign(this->TestedPairs.size(), 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(this->TestedPairs.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType k = begin; k < end; ++k)
       {
         std::array<double, 4> plane, least;
+        bool overlapping = false;
         const bool apart = FindSeparatingPlane(cells, model, this->TestedPairs[k].first,
-          this->TestedPairs[k].second, plane.data(), least.data());
+          this->TestedPairs[k].second, plane.data(), least.data(), &overlapping);
         this->SeparatingPlanes[k] = apart ? plane : least;
+        this->PairsOverlap[k] = overlapping;
       }
     });
+  std::fill(tested.begin(), tested.end(), 0);
+  for (size_t k = 0; k < this->TestedPairs.size(); ++k)
+  {
+    if (!this->PairsOverlap[k])
+    {
+      tested[this->TestedPairs[k].first] = tested[this->TestedPairs[k].second] = 1;
+    }
+  }
+  for (std::int32_t c : this->TestedCells)
+  {
+    if (tested[c] && cells.HasPlanes(c))
+    {
+      this->ScreenTestedCells.push_back(c);
+    }
+  }
 
   // The pieces of plane, in node ids (cells, then the empty leaves).
   for (const Touch& t : outer)

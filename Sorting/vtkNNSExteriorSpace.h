@@ -107,6 +107,14 @@ public:
   {
     return this->SeparatingPlanes;
   }
+  /// Per tested pair, 1 where its two cells overlap for certain (FindSeparatingPlane's
+  /// `overlapping`; its plane is the plane of least overlap): their overlap has volume, so
+  /// their projections overlap in every view and the pair needs no screen test
+  /// (CompareOverlapping).  0 for the other pairs.
+  const std::vector<std::uint8_t>& GetPairsOverlap() const { return this->PairsOverlap; }
+  /// The cells with planes of the tested pairs that may not overlap, ascending: those whose
+  /// screen data the pairs' comparison needs in each view.
+  const std::vector<std::int32_t>& GetScreenTestedCells() const { return this->ScreenTestedCells; }
 
   /// Counts for the profile: fragments, tree nodes, leaves, leaves found both inside and
   /// outside, pairs of boundary faces facing each other across an edge.
@@ -128,6 +136,8 @@ private:
   std::vector<std::pair<std::int32_t, std::int32_t>> TestedPairs;
   std::vector<std::int32_t> TestedCells;
   std::vector<std::array<double, 4>> SeparatingPlanes;
+  std::vector<std::uint8_t> PairsOverlap;
+  std::vector<std::int32_t> ScreenTestedCells;
 };
 
 }

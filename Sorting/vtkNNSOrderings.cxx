@@ -1150,11 +1150,13 @@ std::vector<CellPair> UniqueCellPairs(vtkSMPThreadLocal<std::vector<CellPair>>& 
  * on how the threads split the pairs (thread-local edge lists, concatenated, did: the
  * Tarjan walk follows the predecessors in the order they were added).  With `planes` (one
  * per pair: ExteriorSpace::GetSeparatingPlanes()), a pair with a plane is compared by it
- * (CompareSeparated).
+ * (CompareSeparated), or by it alone where `overlap` (one per pair:
+ * ExteriorSpace::GetPairsOverlap()) says its cells overlap for certain (CompareOverlapping).
  */
 std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& view,
   const std::vector<CellPair>& pairs, PairStatistics& statistics,
-  const std::vector<std::array<double, 4>>* planes = nullptr)
+  const std::vector<std::array<double, 4>>* planes = nullptr,
+  const std::vector<std::uint8_t>* overlap = nullptr)
 {
   std::vector<std::int8_t> verdict(pairs.size(), 0);
   vtkSMPThreadLocal<PairStatistics> locals;
@@ -1171,7 +1173,9 @@ std::vector<std::int8_t> TestPairs(const ConvexCells& cells, const ScreenView& v
           continue;
         }
         const double* plane = planes ? (*planes)[k].data() : nullptr;
-        const Order order = plane && !std::isnan(plane[0])
+        const Order order = plane && overlap && (*overlap)[k]
+          ? CompareOverlapping(view, plane, &local)
+          : plane && !std::isnan(plane[0])
           ? CompareSeparated(cells, view, pairs[k].first, pairs[k].second, plane, &local)
           : CompareCells(cells, view, pairs[k].first, pairs[k].second, &local);
         switch (order)
@@ -1666,17 +1670,18 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   // The paper's tests on the pairs the exterior space cannot order.
   const std::vector<std::int32_t>& tested = exterior.GetTestedCells();
   const std::vector<CellPair>& pairs = exterior.GetTestedPairs();
+  const std::vector<std::uint8_t>& overlap = exterior.GetPairsOverlap();
   std::vector<std::int8_t> verdict;
   if (!pairs.empty())
   {
-    std::vector<std::int32_t> compared;
-    std::copy_if(tested.begin(), tested.end(), std::back_inserter(compared),
-      [&cells](std::int32_t c) { return cells.HasPlanes(c); });
-    // (Every pair has its plane but where a cell has no planes or its points are not
-    // numbers: no facing signs, CompareCells makes them where it needs them.)
-    view.ComputeExtents(cells, &compared, true, false);
+    // The screen data of the cells of the pairs that may not overlap (a pair that does for
+    // certain needs none: CompareOverlapping).  (Every pair has its plane but where a cell
+    // has no planes or its points are not numbers: no facing signs, CompareCells makes them
+    // where it needs them.)
+    view.ComputeExtents(cells, &exterior.GetScreenTestedCells(), true, false);
     timer.Mark("pair-data");
-    verdict = TestPairs(cells, view, pairs, statistics.Pairs, &exterior.GetSeparatingPlanes());
+    verdict =
+      TestPairs(cells, view, pairs, statistics.Pairs, &exterior.GetSeparatingPlanes(), &overlap);
     view.ClearCaches();
   }
   statistics.CandidatePairs = static_cast<long long>(pairs.size());
@@ -1777,10 +1782,13 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   {
     std::fprintf(stderr,
       "NNSVOLUME_PROFILE exterior fragments %lld nodes %lld leaves %lld empty %d conflicts %lld "
-      "facing %lld adjacencies %zu tested %zu candidates %zu components %zu of %zu nodes\n",
+      "facing %lld adjacencies %zu tested %zu (screen data %zu) candidates %zu (overlapping "
+      "%zu) components %zu of %zu nodes\n",
       exterior.Fragments, exterior.Nodes, exterior.AllLeaves, exterior.GetNumberOfLeaves(),
-      exterior.Conflicts, exterior.FacingPairs, adjacencies.size(), tested.size(), pairs.size(),
-      components.size(), inComponents);
+      exterior.Conflicts, exterior.FacingPairs, adjacencies.size(), tested.size(),
+      exterior.GetScreenTestedCells().size(), pairs.size(),
+      static_cast<size_t>(std::count(overlap.begin(), overlap.end(), 1)), components.size(),
+      inComponents);
     std::fprintf(stderr, "NNSVOLUME_PROFILE stages");
     for (int i = 0; i < PairStatistics::Stages; ++i)
     {

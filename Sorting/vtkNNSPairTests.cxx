@@ -839,11 +839,15 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
 
 //------------------------------------------------------------------------------
 bool FindSeparatingPlane(const ConvexCells& cells, const double* model, vtkIdType p, vtkIdType q,
-  double plane[4], double* least)
+  double plane[4], double* least, bool* overlapping)
 {
   if (least)
   {
     std::fill(least, least + 4, std::numeric_limits<double>::quiet_NaN());
+  }
+  if (overlapping)
+  {
+    *overlapping = false;
   }
   if (!cells.HasPlanes(p) || !cells.HasPlanes(q))
   {
@@ -979,7 +983,28 @@ bool FindSeparatingPlane(const ConvexCells& cells, const double* model, vtkIdTyp
       }
     }
   }
+  if (overlapping)
+  {
+    // Every direction tried, and along each the spans overlap by more than the tolerance.
+    *overlapping = least && bestOverlap > tolerance && !std::isnan(least[0]);
+  }
   return false;
+}
+
+namespace
+{
+// The eye's side of a plane: (eye, 1) or, under parallel projection, the direction towards
+// the eye (-Direction, 0); 0 within round-off.
+int EyeSide(const ScreenView& view, const double plane[4])
+{
+  const double facing =
+    view.Parallel ? -vtkMath::Dot(plane, view.Direction) : vtkMath::Dot(plane, view.Eye) + plane[3];
+  const double roundOff = 1e-12 *
+    (view.Parallel ? 1.0
+                   : std::abs(plane[0] * view.Eye[0]) + std::abs(plane[1] * view.Eye[1]) +
+          std::abs(plane[2] * view.Eye[2]) + std::abs(plane[3]));
+  return facing > roundOff ? 1 : (facing < -roundOff ? -1 : 0);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -988,15 +1013,9 @@ Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdTy
 {
   const ScreenView::Extent& ea = view.GetExtent(a);
   const ScreenView::Extent& eb = view.GetExtent(b);
-  // The eye's side of the plane: (eye, 1) or, under parallel projection, the direction
-  // towards the eye (-Direction, 0); in front of a within round-off, CompareCells.
-  const double facing =
-    view.Parallel ? -vtkMath::Dot(plane, view.Direction) : vtkMath::Dot(plane, view.Eye) + plane[3];
-  const double roundOff = 1e-12 *
-    (view.Parallel ? 1.0
-                   : std::abs(plane[0] * view.Eye[0]) + std::abs(plane[1] * view.Eye[1]) +
-          std::abs(plane[2] * view.Eye[2]) + std::abs(plane[3]));
-  if (ea.BehindEye || eb.BehindEye || !(std::abs(facing) > roundOff))
+  // In the plane within round-off, CompareCells.
+  const int side = EyeSide(view, plane);
+  if (ea.BehindEye || eb.BehindEye || side == 0)
   {
     return CompareCells(cells, view, a, b, statistics);
   }
@@ -1012,7 +1031,23 @@ Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdTy
   ++s.Reached[7];
   ++s.Decided[7];
   // The eye on b's side: b is in front, a is drawn first.
-  return facing > 0 ? Order::FirstBehind : Order::SecondBehind;
+  return side > 0 ? Order::FirstBehind : Order::SecondBehind;
+}
+
+//------------------------------------------------------------------------------
+Order CompareOverlapping(const ScreenView& view, const double plane[4], PairStatistics* statistics)
+{
+  const int side = EyeSide(view, plane);
+  if (side == 0)
+  {
+    return Order::None;
+  }
+  if (statistics)
+  {
+    ++statistics->Reached[7];
+    ++statistics->Decided[7];
+  }
+  return side > 0 ? Order::FirstBehind : Order::SecondBehind;
 }
 
 }

@@ -239,10 +239,13 @@ Order CompareCells(const ConvexCells& cells, const ScreenView& view, vtkIdType a
  * one along which the two spans overlap least (for two convex polyhedra, the direction of
  * their penetration depth), through the middle of that overlap, oriented as the smaller
  * of the two ways apart; NaN when no direction has numbers.  The separating plane itself
- * when there is one.
+ * when there is one.  With `least` and `overlapping`, whether the two overlap for certain:
+ * every direction was tried (not beyond 4,096 edge pairs) and along each the spans overlap
+ * by more than the tolerance.  Their overlap then has volume, and their projections
+ * overlap from every eye (CompareOverlapping).
  */
 bool FindSeparatingPlane(const ConvexCells& cells, const double* model, vtkIdType p, vtkIdType q,
-  double plane[4], double* least = nullptr);
+  double plane[4], double* least = nullptr, bool* overlapping = nullptr);
 
 /**
  * CompareCells for cells a and b with a plane from FindSeparatingPlane(a, b) (separating, or
@@ -253,6 +256,15 @@ bool FindSeparatingPlane(const ConvexCells& cells, const double* model, vtkIdTyp
  */
 Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
   const double plane[4], PairStatistics* statistics);
+
+/**
+ * CompareSeparated for two cells that overlap for certain (FindSeparatingPlane's
+ * `overlapping`), with their plane of least overlap: their projections overlap from every
+ * eye, so no screen test and no cell data -- the eye's side of the plane alone, counted as
+ * test 8.  No order (None) where the eye lies in the plane within round-off: no order of
+ * overlapping cells is right there, and the paper's tests would need the cells' screen data.
+ */
+Order CompareOverlapping(const ScreenView& view, const double plane[4], PairStatistics* statistics);
 
 /// Tests 3 and 4 alone: is P behind a back-plane of Q, or Q in front of a front-plane of P?
 bool BehindBackPlane(const ConvexCells& cells, const ScreenView& view, vtkIdType p, vtkIdType q);

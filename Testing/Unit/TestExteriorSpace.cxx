@@ -12,8 +12,11 @@
 #include "vtkNNSPairTests.h"
 #include "vtkNNSPistonSource.h"
 
+#include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
@@ -26,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -142,15 +146,28 @@ TEST(ExteriorSpace, TestsTheCellsOnTheTwoSidesOfAQuadrilateralSplitTwoWays)
   EXPECT_EQ(exterior.FacingPairs, 4);
   // Each tested pair's plane, found once: separating where the two are apart, else the plane
   // of their least overlap (the two triangulations of the quadrilateral overlap).
+  // Whether a pair overlaps for certain, and the cells of the pairs that may not: those
+  // whose screen data a view needs.
   const auto& planes = exterior.GetSeparatingPlanes();
+  const auto& overlap = exterior.GetPairsOverlap();
   ASSERT_EQ(planes.size(), pairs.size());
-  int overlapping = 0;
+  ASSERT_EQ(overlap.size(), pairs.size());
+  int overlapping = 0, certain = 0;
+  std::vector<std::int32_t> screenTested;
   for (size_t k = 0; k < pairs.size(); ++k)
   {
     double plane[4], least[4];
+    bool overlaps = false;
     const bool apart = nnsvolume::FindSeparatingPlane(
-      cells, model.Read(grid), pairs[k].first, pairs[k].second, plane, least);
+      cells, model.Read(grid), pairs[k].first, pairs[k].second, plane, least, &overlaps);
     overlapping += !apart;
+    certain += overlaps;
+    EXPECT_EQ(overlap[k] != 0, overlaps) << "pair " << k;
+    if (!overlaps)
+    {
+      screenTested.push_back(pairs[k].first);
+      screenTested.push_back(pairs[k].second);
+    }
     for (int i = 0; i < 4; ++i)
     {
       EXPECT_TRUE(std::isfinite(planes[k][i])) << "pair " << k;
@@ -158,4 +175,102 @@ TEST(ExteriorSpace, TestsTheCellsOnTheTwoSidesOfAQuadrilateralSplitTwoWays)
     }
   }
   EXPECT_GT(overlapping, 0);
+  EXPECT_GT(certain, 0);
+  std::sort(screenTested.begin(), screenTested.end());
+  screenTested.erase(std::unique(screenTested.begin(), screenTested.end()), screenTested.end());
+  EXPECT_EQ(exterior.GetScreenTestedCells(), screenTested);
+}
+
+// The pairs whose cells overlap for certain (ExteriorSpace::GetPairsOverlap()) need no screen
+// test: their overlap has volume, so their projections overlap from every eye.  On a real
+// mesh with both kinds of tested pairs -- OpenFOAM's flange with its polyhedra decomposed,
+// tetrahedralised: inverted and overlapping tetrahedra -- the flags are FindSeparatingPlane's,
+// only the other pairs' cells get screen data (GetScreenTestedCells()), and from a few eyes
+// the full screen tests find every certain pair's projections overlapping.
+TEST(ExteriorSpace, PairsThatOverlapForCertainNeedNoScreenTest)
+{
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(
+    (std::string(NNSVOLUME_TEST_DATA) + "/openfoam/flange-decomposed.vtu").c_str());
+  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
+  tetrahedralise->SetInputConnection(reader->GetOutputPort());
+  tetrahedralise->Update();
+  vtkUnstructuredGrid* grid = tetrahedralise->GetOutput();
+  nnsvolume::ConvexCells cells;
+  cells.Build(grid);
+  cells.ComputePlanes(grid, false, 1e-6);
+  nnsvolume::ModelPoints model;
+  nnsvolume::ExteriorSpace exterior;
+  ASSERT_TRUE(exterior.Build(cells, model.Read(grid))) << exterior.GetReason();
+  const auto& pairs = exterior.GetTestedPairs();
+  const auto& overlap = exterior.GetPairsOverlap();
+  const auto& planes = exterior.GetSeparatingPlanes();
+  ASSERT_EQ(overlap.size(), pairs.size());
+  std::vector<std::int32_t> screenTested;
+  size_t certain = 0;
+  for (size_t k = 0; k < pairs.size(); ++k)
+  {
+    double plane[4], least[4];
+    bool overlapping = false;
+    nnsvolume::FindSeparatingPlane(
+      cells, model.Read(grid), pairs[k].first, pairs[k].second, plane, least, &overlapping);
+    ASSERT_EQ(overlap[k] != 0, overlapping) << "pair " << k;
+    certain += overlapping;
+    if (!overlapping)
+    {
+      for (std::int32_t c : { pairs[k].first, pairs[k].second })
+      {
+        if (cells.HasPlanes(c))
+        {
+          screenTested.push_back(c);
+        }
+      }
+    }
+  }
+  std::sort(screenTested.begin(), screenTested.end());
+  screenTested.erase(std::unique(screenTested.begin(), screenTested.end()), screenTested.end());
+  EXPECT_EQ(exterior.GetScreenTestedCells(), screenTested);
+  // Both kinds, many of each.
+  EXPECT_GT(certain, pairs.size() / 5);
+  EXPECT_LT(certain, pairs.size());
+  EXPECT_LT(screenTested.size(), exterior.GetTestedCells().size());
+
+  double bounds[6];
+  grid->GetBounds(bounds);
+  const double centre[3] = { (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+    (bounds[4] + bounds[5]) / 2 };
+  const double size = bounds[1] - bounds[0];
+  const double directions[4][3] = { { 0, 0, 1 }, { 1, 0.3, 0.2 }, { -0.4, 1, -0.6 },
+    { 0.2, -0.7, -1 } };
+  for (const auto& d : directions)
+  {
+    vtkNew<vtkCamera> camera;
+    camera->SetFocalPoint(centre);
+    camera->SetPosition(
+      centre[0] + 3 * size * d[0], centre[1] + 3 * size * d[1], centre[2] + 3 * size * d[2]);
+    camera->SetViewUp(d[1] - d[2], d[2] - d[0], d[0] - d[1]);
+    camera->SetClippingRange(0.1 * size, 10 * size);
+    nnsvolume::ScreenView view;
+    vtkNew<vtkMatrix4x4> identity;
+    view.Transform(grid, camera, identity);
+    view.ComputeExtents(cells, nullptr);
+    size_t decided = 0;
+    for (size_t k = 0; k < pairs.size(); ++k)
+    {
+      if (!overlap[k])
+      {
+        continue;
+      }
+      // The screen tests and the plane; only where the eye lies in the plane the full tests.
+      const nnsvolume::Order full = nnsvolume::CompareSeparated(
+        cells, view, pairs[k].first, pairs[k].second, planes[k].data(), nullptr);
+      const nnsvolume::Order alone = nnsvolume::CompareOverlapping(view, planes[k].data(), nullptr);
+      if (alone != nnsvolume::Order::None)
+      {
+        ASSERT_EQ(full, alone) << "pair " << k;
+        ++decided;
+      }
+    }
+    EXPECT_GT(decided, certain * 9 / 10);
+  }
 }

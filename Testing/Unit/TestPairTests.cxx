@@ -480,20 +480,26 @@ TEST_P(PairTests, LeastOverlapPlaneOfOverlappingCells)
     Scene scene(grid, Camera(eye, { 0.4, 0.4, 0.4 }, GetParam(), up));
     const vtkIdType a = scene.Cell(0), b = scene.Cell(1);
     double plane[4], least[4];
-    EXPECT_FALSE(FindSeparatingPlane(scene.Cells, scene.View.Model, a, b, plane, least));
+    bool overlapping = false;
+    EXPECT_FALSE(
+      FindSeparatingPlane(scene.Cells, scene.View.Model, a, b, plane, least, &overlapping));
+    EXPECT_TRUE(overlapping); // the overlap has volume: its projection overlaps in every view
     for (int k = 0; k < 3; ++k)
     {
       EXPECT_NEAR(least[k], 1 / root3, 1e-6); // the face's normal, from a towards b
     }
     EXPECT_NEAR(least[3], -(1 / root3 - push / 2), 1e-6); // the middle of the slab (float points)
+    const bool onB = d[0] + d[1] + d[2] > 0;
+    const Order expected = onB ? Order::FirstBehind : Order::SecondBehind;
+    // Without the screen tests, the same order in every view.
+    EXPECT_EQ(CompareOverlapping(scene.View, least, nullptr), expected) << "eye " << e;
     const Order order = CompareSeparated(scene.Cells, scene.View, a, b, least, nullptr);
     if (order == Order::None)
     {
       continue; // (projections apart)
     }
     ++decided;
-    const bool onB = d[0] + d[1] + d[2] > 0;
-    EXPECT_EQ(order, onB ? Order::FirstBehind : Order::SecondBehind) << "eye " << e;
+    EXPECT_EQ(order, expected) << "eye " << e;
   }
   EXPECT_GT(decided, 20);
 }
@@ -522,8 +528,10 @@ TEST(PairTests, SeparatingPlaneOfLargePolyhedra)
         vtkMath::Dot(plane, scene.View.ModelPoint(scene.Cells.Points(b)[i])) + plane[3], -1e-9);
     }
     // One on the other in a column, touching across the 70-gon: the cap's plane z = 0.8.
+    bool overlapping = true;
     ASSERT_TRUE(FindSeparatingPlane(
-      scene.Cells, scene.View.Model, scene.Cell(0), scene.Cell(1), plane, least));
+      scene.Cells, scene.View.Model, scene.Cell(0), scene.Cell(1), plane, least, &overlapping));
+    EXPECT_FALSE(overlapping);
     EXPECT_NEAR(plane[2], 1, 1e-6);
     EXPECT_NEAR(plane[3], -0.8, 1e-6);
   }
@@ -539,8 +547,11 @@ TEST(PairTests, SeparatingPlaneOfLargePolyhedra)
   }
   Scene scene(grid, camera);
   double plane[4], least[4];
-  EXPECT_FALSE(
-    FindSeparatingPlane(scene.Cells, scene.View.Model, scene.Cell(0), scene.Cell(2), plane, least));
+  bool overlapping = true;
+  EXPECT_FALSE(FindSeparatingPlane(
+    scene.Cells, scene.View.Model, scene.Cell(0), scene.Cell(2), plane, least, &overlapping));
+  // (Not for certain: their edge pairs were not tried.)
+  EXPECT_FALSE(overlapping);
   EXPECT_NEAR(least[0], 0, 1e-6);
   EXPECT_NEAR(least[1], 0, 1e-6);
   EXPECT_NEAR(least[2], 1, 1e-6);
