@@ -119,13 +119,13 @@ struct CompressedRows
 // instead of Tarjan's index, low link and on-stack flag.  The components come out in
 // Tarjan's order: each after every component its row's nodes reach -- on rows of
 // predecessors, after every component to be drawn before it, so back to front; on rows of
-// successors, front to back.  A walk visits its roots, first marked unvisited, and what they reach;
-// `member` limits it to one subset (the nodes whose member stamp equals `stamp`, which
-// must be the roots).  A node an earlier walk on the same walker finished keeps its
-// component number, which no later walk's index reaches: a later walk passes over it as
-// done unless it is one of the roots.  So a walk from the nodes of one component an earlier
-// walk found sees only them.  A walk must not be started from inside another walk's emit on
-// the same walker.
+// successors, front to back.  A walk visits its roots, first marked unvisited, and what
+// they reach; `member` limits it to one subset (the nodes whose member stamp equals
+// `stamp`, which must be the roots), and nodes from `limit` on are passed over.  A node an
+// earlier walk on the same walker finished keeps its component number, which no later
+// walk's index reaches: a later walk passes over it as done unless it is one of the roots.
+// So a walk from the nodes of one component an earlier walk found sees only them.  A walk
+// must not be started from inside another walk's emit on the same walker.
 class ComponentWalker
 {
 public:
@@ -137,7 +137,8 @@ public:
   template <typename Emit>
   void Walk(const CompressedRows& graph, const std::vector<std::int32_t>& roots,
     const std::vector<std::int32_t>* member, std::int32_t stamp, Emit&& emit,
-    const std::vector<std::pair<std::int32_t, std::int32_t>>* skip = nullptr)
+    const std::vector<std::pair<std::int32_t, std::int32_t>>* skip = nullptr,
+    std::int32_t limit = std::numeric_limits<std::int32_t>::max())
   {
     for (std::int32_t root : roots)
     {
@@ -167,7 +168,7 @@ public:
         while (next < end)
         {
           const std::int32_t w = graph.Cells[next++];
-          if (member && (*member)[w] != stamp)
+          if (w >= limit || (member && (*member)[w] != stamp))
           {
             continue;
           }
@@ -602,7 +603,10 @@ void RelationThenDepth(const ConvexCells& cells, const ScreenView& view,
   // from the successors of its cells), appended backwards.
   const std::vector<std::pair<std::int32_t, std::int32_t>> noUncertain;
   std::vector<vtkIdType> broken;
-  walker.Walk(successors, nearestFirst, nullptr, 0,
+  // (Nodes from the number of cells on -- the exterior graph's leaves, all finished -- are
+  // passed over without a look at their state.)
+  walker.Walk(
+    successors, nearestFirst, nullptr, 0,
     [&](const std::vector<std::int32_t>& part)
     {
       if (part.size() == 1)
@@ -650,7 +654,8 @@ void RelationThenDepth(const ConvexCells& cells, const ScreenView& view,
       BreakCycles(cells, view, relation, noUncertain, members, breaker, stamps, nextStamp, broken,
         statistics, &ids);
       out.insert(out.end(), broken.rbegin(), broken.rend());
-    });
+    },
+    nullptr, static_cast<std::int32_t>(cells.GetNumberOfCells()));
   std::reverse(out.begin() + static_cast<std::ptrdiff_t>(start), out.end());
 }
 }
