@@ -1544,6 +1544,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
       {
         position.assign(graph.Offsets.size() - 1, -1);
       }
+      ordered[k].reserve(cellsOnly.size());
       RelationThenDepth(
         cells, view, cellsOnly, graph, graphWalker, [](std::int32_t c) { return c; }, position,
         ordered[k], statistics);
