@@ -24,7 +24,8 @@
  * face and inside another's) and the faces ConvexCells could not orient (a decomposed
  * polyhedron folded over its neighbour).  Their cells are listed (GetTestedCells()); the
  * sort compares them with the screen tests and a plane each pair keeps, found once
- * (GetSeparatingPlanes()) in place of the paper's tests 3 to 5.  The tree is not built (IsBuilt()
+ * (GetSeparatingPlanes()) in place of the paper's tests 3 to 5 -- with the plane alone
+ * where the two overlap for certain (GetPairsOverlap()).  The tree is not built (IsBuilt()
  * false, and the sort compares all boundary pairs as before) when the mesh has no boundary
  * face with a plane, when the tree would grow beyond a bounded size, or when faces are too
  * small for its tolerance.

@@ -56,7 +56,7 @@ struct PairStatistics
 {
   // [0..4]: tests 1 to 5; [5]: the ray through the overlap of the projections; [6]: the exact
   // silhouette comparison of the graph sort; [7]: a pair's plane found once per mesh,
-  // separating or of least overlap (CompareSeparated).
+  // separating or of least overlap (CompareSeparated, CompareOverlapping).
   static constexpr int Stages = 8;
   long long Reached[Stages] = { 0, 0, 0, 0, 0, 0, 0, 0 };
   long long Decided[Stages] = { 0, 0, 0, 0, 0, 0, 0, 0 };

@@ -165,7 +165,8 @@ public:
    * middle of two overlapping projections that settles pairs test 5 leaves open, test 7
    * the EXACT method's exact comparison of silhouettes, test 8 the EXACT method's plane
    * found once per mesh between two cells it compares in every view (it stands in for
-   * tests 3 to 5 there).
+   * tests 3 to 5 there; where the two overlap for certain, for every test: they reach it
+   * without tests 1 and 2).
    */
   vtkIdType GetNumberOfPairsTested(int test) const;
   vtkIdType GetNumberOfPairsDecided(int test) const;
