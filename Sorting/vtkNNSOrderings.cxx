@@ -76,7 +76,6 @@ void ZExtent(
   }
 }
 
-// "Must be drawn before" edges in compressed rows: for each cell, the cells to draw first.
 // A graph in compressed rows: node v's row is Cells[Offsets[v] .. Offsets[v + 1]), its
 // predecessors or its successors as built.
 struct CompressedRows
@@ -156,8 +155,8 @@ public:
       while (!this->Calls.empty())
       {
         // The top node's row, scanned in registers up to the first node not yet visited
-        // (the loads of its predecessors' numbers then overlap; the frame is written back
-        // once, when the walk goes down or the row ends).
+        // (the loads of its row's numbers then overlap; the frame is written back once,
+        // when the walk goes down or the row ends).
         Frame& top = this->Calls.back();
         const std::int32_t v = top.Cell;
         const std::int32_t end = graph.Offsets[v + 1];
@@ -1769,6 +1768,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     OrderExteriorCycles(cells, view, graph, walker, n, components, pairs, tested, statistics);
   timer.Mark("exterior-cycles");
   graph = CompressedRows(); // freed before the order is made (the sort's memory peak)
+  walker = ComponentWalker(0);
   order.clear();
   order.reserve(n);
   for (std::int32_t entry : sequence)
