@@ -788,8 +788,8 @@ TEST(Orderings, RelationThenDepth)
   EXPECT_EQ(cycle.CyclesBroken, 1);
 }
 
-// Many unrelated parts (OrderByRelationThenDepth's queue of ready parts in its largest form:
-// 16,384 buckets in 256 words): 4,000 thin boxes side by side, in a random order of depths a
+// Many unrelated parts (OrderByRelationThenDepth's depth order in its largest form:
+// 16,384 buckets): 4,000 thin boxes side by side, in a random order of depths a
 // 4,000th of the range apart, come out farthest first.
 TEST(Orderings, RelationThenDepthManyParts)
 {
