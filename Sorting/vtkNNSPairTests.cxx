@@ -687,12 +687,10 @@ bool Disjoint(const double* a, const double* b)
   return a[1] < b[0] || b[1] < a[0];
 }
 
-// The graph sort's screen tests, counted as tests 1, 2 and 7 (PairStatistics): are the
-// projections of a and b apart -- X extents, Y extents, then the hulls (HullsApart; with
-// `exactArea`, also an overlap of too little area, !SilhouettesOverlap)?  Without `screen`
-// (a vertex behind the eye) they do not apply: tests 1 and 2 are counted as reached only.
-bool ProjectionsApart(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
-  bool screen, bool exactArea, PairStatistics& s)
+// The paper's tests 1 and 2, counted (PairStatistics): are the X extents, then the Y
+// extents, of a's and b's projections apart?  Without `screen` (a vertex behind the eye)
+// they do not apply and are counted as reached only.
+bool ExtentsApart(const ScreenView& view, vtkIdType a, vtkIdType b, bool screen, PairStatistics& s)
 {
   const ScreenView::Extent& ea = view.GetExtent(a);
   const ScreenView::Extent& eb = view.GetExtent(b);
@@ -706,6 +704,20 @@ bool ProjectionsApart(const ConvexCells& cells, const ScreenView& view, vtkIdTyp
   if (screen && Disjoint(ea.Y, eb.Y))
   {
     ++s.Decided[1];
+    return true;
+  }
+  return false;
+}
+
+// The graph sort's screen tests, counted as tests 1, 2 and 7 (PairStatistics): are the
+// projections of a and b apart -- X extents, Y extents, then the hulls (HullsApart; with
+// `exactArea`, also an overlap of too little area, !SilhouettesOverlap)?  Without `screen`
+// (a vertex behind the eye) they do not apply: tests 1 and 2 are counted as reached only.
+bool ProjectionsApart(const ConvexCells& cells, const ScreenView& view, vtkIdType a, vtkIdType b,
+  bool screen, bool exactArea, PairStatistics& s)
+{
+  if (ExtentsApart(view, a, b, screen, s))
+  {
     return true;
   }
   if (!screen)
@@ -731,16 +743,8 @@ bool TestPolyhedra(const ConvexCells& cells, const ScreenView& view, vtkIdType p
   const ScreenView::Extent& ep = view.GetExtent(p);
   const ScreenView::Extent& eq = view.GetExtent(q);
   const bool screen = !ep.BehindEye && !eq.BehindEye;
-  ++s.Reached[0];
-  if (screen && Disjoint(ep.X, eq.X))
+  if (ExtentsApart(view, p, q, screen, s))
   {
-    ++s.Decided[0];
-    return true;
-  }
-  ++s.Reached[1];
-  if (screen && Disjoint(ep.Y, eq.Y))
-  {
-    ++s.Decided[1];
     return true;
   }
   ++s.Reached[2];
@@ -1005,6 +1009,18 @@ int EyeSide(const ScreenView& view, const double plane[4])
           std::abs(plane[2] * view.Eye[2]) + std::abs(plane[3]));
   return facing > roundOff ? 1 : (facing < -roundOff ? -1 : 0);
 }
+
+// The order the eye's side of a pair's plane gives (not 0), counted as test 8: the eye on
+// b's side, b is in front and a is drawn first.
+Order PlaneOrder(int side, PairStatistics* statistics)
+{
+  if (statistics)
+  {
+    ++statistics->Reached[7];
+    ++statistics->Decided[7];
+  }
+  return side > 0 ? Order::FirstBehind : Order::SecondBehind;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -1028,26 +1044,14 @@ Order CompareSeparated(const ConvexCells& cells, const ScreenView& view, vtkIdTy
   {
     return Order::None;
   }
-  ++s.Reached[7];
-  ++s.Decided[7];
-  // The eye on b's side: b is in front, a is drawn first.
-  return side > 0 ? Order::FirstBehind : Order::SecondBehind;
+  return PlaneOrder(side, &s);
 }
 
 //------------------------------------------------------------------------------
 Order CompareOverlapping(const ScreenView& view, const double plane[4], PairStatistics* statistics)
 {
   const int side = EyeSide(view, plane);
-  if (side == 0)
-  {
-    return Order::None;
-  }
-  if (statistics)
-  {
-    ++statistics->Reached[7];
-    ++statistics->Decided[7];
-  }
-  return side > 0 ? Order::FirstBehind : Order::SecondBehind;
+  return side == 0 ? Order::None : PlaneOrder(side, statistics);
 }
 
 }
