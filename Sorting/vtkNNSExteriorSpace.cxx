@@ -580,7 +580,9 @@ size_t ExteriorSpace::GetMemorySize() const
     this->TestedPairs.capacity() * sizeof(this->TestedPairs[0]) +
     this->TestedCells.capacity() * sizeof(std::int32_t) +
     this->SeparatingPlanes.capacity() * sizeof(this->SeparatingPlanes[0]) +
-    this->PairsOverlap.capacity() + this->ScreenTestedCells.capacity() * sizeof(std::int32_t);
+    this->PairsOverlap.capacity() + this->ScreenTestedCells.capacity() * sizeof(std::int32_t) +
+    this->OverlappingCells.capacity() * sizeof(std::int32_t) +
+    this->CellCentres.capacity() * sizeof(this->CellCentres[0]);
 }
 
 //------------------------------------------------------------------------------
@@ -1070,6 +1072,52 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
       this->ScreenTestedCells.push_back(c);
     }
   }
+  std::fill(tested.begin(), tested.end(), 0);
+  for (size_t k = 0; k < this->TestedPairs.size(); ++k)
+  {
+    if (this->PairsOverlap[k])
+    {
+      tested[this->TestedPairs[k].first] = tested[this->TestedPairs[k].second] = 1;
+    }
+  }
+  for (std::int32_t c : this->TestedCells)
+  {
+    if (tested[c])
+    {
+      this->OverlappingCells.push_back(c);
+    }
+  }
+  if (!this->OverlappingCells.empty())
+  {
+    // (From the middle of the box, so that floats keep a small cell's centre far from the
+    // origin apart from its neighbours'.)
+    for (int k = 0; k < 3; ++k)
+    {
+      this->CentreOrigin[k] = (this->Bounds[2 * k] + this->Bounds[2 * k + 1]) / 2;
+    }
+    this->CellCentres.resize(n);
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType c = begin; c < end; ++c)
+        {
+          const ConvexCells::PointId* ids = cells.Points(c);
+          const int count = cells.NumberOfPoints(c);
+          double centre[3] = { 0, 0, 0 };
+          for (int i = 0; i < count; ++i)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              centre[k] += model[3 * static_cast<vtkIdType>(ids[i]) + k];
+            }
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            this->CellCentres[c][k] = static_cast<float>(centre[k] / count - this->CentreOrigin[k]);
+          }
+        }
+      });
+  }
 
   // The pieces of plane, in node ids (cells, then the empty leaves).
   for (const Touch& t : outer)
@@ -1157,6 +1205,29 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
   if (check)
   {
     this->RunSelfCheck(cells, &tree, state, nodeOfLeaf, *check);
+  }
+  // The pieces of plane between a leaf and a cell that overlaps another for certain go last,
+  // past GetNumberOfOrderingAdjacencies(): the order does without them.  Such a leaf is
+  // empty only as far as the faces around it say: part of it may lie inside the other cell.
+  // Their relations contradict the overlap and tied the cells around into one strongly
+  // connected component (on the decomposed flange-xl tetrahedralised, 305,008 of its 549,356
+  // cells and leaves), which had then to be ordered as the overlapping cells are, by the
+  // cells' own relations and depth alone.  Without them the leaves order every other cell
+  // exactly, and the overlapping ones take their place by their shared faces, their pairs'
+  // planes and depth.
+  {
+    auto overlaps = [this, n](std::int32_t node)
+    {
+      return node < n &&
+        std::binary_search(this->OverlappingCells.begin(), this->OverlappingCells.end(), node);
+    };
+    const auto kept = std::stable_partition(this->Adjacencies.begin(), this->Adjacencies.end(),
+      [&](const Adjacency& a)
+      {
+        const bool leaf = a.Back >= n || a.Front >= n;
+        return !(leaf && (overlaps(a.Back) || overlaps(a.Front)));
+      });
+    this->OrderingAdjacencies = static_cast<size_t>(kept - this->Adjacencies.begin());
   }
   this->Planes = std::move(tree.Planes);
   this->Built = true;

@@ -88,7 +88,11 @@ public:
   /// may lie in a leaf, whose relations then include ones along rays behind the eye.
   const double* GetBounds() const { return this->Bounds; }
   std::int32_t GetNumberOfLeaves() const { return this->NumberOfLeaves; }
+  /// Every piece of plane between two regions.
   const std::vector<Adjacency>& GetAdjacencies() const { return this->Adjacencies; }
+  /// The order's pieces: the first this many of GetAdjacencies(), all but those between a
+  /// leaf and a cell of GetOverlappingCells() (see Build).
+  size_t GetNumberOfOrderingAdjacencies() const { return this->OrderingAdjacencies; }
   const std::vector<Plane>& GetPlanes() const { return this->Planes; }
   /// Pairs of cells whose relation the tree does not give -- cells that overlap (both touch a
   /// leaf found inside one and outside the other), cells with a face in common that could
@@ -116,6 +120,13 @@ public:
   /// The cells with planes of the tested pairs that may not overlap, ascending: those whose
   /// screen data the pairs' comparison needs in each view.
   const std::vector<std::int32_t>& GetScreenTestedCells() const { return this->ScreenTestedCells; }
+  /// The cells of the tested pairs that overlap for certain, ascending: no order of them is
+  /// right along every ray.
+  const std::vector<std::int32_t>& GetOverlappingCells() const { return this->OverlappingCells; }
+  /// Where GetOverlappingCells() is not empty, each cell's centre (the mean of its points),
+  /// in floats, less GetCentreOrigin(): the order's depth key (see GraphOrder).  Empty else.
+  const std::vector<std::array<float, 3>>& GetCellCentres() const { return this->CellCentres; }
+  const double* GetCentreOrigin() const { return this->CentreOrigin; }
 
   /// Counts for the profile: fragments, tree nodes, leaves, leaves found both inside and
   /// outside, pairs of boundary faces facing each other across an edge.
@@ -139,6 +150,10 @@ private:
   std::vector<std::array<double, 4>> SeparatingPlanes;
   std::vector<std::uint8_t> PairsOverlap;
   std::vector<std::int32_t> ScreenTestedCells;
+  std::vector<std::int32_t> OverlappingCells;
+  std::vector<std::array<float, 3>> CellCentres;
+  double CentreOrigin[3] = { 0, 0, 0 };
+  size_t OrderingAdjacencies = 0;
 };
 
 }

@@ -1696,7 +1696,10 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   // relations, the pairs' in pair order, the pieces of plane's.  (No relation is uncertain:
   // no cell reaches behind the eye, see ExteriorOrders.)
   const std::vector<SharedFace>& shared = cells.GetSharedFaces();
+  // (Not the pieces of plane between a leaf and a cell that overlaps another for certain:
+  // see ExteriorSpace::Build.)
   const std::vector<ExteriorSpace::Adjacency>& adjacencies = exterior.GetAdjacencies();
+  const size_t orderingAdjacencies = exterior.GetNumberOfOrderingAdjacencies();
   // (An edge's way round by a select, not a branch: the faces and pieces of plane face the eye
   // or away from it about as often, and a branch on it missed half the time.)
   auto orient = [](std::int8_t side, std::int32_t back, std::int32_t front, auto&& add)
@@ -1717,8 +1720,9 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     {
       orient(verdict[k], pairs[k].first, pairs[k].second, add);
     }
-    for (const ExteriorSpace::Adjacency& adjacency : adjacencies)
+    for (size_t k = 0; k < orderingAdjacencies; ++k)
     {
+      const ExteriorSpace::Adjacency& adjacency = adjacencies[k];
       orient(planeSide[adjacency.Plane], adjacency.Back, adjacency.Front, add);
     }
   };
@@ -1741,8 +1745,32 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   std::vector<std::vector<std::int32_t>> components;
   ComponentWalker walker(total);
   {
+    // The walk's roots: the nodes in their order (the cells' spatial order, then the leaves)
+    // -- or, where cells overlap for certain, the cells nearest first, then the leaves.  The
+    // relation without the overlapping cells' leaves leaves them, and the cells around them, partly
+    // unordered; from roots nearest first the walk gives those their depth order, wherever the
+    // relation allows it (as OrderByRelationThenDepth does within a component; with the nodes in
+    // order they came out in the walk's order, and the oracle's violations on TestNNSRealMeshes'
+    // decomposed flange tetrahedralised were 1,115 and 1,810 instead of 37 and 20).  A mesh without
+    // overlapping cells is ordered exactly from any roots, and pays nothing for them.
     std::vector<std::int32_t> roots(total);
     std::iota(roots.begin(), roots.end(), 0);
+    const std::vector<std::array<float, 3>>& centres = exterior.GetCellCentres();
+    if (!exterior.GetOverlappingCells().empty() && centres.size() == static_cast<size_t>(n))
+    {
+      // Each cell's depth: its centre's, along the view direction.
+      const double* o = exterior.GetCentreOrigin();
+      const double* d = view.Depth;
+      const double offset = d[0] * o[0] + d[1] * o[1] + d[2] * o[2] + d[3];
+      std::vector<double> depth(n);
+      for (vtkIdType c = 0; c < n; ++c)
+      {
+        depth[c] = d[0] * centres[c][0] + d[1] * centres[c][1] + d[2] * centres[c][2] + offset;
+      }
+      const std::vector<std::int32_t> nearestFirst = NearestFirst(depth);
+      std::copy(nearestFirst.begin(), nearestFirst.end(), roots.begin());
+      timer.Mark("depth-roots");
+    }
     walker.Walk(graph, roots, nullptr, 0,
       [&](const std::vector<std::int32_t>& component)
       {

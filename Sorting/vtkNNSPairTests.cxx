@@ -285,6 +285,10 @@ void ScreenView::Transform(vtkDataSet* input, vtkCamera* camera, vtkMatrix4x4* m
   this->Screen.resize(3 * static_cast<size_t>(n));
   const double* m = toClip->GetData();
   const double* e = toEye->GetData();
+  for (int k = 0; k < 4; ++k)
+  {
+    this->Depth[k] = -e[8 + k]; // (eye space looks down -z)
+  }
   const bool parallel = this->Parallel;
   // Row r of a 4x4 matrix (row-major) applied to the point p.
   auto row = [](const double* matrix, int r, const double* p)

@@ -98,7 +98,10 @@ public:
   int ScreenTurn = 1;
   double Eye[3] = { 0, 0, 0 };        // perspective: the eye in model coordinates
   double Direction[3] = { 0, 0, -1 }; // parallel: the direction of projection, model coords
-  std::vector<double> Screen;         // 3 per point: x, y, Z
+  /// The eye-space depth of a model point p, Depth . (p, 1): its distance in front of the
+  /// eye along the view direction (any projection; grows away from the eye).
+  double Depth[4] = { 0, 0, 1, 0 };
+  std::vector<double> Screen; // 3 per point: x, y, Z
   /// 3 per point: the input's points, model coordinates (read in place or copied when they
   /// change, not every frame: ModelPoints).
   const double* Model = nullptr;

@@ -274,3 +274,115 @@ TEST(ExteriorSpace, PairsThatOverlapForCertainNeedNoScreenTest)
     EXPECT_GT(decided, certain * 9 / 10);
   }
 }
+
+// Cells that overlap another for certain have no relations through leaves in the order
+// (their pieces of plane with leaves come last, past GetNumberOfOrderingAdjacencies(): such a
+// leaf may lie partly inside the other cell, and those relations tied most of this mesh into
+// one strongly connected component); they keep their centres for the order's depth roots.  A
+// mesh without such cells keeps every piece and no centres.
+TEST(ExteriorSpace, LeavesOfOverlappingCellsAreLeftOutOfTheOrder)
+{
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(
+    (std::string(NNSVOLUME_TEST_DATA) + "/openfoam/flange-decomposed.vtu").c_str());
+  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
+  tetrahedralise->SetInputConnection(reader->GetOutputPort());
+  tetrahedralise->Update();
+  vtkUnstructuredGrid* grid = tetrahedralise->GetOutput();
+  nnsvolume::ConvexCells cells;
+  cells.Build(grid);
+  cells.ComputePlanes(grid, false, 1e-6);
+  nnsvolume::ModelPoints model;
+  const double* points = model.Read(grid);
+  nnsvolume::ExteriorSpace exterior;
+  ASSERT_TRUE(exterior.Build(cells, points)) << exterior.GetReason();
+  const vtkIdType n = cells.GetNumberOfCells();
+
+  // The overlapping cells: those of the pairs that overlap for certain.
+  std::vector<std::int32_t> overlapping;
+  for (size_t k = 0; k < exterior.GetTestedPairs().size(); ++k)
+  {
+    if (exterior.GetPairsOverlap()[k])
+    {
+      overlapping.push_back(exterior.GetTestedPairs()[k].first);
+      overlapping.push_back(exterior.GetTestedPairs()[k].second);
+    }
+  }
+  std::sort(overlapping.begin(), overlapping.end());
+  overlapping.erase(std::unique(overlapping.begin(), overlapping.end()), overlapping.end());
+  EXPECT_EQ(exterior.GetOverlappingCells(), overlapping);
+  ASSERT_FALSE(overlapping.empty());
+
+  // The order's pieces first, then exactly those between a leaf and an overlapping cell.
+  const auto& adjacencies = exterior.GetAdjacencies();
+  const size_t ordering = exterior.GetNumberOfOrderingAdjacencies();
+  auto overlaps = [&](std::int32_t node)
+  { return node < n && std::binary_search(overlapping.begin(), overlapping.end(), node); };
+  size_t left = 0;
+  for (size_t k = 0; k < adjacencies.size(); ++k)
+  {
+    const auto& a = adjacencies[k];
+    const bool leaf = a.Back >= n || a.Front >= n;
+    const bool out = leaf && (overlaps(a.Back) || overlaps(a.Front));
+    ASSERT_EQ(out, k >= ordering) << "piece " << k;
+    left += out;
+  }
+  EXPECT_GT(left, 0u);
+  EXPECT_LT(left, adjacencies.size() / 2);
+
+  // Each cell's centre: the mean of its points, from the origin given.
+  const auto& centres = exterior.GetCellCentres();
+  ASSERT_EQ(centres.size(), static_cast<size_t>(n));
+  double bounds[6];
+  grid->GetBounds(bounds);
+  const double size = bounds[1] - bounds[0];
+  const double* origin = exterior.GetCentreOrigin();
+  for (vtkIdType c = 0; c < n; c += 7)
+  {
+    double mean[3] = { 0, 0, 0 };
+    for (int i = 0; i < cells.NumberOfPoints(c); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        mean[k] += points[3 * cells.Points(c)[i] + k] / cells.NumberOfPoints(c);
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_NEAR(origin[k] + centres[c][k], mean[k], 1e-6 * size) << "cell " << c;
+    }
+  }
+
+  // The view's depth of a point: 0 at the eye, the distance along the view direction.
+  const double centre[3] = { (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+    (bounds[4] + bounds[5]) / 2 };
+  for (bool parallel : { false, true })
+  {
+    vtkNew<vtkCamera> camera;
+    camera->SetFocalPoint(centre);
+    camera->SetPosition(centre[0] + 2 * size, centre[1] - size, centre[2] + 0.5 * size);
+    camera->SetParallelProjection(parallel);
+    nnsvolume::ScreenView view;
+    vtkNew<vtkMatrix4x4> identity;
+    view.Transform(grid, camera, identity);
+    const double* d = view.Depth;
+    const double* eye = camera->GetPosition();
+    EXPECT_NEAR(d[0] * eye[0] + d[1] * eye[1] + d[2] * eye[2] + d[3], 0, 1e-9 * size);
+    EXPECT_NEAR(d[0] * centre[0] + d[1] * centre[1] + d[2] * centre[2] + d[3],
+      camera->GetDistance(), 1e-9 * size);
+  }
+
+  // A mesh of cells that do not overlap: every piece ordered, no centres kept.
+  vtkNew<vtkXMLUnstructuredGridReader> gmsh;
+  gmsh->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/gmsh/part-tetra.vtu").c_str());
+  gmsh->Update();
+  nnsvolume::ConvexCells valid;
+  valid.Build(gmsh->GetOutput());
+  valid.ComputePlanes(gmsh->GetOutput(), false, 1e-6);
+  nnsvolume::ModelPoints validModel;
+  nnsvolume::ExteriorSpace validExterior;
+  ASSERT_TRUE(validExterior.Build(valid, validModel.Read(gmsh->GetOutput())));
+  EXPECT_TRUE(validExterior.GetOverlappingCells().empty());
+  EXPECT_EQ(validExterior.GetNumberOfOrderingAdjacencies(), validExterior.GetAdjacencies().size());
+  EXPECT_TRUE(validExterior.GetCellCentres().empty());
+}

@@ -9,8 +9,8 @@
 // a harder one: the filter splits neighbouring cells' faces along different diagonals, so
 // the tetrahedra overlap and leave gaps along them) are drawn by both mappers too.
 // Asserts: the sort drops nothing VTK draws (no cell skipped but the tetrahedra of exactly
-// zero volume the filter makes), its order has no more
-// violations on the ray oracle (whole cells and the pieces of split cells) than VTK's
+// zero volume the filter makes), its order has at most a tenth of the
+// violations on the ray oracle (whole cells and the pieces of split cells) of VTK's
 // vtkCellCenterDepthSort of the same cells, and the NNS picture has no more pixels off by
 // more than 16/255 and no larger RMS than the stock one.
 #include "vtkNNSCellTetrahedra.h"
@@ -168,8 +168,12 @@ void Mesh(const char* file, bool tetrahedralised = false)
       label + ": no cell skipped (but tetrahedra of zero volume)");
     Check(sort->GetNumberOfSortedCells() == grid->GetNumberOfCells() - zeroVolume,
       label + ": all sorted");
-    Check(order.PairsChecked > 0 && order.Violations <= centreViolations,
-      label + ": no more order violations than the centre sort");
+    // (A tenth: the tetrahedralised flanges' overlapping cells, with the relations through
+    // their leaves, had tied most of each mesh into one component, ordered by its cells' own
+    // relations and depth: 595 / 770 and 72 / 298 violations against the centre sort's
+    // 1,656 / 1,689 and 1,733 / 1,663; now 53 / 17 and 37 / 20.)
+    Check(order.PairsChecked > 0 && 10 * order.Violations <= centreViolations,
+      label + ": at most a tenth of the centre sort's order violations");
     Check(nns.Off <= stock.Off, label + ": no more pixels off by >16/255 than the stock mapper");
     Check(nns.RMS <= stock.RMS, label + ": RMS no larger than the stock mapper's");
   }
