@@ -25,7 +25,9 @@
  * polyhedron folded over its neighbour).  Their cells are listed (GetTestedCells()); the
  * sort compares them with the screen tests and a plane each pair keeps, found once
  * (GetSeparatingPlanes()) in place of the paper's tests 3 to 5 -- with the plane alone
- * where the two overlap for certain (GetPairsOverlap()).  The tree is not built (IsBuilt()
+ * where the two overlap for certain (GetPairsOverlap()).  A cell that overlaps another for
+ * certain has no relations through leaves in the order (GetNumberOfOrderingAdjacencies()):
+ * the leaves around it may lie partly inside the other cell.  The tree is not built (IsBuilt()
  * false, and the sort compares all boundary pairs as before) when the mesh has no boundary
  * face with a plane, when the tree would grow beyond a bounded size, or when faces are too
  * small for its tolerance.

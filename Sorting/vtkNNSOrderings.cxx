@@ -1385,7 +1385,8 @@ std::vector<std::int8_t> ExteriorPlaneSides(const ExteriorSpace& exterior, const
  * screen boxes overlap.  That is exact: every ray's relation between two of its cells runs
  * through the component.  Except in a component that holds cells which overlap (or may: a
  * cell of a tested pair, `overlappingCells`): no exact order exists there, and its boundary
- * pairs can be many (the decomposed flange tetrahedralised: one component of 235,108 cells
+ * pairs can be many (the decomposed flange tetrahedralised, before the relations through
+ * the leaves of cells that overlap for certain were left out: one component of 235,108 cells
  * with 445,316 boundary pairs) -- it is ordered by its cells' own relations and, where they
  * say nothing, by depth (OrderByRelationThenDepth, walked on the graph's own rows with
  * `graphWalker`, the graph's).  `graph` holds each node's successors.  Returns each component's
