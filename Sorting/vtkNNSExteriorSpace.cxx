@@ -590,6 +590,7 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
 {
   this->Clear();
   const vtkIdType n = cells.GetNumberOfCells();
+  this->CellCount = static_cast<size_t>(n);
 
   // The bounding box of the boundary faces, and the tree's tolerance: a relative 1e-11 of
   // the coordinates (scale-free: a mesh scaled by a power of two gives the same tree).
@@ -1087,7 +1088,7 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
       this->OverlappingCells.push_back(c);
     }
   }
-  if (!this->OverlappingCells.empty())
+  if (this->LeavesLeftOut())
   {
     // (From the middle of the box, so that floats keep a small cell's centre far from the
     // origin apart from its neighbours'.)
@@ -1214,7 +1215,13 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
   // cells and leaves), which had then to be ordered as the overlapping cells are, by the
   // cells' own relations and depth alone.  Without them the leaves order every other cell
   // exactly, and the overlapping ones take their place by their shared faces, their pairs'
-  // planes and depth.
+  // planes and depth (the order's walk then starts from the cells nearest first, which costs
+  // it locality).  Only where at least one cell in 200 overlaps another (LeavesLeftOut()):
+  // fewer, scattered, tie no large component (the whole flange-xl, 149 of 60,018 cells: 22
+  // violations of the ray oracle over 8 views either way, and a frame 10-40 % dearer with
+  // them left out).
+  this->OrderingAdjacencies = this->Adjacencies.size();
+  if (this->LeavesLeftOut())
   {
     auto overlaps = [this, n](std::int32_t node)
     {

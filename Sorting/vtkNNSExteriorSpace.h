@@ -92,8 +92,8 @@ public:
   std::int32_t GetNumberOfLeaves() const { return this->NumberOfLeaves; }
   /// Every piece of plane between two regions.
   const std::vector<Adjacency>& GetAdjacencies() const { return this->Adjacencies; }
-  /// The order's pieces: the first this many of GetAdjacencies(), all but those between a
-  /// leaf and a cell of GetOverlappingCells() (see Build).
+  /// The order's pieces: the first this many of GetAdjacencies() -- with LeavesLeftOut(),
+  /// all but those between a leaf and a cell of GetOverlappingCells() (see Build).
   size_t GetNumberOfOrderingAdjacencies() const { return this->OrderingAdjacencies; }
   const std::vector<Plane>& GetPlanes() const { return this->Planes; }
   /// Pairs of cells whose relation the tree does not give -- cells that overlap (both touch a
@@ -125,8 +125,15 @@ public:
   /// The cells of the tested pairs that overlap for certain, ascending: no order of them is
   /// right along every ray.
   const std::vector<std::int32_t>& GetOverlappingCells() const { return this->OverlappingCells; }
-  /// Where GetOverlappingCells() is not empty, each cell's centre (the mean of its points),
-  /// in floats, less GetCentreOrigin(): the order's depth key (see GraphOrder).  Empty else.
+  /// Whether the overlapping cells' pieces of plane with leaves are left out of the order:
+  /// where at least one cell in 200 overlaps another for certain (see Build).
+  bool LeavesLeftOut() const
+  {
+    return !this->OverlappingCells.empty() &&
+      200 * this->OverlappingCells.size() >= this->CellCount;
+  }
+  /// With LeavesLeftOut(), each cell's centre (the mean of its points), in floats, less
+  /// GetCentreOrigin(): the order's depth key (see GraphOrder).  Empty else.
   const std::vector<std::array<float, 3>>& GetCellCentres() const { return this->CellCentres; }
   const double* GetCentreOrigin() const { return this->CentreOrigin; }
 
@@ -156,6 +163,7 @@ private:
   std::vector<std::array<float, 3>> CellCentres;
   double CentreOrigin[3] = { 0, 0, 0 };
   size_t OrderingAdjacencies = 0;
+  size_t CellCount = 0;
 };
 
 }

@@ -1747,7 +1747,8 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   ComponentWalker walker(total);
   {
     // The walk's roots: the nodes in their order (the cells' spatial order, then the leaves)
-    // -- or, where cells overlap for certain, the cells nearest first, then the leaves.  The
+    // -- or, where the overlapping cells' leaves are left out (ExteriorSpace::LeavesLeftOut),
+    // the cells nearest first, then the leaves.  The
     // relation without the overlapping cells' leaves leaves them, and the cells around them, partly
     // unordered; from roots nearest first the walk gives those their depth order, wherever the
     // relation allows it (as OrderByRelationThenDepth does within a component; with the nodes in
@@ -1757,7 +1758,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     std::vector<std::int32_t> roots(total);
     std::iota(roots.begin(), roots.end(), 0);
     const std::vector<std::array<float, 3>>& centres = exterior.GetCellCentres();
-    if (!exterior.GetOverlappingCells().empty() && centres.size() == static_cast<size_t>(n))
+    if (exterior.LeavesLeftOut() && centres.size() == static_cast<size_t>(n))
     {
       // Each cell's depth: its centre's, along the view direction.
       const double* o = exterior.GetCentreOrigin();
@@ -1818,12 +1819,13 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     std::fprintf(stderr,
       "NNSVOLUME_PROFILE exterior fragments %lld nodes %lld leaves %lld empty %d conflicts %lld "
       "facing %lld adjacencies %zu tested %zu (screen data %zu) candidates %zu (overlapping "
-      "%zu) components %zu of %zu nodes\n",
+      "%zu, cells %zu, leaves' pieces left out %zu) components %zu of %zu nodes\n",
       exterior.Fragments, exterior.Nodes, exterior.AllLeaves, exterior.GetNumberOfLeaves(),
       exterior.Conflicts, exterior.FacingPairs, adjacencies.size(), tested.size(),
       exterior.GetScreenTestedCells().size(), pairs.size(),
-      static_cast<size_t>(std::count(overlap.begin(), overlap.end(), 1)), components.size(),
-      inComponents);
+      static_cast<size_t>(std::count(overlap.begin(), overlap.end(), 1)),
+      exterior.GetOverlappingCells().size(), adjacencies.size() - orderingAdjacencies,
+      components.size(), inComponents);
     std::fprintf(stderr, "NNSVOLUME_PROFILE stages");
     for (int i = 0; i < PairStatistics::Stages; ++i)
     {

@@ -279,7 +279,7 @@ TEST(ExteriorSpace, PairsThatOverlapForCertainNeedNoScreenTest)
 // (their pieces of plane with leaves come last, past GetNumberOfOrderingAdjacencies(): such a
 // leaf may lie partly inside the other cell, and those relations tied most of this mesh into
 // one strongly connected component); they keep their centres for the order's depth roots.  A
-// mesh without such cells keeps every piece and no centres.
+// mesh without such cells, or with fewer than one in 200, keeps every piece and no centres.
 TEST(ExteriorSpace, LeavesOfOverlappingCellsAreLeftOutOfTheOrder)
 {
   vtkNew<vtkXMLUnstructuredGridReader> reader;
@@ -385,4 +385,23 @@ TEST(ExteriorSpace, LeavesOfOverlappingCellsAreLeftOutOfTheOrder)
   EXPECT_TRUE(validExterior.GetOverlappingCells().empty());
   EXPECT_EQ(validExterior.GetNumberOfOrderingAdjacencies(), validExterior.GetAdjacencies().size());
   EXPECT_TRUE(validExterior.GetCellCentres().empty());
+
+  // A mesh with a few overlapping cells (the whole flange: 82 of 19,314, under one in 200)
+  // keeps their pieces too: they tie no large component, and the order keeps its walk.
+  vtkNew<vtkXMLUnstructuredGridReader> whole;
+  whole->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/openfoam/flange-whole.vtu").c_str());
+  whole->Update();
+  nnsvolume::ConvexCells few;
+  few.Build(whole->GetOutput());
+  few.ComputePlanes(whole->GetOutput(), false, 1e-6);
+  nnsvolume::ModelPoints fewModel;
+  nnsvolume::ExteriorSpace fewExterior;
+  ASSERT_TRUE(fewExterior.Build(few, fewModel.Read(whole->GetOutput())));
+  EXPECT_FALSE(fewExterior.GetOverlappingCells().empty());
+  EXPECT_LT(
+    200 * fewExterior.GetOverlappingCells().size(), static_cast<size_t>(few.GetNumberOfCells()));
+  EXPECT_FALSE(fewExterior.LeavesLeftOut());
+  EXPECT_EQ(fewExterior.GetNumberOfOrderingAdjacencies(), fewExterior.GetAdjacencies().size());
+  EXPECT_TRUE(fewExterior.GetCellCentres().empty());
+  EXPECT_TRUE(exterior.LeavesLeftOut());
 }
