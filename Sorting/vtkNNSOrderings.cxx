@@ -1747,14 +1747,15 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   ComponentWalker walker(total);
   {
     // The walk's roots: the nodes in their order (the cells' spatial order, then the leaves)
-    // -- or, where the overlapping cells' leaves are left out (ExteriorSpace::LeavesLeftOut),
-    // the cells nearest first, then the leaves.  The
-    // relation without the overlapping cells' leaves leaves them, and the cells around them, partly
-    // unordered; from roots nearest first the walk gives those their depth order, wherever the
-    // relation allows it (as OrderByRelationThenDepth does within a component; with the nodes in
-    // order they came out in the walk's order, and the oracle's violations on TestNNSRealMeshes'
-    // decomposed flange tetrahedralised were 1,115 and 1,810 instead of 37 and 20).  A mesh without
-    // overlapping cells is ordered exactly from any roots, and pays nothing for them.
+    // -- or, where the overlapping cells' relations through leaves are left out
+    // (ExteriorSpace::LeavesLeftOut), the cells nearest first, then the leaves.  Without those
+    // relations the overlapping cells, and the cells around them, are partly unordered; from
+    // roots nearest first the walk gives them their depth order wherever the relation allows
+    // it (as OrderByRelationThenDepth does within a component).  With the nodes in order they
+    // came out in the walk's order: the oracle's violations on TestNNSRealMeshes' decomposed
+    // flange tetrahedralised were 1,115 and 1,810 (in a first form) instead of 37 and 20.  Every
+    // other mesh keeps
+    // the walk in order, which reads the graph in order.
     std::vector<std::int32_t> roots(total);
     std::iota(roots.begin(), roots.end(), 0);
     const std::vector<std::array<float, 3>>& centres = exterior.GetCellCentres();
