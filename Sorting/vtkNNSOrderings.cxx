@@ -1753,9 +1753,8 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     // roots nearest first the walk gives them their depth order wherever the relation allows
     // it (as OrderByRelationThenDepth does within a component).  With the nodes in order they
     // came out in the walk's order: the oracle's violations on TestNNSRealMeshes' decomposed
-    // flange tetrahedralised were 1,115 and 1,810 (in a first form) instead of 37 and 20.  Every
-    // other mesh keeps
-    // the walk in order, which reads the graph in order.
+    // flange tetrahedralised were 1,115 and 1,810 (in a first form) instead of 37 and 20.
+    // Every other mesh keeps the walk in order, which reads the graph in order.
     std::vector<std::int32_t> roots(total);
     std::iota(roots.begin(), roots.end(), 0);
     const std::vector<std::array<float, 3>>& centres = exterior.GetCellCentres();
