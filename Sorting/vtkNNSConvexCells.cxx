@@ -906,18 +906,43 @@ vtkIdType ConvexCells::Build(vtkDataSet* input)
 }
 
 //------------------------------------------------------------------------------
-void ConvexCells::Centre(vtkDataSet* input, vtkIdType c, double centre[3]) const
+namespace
+{
+// The mean of cell c's points, pointOf(id, x) giving each.
+template <typename PointOf>
+void MeanOfPoints(const ConvexCells& cells, vtkIdType c, PointOf&& pointOf, double centre[3])
 {
   centre[0] = centre[1] = centre[2] = 0;
-  const int m = this->NumberOfPoints(c);
+  const int m = cells.NumberOfPoints(c);
   for (int k = 0; k < m; ++k)
   {
     double x[3];
-    input->GetPoint(this->Points(c)[k], x);
+    pointOf(cells.Points(c)[k], x);
     centre[0] += x[0] / m;
     centre[1] += x[1] / m;
     centre[2] += x[2] / m;
   }
+}
+}
+
+void ConvexCells::Centre(vtkDataSet* input, vtkIdType c, double centre[3]) const
+{
+  MeanOfPoints(
+    *this, c, [input](PointId id, double x[3]) { input->GetPoint(id, x); }, centre);
+}
+
+void ConvexCells::Centre(const double* model, vtkIdType c, double centre[3]) const
+{
+  MeanOfPoints(
+    *this, c,
+    [model](PointId id, double x[3])
+    {
+      const double* p = model + 3 * static_cast<vtkIdType>(id);
+      x[0] = p[0];
+      x[1] = p[1];
+      x[2] = p[2];
+    },
+    centre);
 }
 
 //------------------------------------------------------------------------------

@@ -322,6 +322,9 @@ public:
   /// -1 when cell c is an input cell whole, else k: the k-th tetrahedron of its SplitCell.
   int Piece(vtkIdType c) const { return this->Pieces.empty() ? -1 : this->Pieces[c]; }
 
+  /// The mean of cell c's points, from the model points (3 doubles a point).
+  void Centre(const double* model, vtkIdType c, double centre[3]) const;
+
   /// Bytes held, for the memory benchmark.
   size_t GetMemorySize() const;
 

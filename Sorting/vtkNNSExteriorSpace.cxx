@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <tuple>
@@ -1058,36 +1059,28 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
         this->PairsOverlap[k] = overlapping;
       }
     });
-  std::fill(tested.begin(), tested.end(), 0);
-  for (size_t k = 0; k < this->TestedPairs.size(); ++k)
+  // The cells of the pairs whose PairsOverlap flag is `overlapping`, ascending.
+  auto cellsOfPairs = [&](std::uint8_t overlapping)
   {
-    if (!this->PairsOverlap[k])
+    std::fill(tested.begin(), tested.end(), 0);
+    for (size_t k = 0; k < this->TestedPairs.size(); ++k)
     {
-      tested[this->TestedPairs[k].first] = tested[this->TestedPairs[k].second] = 1;
+      if (this->PairsOverlap[k] == overlapping)
+      {
+        tested[this->TestedPairs[k].first] = tested[this->TestedPairs[k].second] = 1;
+      }
     }
-  }
-  for (std::int32_t c : this->TestedCells)
-  {
-    if (tested[c] && cells.HasPlanes(c))
-    {
-      this->ScreenTestedCells.push_back(c);
-    }
-  }
-  std::fill(tested.begin(), tested.end(), 0);
-  for (size_t k = 0; k < this->TestedPairs.size(); ++k)
-  {
-    if (this->PairsOverlap[k])
-    {
-      tested[this->TestedPairs[k].first] = tested[this->TestedPairs[k].second] = 1;
-    }
-  }
-  for (std::int32_t c : this->TestedCells)
-  {
-    if (tested[c])
-    {
-      this->OverlappingCells.push_back(c);
-    }
-  }
+    std::vector<std::int32_t> marked;
+    std::copy_if(this->TestedCells.begin(), this->TestedCells.end(), std::back_inserter(marked),
+      [&tested](std::int32_t c) { return tested[c] != 0; });
+    return marked;
+  };
+  this->ScreenTestedCells = cellsOfPairs(0);
+  this->ScreenTestedCells.erase(
+    std::remove_if(this->ScreenTestedCells.begin(), this->ScreenTestedCells.end(),
+      [&cells](std::int32_t c) { return !cells.HasPlanes(c); }),
+    this->ScreenTestedCells.end());
+  this->OverlappingCells = cellsOfPairs(1);
   if (this->LeavesLeftOut())
   {
     // (From the middle of the box, so that floats keep a small cell's centre far from the
@@ -1102,19 +1095,11 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, SelfChe
       {
         for (vtkIdType c = begin; c < end; ++c)
         {
-          const ConvexCells::PointId* ids = cells.Points(c);
-          const int count = cells.NumberOfPoints(c);
-          double centre[3] = { 0, 0, 0 };
-          for (int i = 0; i < count; ++i)
-          {
-            for (int k = 0; k < 3; ++k)
-            {
-              centre[k] += model[3 * static_cast<vtkIdType>(ids[i]) + k];
-            }
-          }
+          double centre[3];
+          cells.Centre(model, c, centre);
           for (int k = 0; k < 3; ++k)
           {
-            this->CellCentres[c][k] = static_cast<float>(centre[k] / count - this->CentreOrigin[k]);
+            this->CellCentres[c][k] = static_cast<float>(centre[k] - this->CentreOrigin[k]);
           }
         }
       });

@@ -1757,9 +1757,9 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
     // Every other mesh keeps the walk in order, which reads the graph in order.
     std::vector<std::int32_t> roots(total);
     std::iota(roots.begin(), roots.end(), 0);
-    const std::vector<std::array<float, 3>>& centres = exterior.GetCellCentres();
-    if (exterior.LeavesLeftOut() && centres.size() == static_cast<size_t>(n))
+    if (exterior.LeavesLeftOut())
     {
+      const std::vector<std::array<float, 3>>& centres = exterior.GetCellCentres();
       // Each cell's depth: its centre's, along the view direction.
       const double* o = exterior.GetCentreOrigin();
       const double* d = view.Depth;

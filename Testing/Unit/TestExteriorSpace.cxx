@@ -56,6 +56,37 @@ nnsvolume::ExteriorSpace::SelfCheck CheckScene(const std::string& name, vtkUnstr
   EXPECT_EQ(check.WrongSides, 0) << name;
   return check;
 }
+
+// A mesh of Testing/Data (tetrahedralised by vtkDataSetTriangleFilter on request), its cells
+// with the sort's planes, and its exterior space.
+struct MeshExterior
+{
+  MeshExterior(const std::string& file, bool tetrahedralise)
+  {
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/" + file).c_str());
+    reader->Update();
+    this->Grid = reader->GetOutput();
+    if (tetrahedralise)
+    {
+      vtkNew<vtkDataSetTriangleFilter> triangulate;
+      triangulate->SetInputData(this->Grid);
+      triangulate->Update();
+      this->Grid = triangulate->GetOutput();
+    }
+    this->Cells.Build(this->Grid);
+    this->Cells.ComputePlanes(this->Grid, false, 1e-6);
+    this->Points = this->Model.Read(this->Grid);
+    this->Built = this->Exterior.Build(this->Cells, this->Points);
+  }
+
+  vtkSmartPointer<vtkUnstructuredGrid> Grid;
+  nnsvolume::ConvexCells Cells;
+  nnsvolume::ModelPoints Model;
+  const double* Points = nullptr;
+  nnsvolume::ExteriorSpace Exterior;
+  bool Built = false;
+};
 }
 
 TEST(ExteriorSpace, AgreesWithBruteForceOnNonConvexScenes)
@@ -189,19 +220,11 @@ TEST(ExteriorSpace, TestsTheCellsOnTheTwoSidesOfAQuadrilateralSplitTwoWays)
 // the full screen tests find every certain pair's projections overlapping.
 TEST(ExteriorSpace, PairsThatOverlapForCertainNeedNoScreenTest)
 {
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(
-    (std::string(NNSVOLUME_TEST_DATA) + "/openfoam/flange-decomposed.vtu").c_str());
-  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
-  tetrahedralise->SetInputConnection(reader->GetOutputPort());
-  tetrahedralise->Update();
-  vtkUnstructuredGrid* grid = tetrahedralise->GetOutput();
-  nnsvolume::ConvexCells cells;
-  cells.Build(grid);
-  cells.ComputePlanes(grid, false, 1e-6);
-  nnsvolume::ModelPoints model;
-  nnsvolume::ExteriorSpace exterior;
-  ASSERT_TRUE(exterior.Build(cells, model.Read(grid))) << exterior.GetReason();
+  MeshExterior mesh("openfoam/flange-decomposed.vtu", true);
+  ASSERT_TRUE(mesh.Built) << mesh.Exterior.GetReason();
+  vtkUnstructuredGrid* grid = mesh.Grid;
+  const nnsvolume::ConvexCells& cells = mesh.Cells;
+  const nnsvolume::ExteriorSpace& exterior = mesh.Exterior;
   const auto& pairs = exterior.GetTestedPairs();
   const auto& overlap = exterior.GetPairsOverlap();
   const auto& planes = exterior.GetSeparatingPlanes();
@@ -213,7 +236,7 @@ TEST(ExteriorSpace, PairsThatOverlapForCertainNeedNoScreenTest)
     double plane[4], least[4];
     bool overlapping = false;
     nnsvolume::FindSeparatingPlane(
-      cells, model.Read(grid), pairs[k].first, pairs[k].second, plane, least, &overlapping);
+      cells, mesh.Points, pairs[k].first, pairs[k].second, plane, least, &overlapping);
     ASSERT_EQ(overlap[k] != 0, overlapping) << "pair " << k;
     certain += overlapping;
     if (!overlapping)
@@ -282,20 +305,12 @@ TEST(ExteriorSpace, PairsThatOverlapForCertainNeedNoScreenTest)
 // mesh without such cells, or with fewer than one in 200, keeps every piece and no centres.
 TEST(ExteriorSpace, LeavesOfOverlappingCellsAreLeftOutOfTheOrder)
 {
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(
-    (std::string(NNSVOLUME_TEST_DATA) + "/openfoam/flange-decomposed.vtu").c_str());
-  vtkNew<vtkDataSetTriangleFilter> tetrahedralise;
-  tetrahedralise->SetInputConnection(reader->GetOutputPort());
-  tetrahedralise->Update();
-  vtkUnstructuredGrid* grid = tetrahedralise->GetOutput();
-  nnsvolume::ConvexCells cells;
-  cells.Build(grid);
-  cells.ComputePlanes(grid, false, 1e-6);
-  nnsvolume::ModelPoints model;
-  const double* points = model.Read(grid);
-  nnsvolume::ExteriorSpace exterior;
-  ASSERT_TRUE(exterior.Build(cells, points)) << exterior.GetReason();
+  MeshExterior mesh("openfoam/flange-decomposed.vtu", true);
+  ASSERT_TRUE(mesh.Built) << mesh.Exterior.GetReason();
+  vtkUnstructuredGrid* grid = mesh.Grid;
+  const nnsvolume::ConvexCells& cells = mesh.Cells;
+  const double* points = mesh.Points;
+  const nnsvolume::ExteriorSpace& exterior = mesh.Exterior;
   const vtkIdType n = cells.GetNumberOfCells();
 
   // The overlapping cells: those of the pairs that overlap for certain.
@@ -373,33 +388,21 @@ TEST(ExteriorSpace, LeavesOfOverlappingCellsAreLeftOutOfTheOrder)
   }
 
   // A mesh of cells that do not overlap: every piece ordered, no centres kept.
-  vtkNew<vtkXMLUnstructuredGridReader> gmsh;
-  gmsh->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/gmsh/part-tetra.vtu").c_str());
-  gmsh->Update();
-  nnsvolume::ConvexCells valid;
-  valid.Build(gmsh->GetOutput());
-  valid.ComputePlanes(gmsh->GetOutput(), false, 1e-6);
-  nnsvolume::ModelPoints validModel;
-  nnsvolume::ExteriorSpace validExterior;
-  ASSERT_TRUE(validExterior.Build(valid, validModel.Read(gmsh->GetOutput())));
+  MeshExterior valid("gmsh/part-tetra.vtu", false);
+  ASSERT_TRUE(valid.Built);
+  const nnsvolume::ExteriorSpace& validExterior = valid.Exterior;
   EXPECT_TRUE(validExterior.GetOverlappingCells().empty());
   EXPECT_EQ(validExterior.GetNumberOfOrderingAdjacencies(), validExterior.GetAdjacencies().size());
   EXPECT_TRUE(validExterior.GetCellCentres().empty());
 
   // A mesh with a few overlapping cells (the whole flange: 82 of 19,314, under one in 200)
   // keeps their pieces too: they tie no large component, and the order keeps its walk.
-  vtkNew<vtkXMLUnstructuredGridReader> whole;
-  whole->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/openfoam/flange-whole.vtu").c_str());
-  whole->Update();
-  nnsvolume::ConvexCells few;
-  few.Build(whole->GetOutput());
-  few.ComputePlanes(whole->GetOutput(), false, 1e-6);
-  nnsvolume::ModelPoints fewModel;
-  nnsvolume::ExteriorSpace fewExterior;
-  ASSERT_TRUE(fewExterior.Build(few, fewModel.Read(whole->GetOutput())));
+  MeshExterior whole("openfoam/flange-whole.vtu", false);
+  ASSERT_TRUE(whole.Built);
+  const nnsvolume::ExteriorSpace& fewExterior = whole.Exterior;
   EXPECT_FALSE(fewExterior.GetOverlappingCells().empty());
-  EXPECT_LT(
-    200 * fewExterior.GetOverlappingCells().size(), static_cast<size_t>(few.GetNumberOfCells()));
+  EXPECT_LT(200 * fewExterior.GetOverlappingCells().size(),
+    static_cast<size_t>(whole.Cells.GetNumberOfCells()));
   EXPECT_FALSE(fewExterior.LeavesLeftOut());
   EXPECT_EQ(fewExterior.GetNumberOfOrderingAdjacencies(), fewExterior.GetAdjacencies().size());
   EXPECT_TRUE(fewExterior.GetCellCentres().empty());
