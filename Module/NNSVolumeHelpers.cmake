@@ -98,3 +98,24 @@ print(os.path.relpath(path, prefix), end="")
   endif ()
   set("${out}" "${destination}" PARENT_SCOPE)
 endfunction()
+
+# The private classes of a module as an object library <name>, compiled once: the module's
+# library takes its objects (SOURCES $<TARGET_OBJECTS:<name>> in vtk_module_add_module), and
+# the unit tests link it to reach classes the library does not export.  It is built as the
+# module's own sources are: position-independent, hidden by default, with the module's export
+# macro in its building form (EXPORT_DEFINE, the module's target name followed by _EXPORTS).
+#
+#   nnsvolume_add_private_objects(<name> EXPORT_DEFINE <define>
+#     SOURCES <file>... [LINK <target>...])
+function(nnsvolume_add_private_objects name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXPORT_DEFINE" "SOURCES;LINK")
+  add_library("${name}" OBJECT ${arg_SOURCES})
+  target_include_directories("${name}"
+    PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}")
+  target_link_libraries("${name}" PUBLIC ${arg_LINK})
+  target_compile_definitions("${name}" PRIVATE "${arg_EXPORT_DEFINE}")
+  set_target_properties("${name}" PROPERTIES
+    POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+endfunction()

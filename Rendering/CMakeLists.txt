@@ -21,15 +21,37 @@ foreach (shader_file IN LISTS shader_files)
   list(APPEND shader_headers "${header}")
 endforeach ()
 
+# The renderer's private classes with no GL in them (namespace nnsvolume, one concept per
+# file): compiled once into an object library that the module's library and the unit tests
+# both link.  Header-only ones are listed in private_headers alone.
+set(private_classes
+  vtkNNSCellTetrahedra
+  vtkNNSTetrahedronProjection)
+set(private_headers
+  vtkNNSRayIntegral.h)
+
+set(private_sources)
+foreach (class IN LISTS private_classes)
+  list(APPEND private_sources "${class}.cxx")
+  list(APPEND private_headers "${class}.h")
+endforeach ()
+
+nnsvolume_add_private_objects(NNSVolumeRenderingPrivate
+  EXPORT_DEFINE Rendering_EXPORTS
+  SOURCES ${private_sources}
+  LINK
+    NNSVolume::Sorting
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonMath
+    VTK::RenderingCore)
+
 vtk_module_add_module(NNSVolume::Rendering
   CLASSES
     vtkNNSProjectedTetrahedraMapper
   SOURCES
-    vtkNNSCellTetrahedra.cxx
-    vtkNNSTetrahedronProjection.cxx
+    $<TARGET_OBJECTS:NNSVolumeRenderingPrivate>
     ${shader_sources}
   PRIVATE_HEADERS
-    vtkNNSCellTetrahedra.h
-    vtkNNSRayIntegral.h
-    vtkNNSTetrahedronProjection.h
+    ${private_headers}
     ${shader_headers})

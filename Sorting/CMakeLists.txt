@@ -1,15 +1,36 @@
+# The sort's private classes (namespace nnsvolume, one concept per file): compiled once into
+# an object library that the module's library and the unit tests both link.
+set(private_classes
+  vtkNNSConvexCells
+  vtkNNSExteriorSpace
+  vtkNNSOrderings
+  vtkNNSPairTests)
+
+set(private_sources)
+set(private_headers)
+foreach (class IN LISTS private_classes)
+  list(APPEND private_sources "${class}.cxx")
+  list(APPEND private_headers "${class}.h")
+endforeach ()
+
+nnsvolume_add_private_objects(NNSVolumeSortingPrivate
+  EXPORT_DEFINE Sorting_EXPORTS
+  SOURCES ${private_sources}
+  LINK
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::CommonMath
+    VTK::CommonSystem
+    VTK::CommonTransforms
+    VTK::RenderingCore)
+
 vtk_module_add_module(NNSVolume::Sorting
   CLASSES
     vtkNNSPistonSource
     vtkNNSVisibilityOrder
     vtkNNSVisibilitySort
   SOURCES
-    vtkNNSConvexCells.cxx
-    vtkNNSExteriorSpace.cxx
-    vtkNNSOrderings.cxx
-    vtkNNSPairTests.cxx
+    $<TARGET_OBJECTS:NNSVolumeSortingPrivate>
   PRIVATE_HEADERS
-    vtkNNSConvexCells.h
-    vtkNNSExteriorSpace.h
-    vtkNNSOrderings.h
-    vtkNNSPairTests.h)
+    ${private_headers})

@@ -11,16 +11,13 @@ add_executable(NNSVolumeUnitTests
   Unit/TestPairTests.cxx
   Unit/TestRayIntegral.cxx
   Unit/TestRoughSort.cxx
-  Unit/TestTetrahedronProjection.cxx
-  # The private classes the tests reach, compiled in rather than exported for them: the
-  # sort's cells, pair tests and orderings, and the renderer's geometry.
-  "${PROJECT_SOURCE_DIR}/Sorting/vtkNNSConvexCells.cxx"
-  "${PROJECT_SOURCE_DIR}/Sorting/vtkNNSExteriorSpace.cxx"
-  "${PROJECT_SOURCE_DIR}/Sorting/vtkNNSOrderings.cxx"
-  "${PROJECT_SOURCE_DIR}/Sorting/vtkNNSPairTests.cxx"
-  "${PROJECT_SOURCE_DIR}/Rendering/vtkNNSTetrahedronProjection.cxx")
+  Unit/TestTetrahedronProjection.cxx)
+# The private classes the tests reach come from the modules' object libraries (the same
+# objects the libraries are made of).
 target_link_libraries(NNSVolumeUnitTests
   PRIVATE
+    NNSVolumeSortingPrivate
+    NNSVolumeRenderingPrivate
     NNSVolume::Sorting
     VTK::CommonCore
     VTK::CommonDataModel
@@ -31,9 +28,7 @@ target_link_libraries(NNSVolumeUnitTests
     VTK::IOXML
     VTK::RenderingCore
     GTest::gtest_main)
-# The renderer's private header-only pieces are tested here too.
-target_include_directories(NNSVolumeUnitTests
-  PRIVATE "${PROJECT_SOURCE_DIR}/Rendering" "${CMAKE_CURRENT_SOURCE_DIR}/Common")
+target_include_directories(NNSVolumeUnitTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 target_compile_definitions(NNSVolumeUnitTests
   PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 gtest_discover_tests(NNSVolumeUnitTests

@@ -23,9 +23,8 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
 vtk_test_cxx_executable(NNSVolumeRenderingCxxTests tests RENDERING_FACTORY)
 target_include_directories(NNSVolumeRenderingCxxTests
   PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common" "${PROJECT_SOURCE_DIR}/Testing/Unit")
-# The mapper's private split (NNSMapperPicture.h), compiled in rather than exported.
-target_sources(NNSVolumeRenderingCxxTests
-  PRIVATE "${PROJECT_SOURCE_DIR}/Rendering/vtkNNSCellTetrahedra.cxx")
+# The mapper's private split (NNSMapperPicture.h), from the module's object library.
+target_link_libraries(NNSVolumeRenderingCxxTests PRIVATE NNSVolumeRenderingPrivate)
 # TestNNSGLState reads the state back from OpenGL itself.
 # (VTK 9.4 and later load OpenGL through glad.)
 if (TARGET VTK::glad)
