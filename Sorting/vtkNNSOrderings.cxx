@@ -3,6 +3,7 @@
 
 #include "vtkNNSExteriorSpace.h"
 
+#include "vtkLogger.h"
 #include "vtkMath.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -11,8 +12,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -25,28 +24,26 @@ namespace nnsvolume
 namespace
 {
 
-// Seconds per phase of GraphOrder, printed to stderr when NNSVOLUME_PROFILE is set (for
-// profiling by hand: README, "Benchmarks"; nothing else reads it).
+// Seconds per phase of GraphOrder, in the order the phases run: kept in the statistics
+// (vtkNNSVisibilitySort::GetPhaseTime) and logged at vtkLogger's TRACE verbosity.
 class PhaseTimer
 {
 public:
-  PhaseTimer()
-    : Enabled(std::getenv("NNSVOLUME_PROFILE") != nullptr)
+  explicit PhaseTimer(OrderingStatistics& statistics)
+    : Statistics(statistics)
+    , Last(vtkTimerLog::GetUniversalTime())
   {
-    this->Last = this->Enabled ? vtkTimerLog::GetUniversalTime() : 0;
   }
   void Mark(const char* phase)
   {
-    if (this->Enabled)
-    {
-      const double now = vtkTimerLog::GetUniversalTime();
-      std::fprintf(stderr, "NNSVOLUME_PROFILE %s %.6f\n", phase, now - this->Last);
-      this->Last = now;
-    }
+    const double now = vtkTimerLog::GetUniversalTime();
+    this->Statistics.Phases.emplace_back(phase, now - this->Last);
+    vtkLogF(TRACE, "vtkNNSVisibilitySort phase %s: %.6f s", phase, now - this->Last);
+    this->Last = now;
   }
-  bool Enabled;
 
 private:
+  OrderingStatistics& Statistics;
   double Last;
 };
 
@@ -1663,7 +1660,7 @@ std::vector<std::vector<vtkIdType>> OrderExteriorCycles(const ConvexCells& cells
 void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const ExteriorSpace& exterior,
   std::vector<vtkIdType>& order, OrderingStatistics& statistics)
 {
-  PhaseTimer timer;
+  PhaseTimer timer(statistics);
   const vtkIdType n = cells.GetNumberOfCells();
   std::vector<std::int8_t> direction;
   const size_t faceEdges = SharedFaceDirections(cells, view, direction);
@@ -1814,25 +1811,19 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   }
   std::sort(statistics.CycleCells.begin(), statistics.CycleCells.end());
   timer.Mark("cycles");
-  if (timer.Enabled)
-  {
-    std::fprintf(stderr,
-      "NNSVOLUME_PROFILE exterior fragments %lld nodes %lld leaves %lld empty %d conflicts %lld "
-      "facing %lld adjacencies %zu tested %zu (screen data %zu) candidates %zu (overlapping "
-      "%zu, cells %zu, leaves' pieces left out %zu) components %zu of %zu nodes\n",
-      exterior.Fragments, exterior.Nodes, exterior.AllLeaves, exterior.GetNumberOfLeaves(),
-      exterior.Conflicts, exterior.FacingPairs, adjacencies.size(), tested.size(),
-      exterior.GetScreenTestedCells().size(), pairs.size(),
-      static_cast<size_t>(std::count(overlap.begin(), overlap.end(), 1)),
-      exterior.GetOverlappingCells().size(), adjacencies.size() - orderingAdjacencies,
-      components.size(), inComponents);
-    std::fprintf(stderr, "NNSVOLUME_PROFILE stages");
-    for (int i = 0; i < PairStatistics::Stages; ++i)
-    {
-      std::fprintf(stderr, " %lld/%lld", statistics.Pairs.Decided[i], statistics.Pairs.Reached[i]);
-    }
-    std::fprintf(stderr, "\n");
-  }
+  statistics.Counters = { { "exterior fragments", exterior.Fragments },
+    { "exterior tree nodes", exterior.Nodes }, { "exterior leaves", exterior.AllLeaves },
+    { "exterior empty leaves", exterior.GetNumberOfLeaves() },
+    { "exterior conflicts", exterior.Conflicts }, { "exterior facing pairs", exterior.FacingPairs },
+    { "adjacencies", static_cast<long long>(adjacencies.size()) },
+    { "tested pairs", static_cast<long long>(tested.size()) },
+    { "cells with screen data", static_cast<long long>(exterior.GetScreenTestedCells().size()) },
+    { "candidate pairs", static_cast<long long>(pairs.size()) },
+    { "overlapping pairs", static_cast<long long>(std::count(overlap.begin(), overlap.end(), 1)) },
+    { "overlapping cells", static_cast<long long>(exterior.GetOverlappingCells().size()) },
+    { "leaves' pieces left out", static_cast<long long>(adjacencies.size() - orderingAdjacencies) },
+    { "components", static_cast<long long>(components.size()) },
+    { "nodes in components", static_cast<long long>(inComponents) } };
 }
 }
 
@@ -1845,7 +1836,7 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
     ExteriorGraphOrder(cells, view, *exterior, order, statistics);
     return;
   }
-  PhaseTimer timer;
+  PhaseTimer timer(statistics);
   {
     std::vector<std::int32_t> boundary;
     for (vtkIdType c = 0; c < cells.GetNumberOfCells(); ++c)
@@ -1878,21 +1869,12 @@ void GraphOrder(const ConvexCells& cells, ScreenView& view, std::vector<vtkIdTyp
   std::vector<CellPair>().swap(pairs);
   std::vector<std::int8_t>().swap(verdict);
   OrderComponents(cells, view, edges, uncertain, order, statistics, timer);
-
-  if (timer.Enabled)
-  {
-    std::fprintf(stderr,
-      "NNSVOLUME_PROFILE counts shared %zu boundary-cells %zu boundary-faces %zu face-pairs %zu "
-      "candidates %lld relations %lld cycles %lld\n",
-      cells.GetSharedFaces().size(), search.BoundaryCells, search.BoundaryFaces, search.FacePairs,
-      statistics.CandidatePairs, statistics.PairRelations, statistics.CyclesBroken);
-    std::fprintf(stderr, "NNSVOLUME_PROFILE stages");
-    for (int i = 0; i < PairStatistics::Stages; ++i)
-    {
-      std::fprintf(stderr, " %lld/%lld", statistics.Pairs.Decided[i], statistics.Pairs.Reached[i]);
-    }
-    std::fprintf(stderr, "\n");
-  }
+  statistics.Counters = { { "shared faces", static_cast<long long>(cells.GetSharedFaces().size()) },
+    { "boundary cells", static_cast<long long>(search.BoundaryCells) },
+    { "boundary faces", static_cast<long long>(search.BoundaryFaces) },
+    { "boundary face pairs", static_cast<long long>(search.FacePairs) },
+    { "candidate pairs", statistics.CandidatePairs },
+    { "pair relations", statistics.PairRelations }, { "cycles", statistics.CyclesBroken } };
 }
 
 }

@@ -50,6 +50,10 @@ struct OrderingStatistics
   long long CandidatePairs = 0;      // GraphOrder: boundary pairs with overlapping screen boxes
   long long PairRelations = 0;       // GraphOrder: boundary pairs given an order by the tests
   std::vector<vtkIdType> CycleCells; // cell indices that took part in a broken cycle
+  // GraphOrder, for profiling: seconds per phase in the order the phases ran, and the sizes
+  // of what the ordering built (vtkNNSVisibilitySort::GetPhaseTime, GetCounterValue).
+  std::vector<std::pair<const char*, double>> Phases;
+  std::vector<std::pair<const char*, long long>> Counters;
 };
 
 /// Rough order: cell indices, rearmost Z farthest first (ties by index).

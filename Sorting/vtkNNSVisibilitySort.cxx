@@ -9,6 +9,7 @@
 #include "vtkCamera.h"
 #include "vtkDataSet.h"
 #include "vtkIdTypeArray.h"
+#include "vtkLogger.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -16,8 +17,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -188,6 +187,50 @@ double vtkNNSVisibilitySort::GetFineSortTime() const
 }
 
 //------------------------------------------------------------------------------
+int vtkNNSVisibilitySort::GetNumberOfPhases() const
+{
+  return static_cast<int>(this->Internals->Statistics.Phases.size());
+}
+
+//------------------------------------------------------------------------------
+const char* vtkNNSVisibilitySort::GetPhaseName(int phase) const
+{
+  return phase >= 0 && phase < this->GetNumberOfPhases()
+    ? this->Internals->Statistics.Phases[phase].first
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+double vtkNNSVisibilitySort::GetPhaseTime(int phase) const
+{
+  return phase >= 0 && phase < this->GetNumberOfPhases()
+    ? this->Internals->Statistics.Phases[phase].second
+    : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkNNSVisibilitySort::GetNumberOfCounters() const
+{
+  return static_cast<int>(this->Internals->Statistics.Counters.size());
+}
+
+//------------------------------------------------------------------------------
+const char* vtkNNSVisibilitySort::GetCounterName(int counter) const
+{
+  return counter >= 0 && counter < this->GetNumberOfCounters()
+    ? this->Internals->Statistics.Counters[counter].first
+    : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSVisibilitySort::GetCounterValue(int counter) const
+{
+  return counter >= 0 && counter < this->GetNumberOfCounters()
+    ? static_cast<vtkIdType>(this->Internals->Statistics.Counters[counter].second)
+    : 0;
+}
+
+//------------------------------------------------------------------------------
 size_t vtkNNSVisibilitySort::GetMemorySize() const
 {
   const vtkInternals& internals = *this->Internals;
@@ -324,6 +367,7 @@ void vtkNNSVisibilitySort::InitTraversal()
     now = vtkTimerLog::GetUniversalTime();
     internals.TransformTime = now - start;
     start = now;
+    vtkLogF(TRACE, "vtkNNSVisibilitySort transform: %.6f s", internals.TransformTime);
 
     switch (this->Method)
     {
@@ -342,11 +386,7 @@ void vtkNNSVisibilitySort::InitTraversal()
         internals.FineTime = vtkTimerLog::GetUniversalTime() - start;
         break;
       default:
-        if (std::getenv("NNSVOLUME_PROFILE"))
-        {
-          std::fprintf(stderr, "NNSVOLUME_PROFILE transform %.6f\n", internals.TransformTime);
-        }
-        if (!internals.HaveExterior && std::getenv("NNSVOLUME_NO_EXTERIOR") == nullptr)
+        if (this->UseExteriorSpace && !internals.HaveExterior)
         {
           const double exteriorStart = vtkTimerLog::GetUniversalTime();
           internals.Exterior.Build(internals.Cells, internals.View.Model);
@@ -356,7 +396,8 @@ void vtkNNSVisibilitySort::InitTraversal()
           start += seconds;
         }
         nnsvolume::GraphOrder(internals.Cells, internals.View, internals.Order,
-          internals.Statistics, internals.HaveExterior ? &internals.Exterior : nullptr);
+          internals.Statistics,
+          this->UseExteriorSpace && internals.HaveExterior ? &internals.Exterior : nullptr);
         internals.FineTime = vtkTimerLog::GetUniversalTime() - start;
         break;
     }
@@ -450,6 +491,7 @@ void vtkNNSVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << this->GetMethodAsString() << "\n";
   os << indent << "ToleranceFloor: " << this->ToleranceFloor << "\n";
+  os << indent << "UseExteriorSpace: " << (this->UseExteriorSpace ? "On" : "Off") << "\n";
   os << indent << "NumberOfSortedCells: " << this->GetNumberOfSortedCells() << "\n";
   os << indent << "NumberOfSkippedCells: " << this->GetNumberOfSkippedCells() << "\n";
   os << indent << "NumberOfSplitCells: " << this->GetNumberOfSplitCells() << "\n";
@@ -470,5 +512,14 @@ void vtkNNSVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TransformTime: " << this->GetTransformTime() << " s\n";
   os << indent << "RoughSortTime: " << this->GetRoughSortTime() << " s\n";
   os << indent << "FineSortTime: " << this->GetFineSortTime() << " s\n";
+  for (int p = 0; p < this->GetNumberOfPhases(); ++p)
+  {
+    os << indent << "Phase " << this->GetPhaseName(p) << ": " << this->GetPhaseTime(p) << " s\n";
+  }
+  for (int c = 0; c < this->GetNumberOfCounters(); ++c)
+  {
+    os << indent << "Counter " << this->GetCounterName(c) << ": " << this->GetCounterValue(c)
+       << "\n";
+  }
   os << indent << "MemorySize: " << this->GetMemorySize() << " bytes\n";
 }

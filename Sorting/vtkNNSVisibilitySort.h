@@ -113,6 +113,19 @@ public:
   vtkGetMacro(ToleranceFloor, double);
   ///@}
 
+  ///@{
+  /**
+   * EXACT only: cut the empty space around and inside the mesh into the convex leaves of a
+   * BSP tree of its boundary faces, once per input, and order the boundary cells through
+   * those leaves (see the class description).  Off, the paper's tests compare every pair of
+   * boundary cells whose projections overlap, in every view: an exact order too, slower on
+   * non-convex meshes, cheaper to prepare.  Default on.
+   */
+  vtkSetMacro(UseExteriorSpace, bool);
+  vtkGetMacro(UseExteriorSpace, bool);
+  vtkBooleanMacro(UseExteriorSpace, bool);
+  ///@}
+
   /**
    * The number of input cells in the last order: the input's cells less those skipped.
    */
@@ -195,6 +208,22 @@ public:
   double GetFineSortTime() const;
   ///@}
 
+  ///@{
+  /**
+   * Profile of the last EXACT sort: the phases of its ordering in the order they ran
+   * ("shared-faces", "pair-tests", "graph-build", "components", ...) with the seconds each
+   * took, and named sizes of what it built ("candidate pairs", "components", ...).  Empty
+   * after the other methods.  Each phase is also logged at vtkLogger's TRACE verbosity.
+   * Out-of-range indices give nullptr, or 0.
+   */
+  int GetNumberOfPhases() const;
+  const char* GetPhaseName(int phase) const;
+  double GetPhaseTime(int phase) const;
+  int GetNumberOfCounters() const;
+  const char* GetCounterName(int counter) const;
+  vtkIdType GetCounterValue(int counter) const;
+  ///@}
+
   /**
    * Bytes held by the sort between frames (prepared cells, per-view data, the order).
    */
@@ -228,6 +257,7 @@ protected:
 
   int Method = EXACT;
   double ToleranceFloor = 1e-6;
+  bool UseExteriorSpace = true;
 
 private:
   vtkNNSVisibilitySort(const vtkNNSVisibilitySort&) = delete;

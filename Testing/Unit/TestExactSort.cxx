@@ -124,10 +124,11 @@ struct Counts
 
 // Runs the three sorts over the views and returns the violation counts.
 Counts Check(const std::string& name, vtkUnstructuredGrid* grid, int oblique, bool withList,
-  int rays = 48, bool skipParallelSideViews = false)
+  int rays = 48, bool skipParallelSideViews = false, bool useExteriorSpace = true)
 {
   Counts counts;
   vtkNew<vtkNNSVisibilitySort> exact;
+  exact->SetUseExteriorSpace(useExteriorSpace);
   vtkNew<vtkNNSVisibilitySort> list;
   list->SetMethodToNNSList();
   vtkNew<vtkCellCenterDepthSort> centre;
@@ -386,22 +387,73 @@ TEST(ExactSort, Figure4CycleOfThreeSticks)
   }
 }
 
-// EXACT without its exterior space (NNSVOLUME_NO_EXTERIOR, as for a perspective eye inside
+// EXACT without its exterior space (UseExteriorSpace off, as for a perspective eye inside
 // the grid's box): the paper's tests on every pair of boundary cells whose projections
 // overlap, still exact.
 TEST(ExactSort, WithoutTheExteriorSpace)
 {
-  setenv("NNSVOLUME_NO_EXTERIOR", "1", 1);
-  const Counts cavity = Check("cavity, pair tests only", nnsscenes::CavityGrid(5), 8, false);
+  const Counts cavity =
+    Check("cavity, pair tests only", nnsscenes::CavityGrid(5), 8, false, 48, false, false);
   EXPECT_EQ(cavity.Exact, 0);
-  const Counts sliding =
-    Check("sliding interface, pair tests only", nnsscenes::SlidingInterface(4), 8, false);
+  const Counts sliding = Check("sliding interface, pair tests only", nnsscenes::SlidingInterface(4),
+    8, false, 48, false, false);
   EXPECT_EQ(sliding.Exact, 0);
-  const Counts random =
-    Check("random convex cells, pair tests only", nnsscenes::RandomConvexCells(60, 3), 8, false);
+  const Counts random = Check("random convex cells, pair tests only",
+    nnsscenes::RandomConvexCells(60, 3), 8, false, 48, false, false);
   EXPECT_EQ(random.Exact, 0);
-  const Counts mixed =
-    Check("gmsh part, mixed cells, pair tests only", ReadData("gmsh/part-mixed.vtu"), 4, false, 40);
+  const Counts mixed = Check("gmsh part, mixed cells, pair tests only",
+    ReadData("gmsh/part-mixed.vtu"), 4, false, 40, false, false);
   EXPECT_EQ(mixed.Exact, 0);
-  unsetenv("NNSVOLUME_NO_EXTERIOR");
+}
+
+// UseExteriorSpace switches how EXACT orders the boundary cells, and the profile says which
+// ordering ran: its phases (timed, within the fine sort's time) and its counters.
+TEST(ExactSort, ExteriorSpaceSwitchAndProfile)
+{
+  auto grid = nnsscenes::CavityGrid(5);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(7, -9, 5);
+  camera->SetFocalPoint(0, 0, 0);
+  vtkNew<vtkNNSVisibilitySort> sort;
+  sort->SetInput(grid);
+  sort->SetCamera(camera);
+  auto counter = [&sort](const std::string& name) -> vtkIdType
+  {
+    for (int c = 0; c < sort->GetNumberOfCounters(); ++c)
+    {
+      if (name == sort->GetCounterName(c))
+      {
+        return sort->GetCounterValue(c);
+      }
+    }
+    return -1;
+  };
+  auto phases = [&sort]()
+  {
+    std::string names;
+    double seconds = 0;
+    for (int p = 0; p < sort->GetNumberOfPhases(); ++p)
+    {
+      names += std::string(sort->GetPhaseName(p)) + " ";
+      seconds += sort->GetPhaseTime(p);
+    }
+    EXPECT_LE(seconds, sort->GetFineSortTime() + 1e-6);
+    return names;
+  };
+  for (bool exterior : { true, false, true })
+  {
+    sort->SetUseExteriorSpace(exterior);
+    sort->InitTraversal();
+    EXPECT_EQ(sort->GetNumberOfSortedEntries(), grid->GetNumberOfCells());
+    EXPECT_EQ(counter("exterior leaves") > 0, exterior);
+    EXPECT_EQ(counter("boundary face pairs") > 0, !exterior);
+    EXPECT_EQ(phases().find("exterior-space") != std::string::npos, exterior) << phases();
+    EXPECT_NE(phases().find("components"), std::string::npos) << phases();
+  }
+  EXPECT_EQ(sort->GetPhaseName(sort->GetNumberOfPhases()), nullptr);
+  EXPECT_EQ(sort->GetCounterValue(-1), 0);
+  sort->SetMethodToRough();
+  sort->InitTraversal();
+  EXPECT_EQ(sort->GetNumberOfPhases(), 0);
+  EXPECT_EQ(sort->GetNumberOfCounters(), 0);
 }
