@@ -9,8 +9,8 @@
       base_proxygroup="representations"
       base_proxyname="UnstructuredGridVolumeRepresentation">
       <Documentation>Volume rendering of unstructured grids by projected tetrahedra with the
-        exact NNS visibility sort, texture-lookup opacity and Williams-Max colours (Stein,
-        Becker and Max 1994).</Documentation>
+        exact NNS visibility sort and texture-lookup opacity (Stein, Becker and Max 1994), the
+        transfer functions pre-integrated along each ray by default.</Documentation>
       <StringVectorProperty name="VolumeMapperNames" command="GetVolumeMapperNames"
         information_only="1">
         <StringArrayHelper />
@@ -35,6 +35,14 @@
           <Entry value="2" text="Rough" />
         </EnumerationDomain>
       </IntVectorProperty>
+      <IntVectorProperty name="UseExteriorSpace" command="SetUseExteriorSpace"
+        default_values="1" number_of_elements="1" panel_visibility="advanced">
+        <Documentation>Exact sort only: order the cells on the mesh's outside, cavities and
+          sliding interfaces through the convex pieces of the empty space, cut once per input
+          (fast in every view); off, such cells are compared by the paper's tests in every
+          view.</Documentation>
+        <BooleanDomain name="bool" />
+      </IntVectorProperty>
       <IntVectorProperty name="OpacityMethod" command="SetOpacityMethod" default_values="1"
         number_of_elements="1">
         <Documentation>Opacity across each projected tetrahedron.</Documentation>
@@ -48,7 +56,7 @@
         number_of_elements="1">
         <Documentation>Colour at the thick vertex, per fragment, or pre-integrated: the
           transfer functions applied along each ray (exact for piecewise-linear functions;
-          the default, see the README's error and speed tables).</Documentation>
+          the default, see docs/correctness.md and docs/benchmarks.md).</Documentation>
         <EnumerationDomain name="enum">
           <Entry value="0" text="Average (Shirley-Tuckman)" />
           <Entry value="1" text="Williams-Max" />
@@ -72,6 +80,7 @@
         <ExposedProperties>
           <PropertyGroup label="NNS Volume Rendering">
             <Property name="SortMethod" />
+            <Property name="UseExteriorSpace" panel_visibility="advanced" />
             <Property name="OpacityMethod" />
             <Property name="ColorMethod" />
             <Property name="SelectMapper" exposed_name="NNSSelectMapper"

@@ -191,6 +191,12 @@ if methods() != (2, 1, 2):
 display.ColorMethod = "Pre-integrated (exact transfer function)"
 if methods()[2] != 3:
     fail("ColorMethod = Pre-integrated did not reach the mapper: %s" % str(methods()))
+if display.UseExteriorSpace != 1 or printed().get("UseExteriorSpace") != "1":
+    fail("UseExteriorSpace is not on by default: %s" % printed().get("UseExteriorSpace"))
+display.UseExteriorSpace = 0
+if printed().get("UseExteriorSpace") != "0":
+    fail("UseExteriorSpace = 0 did not reach the sort")
+display.UseExteriorSpace = 1
 display.SortMethod = "Exact"
 display.ColorMethod = "Williams-Max"
 Delete(display)

@@ -514,6 +514,18 @@ class CommandLine(unittest.TestCase):
         self.assertNotIn("test 7", out)
         preparation = float(out.split("preparation ")[1].split(" s")[0])
         self.assertGreater(preparation, 0.0)
+        # The exact sort's profile: its phases, timed, and what it built.
+        phases = out.split("fine sort phases: ")[1].splitlines()[0]
+        self.assertIn("pair-tests", phases)
+        self.assertIn("components", phases)
+        self.assertIn("exterior leaves", out.split("fine sort built: ")[1].splitlines()[0])
+
+    def test_no_exterior_space_reaches_the_sort(self):
+        code, out, err, _output = self.render("--no-exterior-space", "--stats")
+        self.assertEqual(code, 0, err)
+        built = out.split("fine sort built: ")[1].splitlines()[0]
+        self.assertNotIn("exterior leaves", built)
+        self.assertIn("boundary face pairs", built)
 
     def test_method_options_reach_the_mapper_and_the_sort(self):
         """Each --sort, --opacity-method and --color-method value sets the constant it names

@@ -561,6 +561,13 @@ def _statistics(grid, sort, mapper):
     lines.append(f"times: preparation {sort.GetPreparationTime():.4f} s, transform "
                  f"{sort.GetTransformTime():.4f} s, rough sort {sort.GetRoughSortTime():.4f} s, "
                  f"fine sort {sort.GetFineSortTime():.4f} s (first render)")
+    if sort.GetNumberOfPhases():
+        lines.append("  fine sort phases: " + ", ".join(
+            f"{sort.GetPhaseName(p)} {sort.GetPhaseTime(p):.4f} s"
+            for p in range(sort.GetNumberOfPhases())))
+        lines.append("  fine sort built: " + ", ".join(
+            f"{sort.GetCounterName(c)} {sort.GetCounterValue(c)}"
+            for c in range(sort.GetNumberOfCounters())))
     lines.append(f"tetrahedra drawn: {mapper.GetNumberOfRenderedTetrahedra()} "
                  f"({mapper.GetNumberOfClippedTetrahedra()} clipped by the near plane), "
                  f"methods {mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}")
@@ -592,6 +599,7 @@ def _render(args):
     # has the sort check the cells, and warn.
     sort = vtkNNSVisibilitySort()
     sort.SetMethod(SORTS[args.sort])
+    sort.SetUseExteriorSpace(not args.no_exterior_space)
     mapper.SetVisibilitySort(sort)
     # The sort's and the mapper's warnings (cells left out, NaN scalars, far non-planar
     # faces) and errors, each printed once as one line.
@@ -791,6 +799,10 @@ def _parser():
     render.add_argument("--sort", choices=sorted(SORTS), default="exact",
                         help="visibility sort: exact, the paper's list algorithm, or the "
                         "rough sort alone")
+    render.add_argument("--no-exterior-space", action="store_true",
+                        help="exact sort: compare the cells on the mesh's outside, cavities and "
+                        "sliding interfaces by the paper's tests in every view instead of "
+                        "ordering them through the empty space's convex pieces")
     render.add_argument("--opacity-method", choices=sorted(OPACITY_METHODS), default="texture",
                         help="per-tetrahedron opacity: Shirley-Tuckman linear, the paper's "
                         "texture lookup, or exact")

@@ -163,6 +163,18 @@ int vtkNNSUnstructuredGridVolumeRepresentation::GetSortMethod()
 }
 
 //------------------------------------------------------------------------------
+void vtkNNSUnstructuredGridVolumeRepresentation::SetUseExteriorSpace(int use)
+{
+  this->NNSSort->SetUseExteriorSpace(use != 0);
+  this->MarkModified();
+}
+
+int vtkNNSUnstructuredGridVolumeRepresentation::GetUseExteriorSpace()
+{
+  return this->NNSSort->GetUseExteriorSpace() ? 1 : 0;
+}
+
+//------------------------------------------------------------------------------
 void vtkNNSUnstructuredGridVolumeRepresentation::SetOpacityMethod(int method)
 {
   this->NNSMapper->SetOpacityMethod(method);
@@ -191,6 +203,7 @@ void vtkNNSUnstructuredGridVolumeRepresentation::PrintSelf(ostream& os, vtkInden
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SortMethod: " << this->GetSortMethod() << "\n";
+  os << indent << "UseExteriorSpace: " << this->GetUseExteriorSpace() << "\n";
   os << indent << "OpacityMethod: " << this->GetOpacityMethod() << "\n";
   os << indent << "ColorMethod: " << this->GetColorMethod() << "\n";
   os << indent << "VolumeMapperNames:";

@@ -59,6 +59,16 @@ public:
 
   ///@{
   /**
+   * The sort's UseExteriorSpace (vtkNNSVisibilitySort; default on): the exact sort orders the
+   * boundary cells through the convex leaves of the empty space instead of by pair tests in
+   * every view.
+   */
+  void SetUseExteriorSpace(int use);
+  int GetUseExteriorSpace();
+  ///@}
+
+  ///@{
+  /**
    * The volume mappers by name, vtkNNSProjectedTetrahedraMapper's first, then those ParaView
    * registers (AddVolumeMapper hides the superclass's to list them).  A null or empty name
    * selects vtkNNSProjectedTetrahedraMapper, the default.
