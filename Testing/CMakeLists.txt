@@ -86,6 +86,16 @@ else ()
   message(WARNING "clang-format-14 not found: the NNSVolume.Format test is left out")
 endif ()
 
+# The limits that keep the libraries readable: no function over 150 lines, no source file
+# over 900 (Module/function-lengths.py --check), and the checker's own test.
+add_test(NAME NNSVolume.SourceLimits
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Module/function-lengths.py" --check
+    "${PROJECT_SOURCE_DIR}/Sorting" "${PROJECT_SOURCE_DIR}/Rendering")
+add_test(NAME NNSVolume.SourceLimitsChecker
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Tools/TestSourceLimits.py")
+set_tests_properties(NNSVolume.SourceLimits NNSVolume.SourceLimitsChecker
+  PROPERTIES LABELS "NNSVolume")
+
 add_subdirectory(Benchmarks)
 
 # find_package(NNSVolume) from another project, against an install of this build.
