@@ -1,7 +1,7 @@
 #!/bin/sh
 # Builds the VTK modules NNSVolume uses, with Python wrapping, from a VTK source folder into
 # a prefix outside the repository, then builds NNSVolume against it and runs its tests
-# (README, "VTK versions").  This checks the code against a VTK newer than ParaView 5.11's;
+# (docs/vtk-versions.md).  This checks the code against a VTK newer than ParaView 5.11's;
 # the project itself never builds VTK (make test uses ParaView's VTK 9.2 and Debian's 9.1).
 #
 #   sh Module/build-vtk.sh VTK_SOURCE PREFIX

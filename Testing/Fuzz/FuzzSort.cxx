@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer harness of vtkNNSVisibilitySort (make test-fuzz; README, "Fuzzing").
+// libFuzzer harness of vtkNNSVisibilitySort (make test-fuzz; docs/testing.md, "Fuzzing").
 //
 // Each input becomes an unstructured grid and a view, and the grid is sorted by every
 // method.  The harness checks what the sort promises whatever its input: every order is a
@@ -489,7 +489,7 @@ const char VTUSuffix[] = "\n</UnstructuredGrid>\n</VTKFile>\n";
 
 // The sort may assume what every vtkUnstructuredGrid keeps whatever its contents: one type
 // per cell, offsets rising from 0 within the connectivity.  Grids the reader hands out that
-// break it are not sorted (README, "Fuzzing").  Face streams are not checked here: a bad
+// break it are not sorted (docs/testing.md, "Fuzzing").  Face streams are not checked here: a bad
 // face list is the sort's to skip.
 bool WellFormed(vtkUnstructuredGrid* grid)
 {

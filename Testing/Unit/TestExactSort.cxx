@@ -2,7 +2,7 @@
 // The sort against the independent ray-casting oracle (NNSRayOracle.h): on every scene
 // and every view, the EXACT and NNS_LIST orders must draw no pair of cells the wrong way.
 // The same oracle finds VTK's vtkCellCenterDepthSort wrong on these scenes, which shows the
-// oracle can fail; the counts are printed as a table (quoted in the README).
+// oracle can fail; the counts are printed as a table (docs/correctness.md).
 #include "NNSRayOracle.h"
 #include "NNSTestScenes.h"
 

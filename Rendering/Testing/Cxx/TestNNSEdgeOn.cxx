@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Faces seen exactly edge-on (issue 11, part 2).  Views along the six axis directions, in
+// Faces seen exactly edge-on.  Views along the six axis directions, in
 // parallel and perspective projection, and along directions that lie in the planes of many
 // faces, of a tetrahedralised wavelet (vtkDataSetTriangleFilter), a hexahedral grid and the
 // piston, against the exact CPU reference (NNSReferenceImage.h) on the same tetrahedra.  A

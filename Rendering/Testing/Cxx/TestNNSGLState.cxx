@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The mapper puts back the OpenGL state it changes (issue 13).  After one ordinary render, the
+// The mapper puts back the OpenGL state it changes.  After one ordinary render, the
 // mapper is called directly with the caller's state set each way (depth test, depth mask,
 // culling and blending on and off, two blend functions), for every colour and opacity method:
 // the state read back from OpenGL itself (glIsEnabled, glGetBooleanv, glGetIntegerv) and from

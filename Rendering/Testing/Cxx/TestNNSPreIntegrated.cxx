@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// PRE_INTEGRATED_COLOR (issue 11, part 1) against the true picture: the transfer functions
+// PRE_INTEGRATED_COLOR against the true picture: the transfer functions
 // applied to the scalar along each ray (NNSReferenceImage.h with alongRays, fine sampling of
 // VTK's own evaluation of the functions, nothing of the mapper).  Prints the error table of
 // every colour method and VTK's stock mapper (RMS, 8-bit units, over the footprint) on a

@@ -3,8 +3,8 @@
 # tutorial "flange" (Debian packages openfoam and openfoam-examples).  Developer tool: the
 # build never runs it.  Usage: sh Testing/Data/openfoam/make_mesh.sh [OUTDIR]
 # With FLANGE_BLOCKS="NX NY NZ" the background mesh has that many blocks instead of the
-# tutorial's 20 16 12: "30 24 18" gives the larger mesh of the sort benchmark (README), which
-# is not committed.
+# tutorial's 20 16 12: "33 26 20" gives flange-xl, the larger mesh of the sort benchmark
+# (docs/benchmarks.md).
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
 OUT=${1:-$HERE}

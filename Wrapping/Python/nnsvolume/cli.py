@@ -806,9 +806,8 @@ def _parser():
     render.add_argument("--opacity-method", choices=sorted(OPACITY_METHODS), default="texture",
                         help="per-tetrahedron opacity: Shirley-Tuckman linear, the paper's "
                         "texture lookup, or exact")
-    # Pre-integrated by default: exact for any piecewise-linear transfer function (0.29/255
-    # RMS against the true picture where the vertex methods are off by 2-38/255), at about
-    # 1.2-1.6x the stock mapper's frame time (README: the error and speed tables).
+    # Pre-integrated by default: exact for any piecewise-linear transfer function, where the
+    # vertex methods are visibly off (docs/correctness.md, docs/benchmarks.md).
     render.add_argument("--color-method", choices=sorted(COLOR_METHODS), default="pre-integrated",
                         help="colour along each ray: average, Williams-Max thick vertex, the "
                         "exact integral per fragment of the vertex colours, or the transfer "
