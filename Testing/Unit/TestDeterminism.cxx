@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The same input and camera give the same order: on every run, with any number of threads
-// and with every SMP backend this VTK has.  (The exact sort once gathered the verdicts of
-// its pair tests from per-thread lists, so the order followed the threads' split of the work:
-// HugeAndTinyCoordinatesGiveTheSameOrder failed now and then on VTK 9.1, whose default
-// backend is TBB.)  With NNSVOLUME_ORDER_FINGERPRINTS set, the test also writes one line per
+// and with every SMP backend this VTK has.  (Verdicts gathered from per-thread lists would
+// make the order follow the threads' split of the work, as TBB, VTK 9.1's default backend,
+// splits it differently from run to run.)  With NNSVOLUME_ORDER_FINGERPRINTS set, the test also writes one line per
 // case, a hash of its order, to that file: ctest runs the suite under VTK_SMP_MAX_THREADS=1
 // and =2 and compares the two files (Testing/CMakeLists.txt).
 #include "NNSTestGeometry.h"

@@ -3,7 +3,7 @@
 // parallel and perspective projection, and along directions that lie in the planes of many
 // faces, of a tetrahedralised wavelet (vtkDataSetTriangleFilter), a hexahedral grid and the
 // piston, against the exact CPU reference (NNSReferenceImage.h) on the same tetrahedra.  A
-// face seen edge-on once made the projected-tetrahedra classification drop its tetrahedron
+// face seen edge-on is where the projected-tetrahedra classification can drop a tetrahedron
 // (dark triangular wedges).  Asserts, for every colour method: no cluster (2 or more
 // 8-connected pixels) off by more than 16/255 in any channel; prints the stock mapper's
 // figures beside them.

@@ -168,10 +168,8 @@ void Mesh(const char* file, bool tetrahedralised = false)
       label + ": no cell skipped (but tetrahedra of zero volume)");
     Check(sort->GetNumberOfSortedCells() == grid->GetNumberOfCells() - zeroVolume,
       label + ": all sorted");
-    // (A tenth: the tetrahedralised flanges' overlapping cells, with the relations through
-    // their leaves, had tied most of each mesh into one component, ordered by its cells' own
-    // relations and depth: 595 / 770 and 72 / 298 violations against the centre sort's
-    // 1,656 / 1,689 and 1,733 / 1,663; now 53 / 17 and 37 / 20.)
+    // (A tenth, not none: the tetrahedralised flanges hold cells that overlap, which no order
+    // draws right on every ray.)
     Check(order.PairsChecked > 0 && 10 * order.Violations <= centreViolations,
       label + ": at most a tenth of the centre sort's order violations");
     Check(nns.Off <= stock.Off, label + ": no more pixels off by >16/255 than the stock mapper");
