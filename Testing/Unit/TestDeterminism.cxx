@@ -2,9 +2,9 @@
 // The same input and camera give the same order: on every run, with any number of threads
 // and with every SMP backend this VTK has.  (Verdicts gathered from per-thread lists would
 // make the order follow the threads' split of the work, as TBB, VTK 9.1's default backend,
-// splits it differently from run to run.)  With NNSVOLUME_ORDER_FINGERPRINTS set, the test also writes one line per
-// case, a hash of its order, to that file: ctest runs the suite under VTK_SMP_MAX_THREADS=1
-// and =2 and compares the two files (Testing/CMakeLists.txt).
+// splits it differently from run to run.)  With NNSVOLUME_ORDER_FINGERPRINTS set, the test also
+// writes one line per case, a hash of its order, to that file: ctest runs the suite under
+// VTK_SMP_MAX_THREADS=1 and =2 and compares the two files (Testing/CMakeLists.txt).
 #include "NNSTestGeometry.h"
 #include "NNSTestScenes.h"
 
