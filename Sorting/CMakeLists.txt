@@ -1,10 +1,14 @@
 # The sort's private classes (namespace nnsvolume, one concept per file): compiled once into
 # an object library that the module's library and the unit tests both link.
 set(private_classes
+  vtkNNSBoundaryFaces
+  vtkNNSBoundaryTree
   vtkNNSConvexCells
+  vtkNNSConvexPolygon
   vtkNNSExteriorSpace
   vtkNNSOrderings
-  vtkNNSPairTests)
+  vtkNNSPairTests
+  vtkNNSTreeLeaves)
 
 set(private_sources)
 set(private_headers)

@@ -17,8 +17,8 @@
  * cells (coplanar boundary faces of a sliding interface) -- are found once, when the mesh
  * changes; for a view, each is one plane evaluation, and the order of the whole mesh is a
  * topological order of cells and leaves (the leaves are not drawn).  No pair of boundary
- * cells is compared per view, which is what made a non-convex mesh cost more than the
- * centre sort.
+ * cells is compared per view: comparing them is what makes a non-convex mesh cost more than
+ * the centre sort.
  *
  * What it cannot see: cells that overlap each other (a leaf found both outside one cell's
  * face and inside another's) and the faces ConvexCells could not orient (a decomposed
@@ -28,18 +28,22 @@
  * where the two overlap for certain (GetPairsOverlap()).  A cell that overlaps another for
  * certain has no relations through leaves in the order (GetNumberOfOrderingAdjacencies()):
  * the leaves around it may lie partly inside the other cell.  The tree is not built (IsBuilt()
- * false, and the sort compares all boundary pairs as before) when the mesh has no boundary
+ * false, and the sort compares all boundary pairs instead) when the mesh has no boundary
  * face with a plane, when the tree would grow beyond a bounded size, or when faces are too
  * small for its tolerance.
  *
- * Not part of the public API, nor exported: the unit tests compile this file in
- * (Testing/CMakeLists.txt).
+ * Build's steps use the boundary faces (vtkNNSBoundaryFaces.h), their BSP tree
+ * (vtkNNSBoundaryTree.h) and its leaves (vtkNNSTreeLeaves.h).  Not part of the public API,
+ * nor exported: the unit tests link the object library it is built into
+ * (Sorting/CMakeLists.txt).
  */
 
 #ifndef vtkNNSExteriorSpace_h
 #define vtkNNSExteriorSpace_h
 
+#include "vtkNNSBoundaryTree.h"
 #include "vtkNNSConvexCells.h"
+#include "vtkNNSConvexPolygon.h"
 
 #include <array>
 #include <cstdint>
@@ -49,6 +53,7 @@
 
 namespace nnsvolume
 {
+class TreeLeaves;
 
 class ExteriorSpace
 {
@@ -61,26 +66,12 @@ public:
     std::int32_t Front;
     std::int32_t Plane;
   };
-  struct Plane
-  {
-    double N[3];
-    double D;
-  };
-
-  /// For the tests: random points and segments through the box, checked against the cells
-  /// by brute force (every cell must have planes).
-  struct SelfCheck
-  {
-    int Points = 2000;  // random points: is each one's leaf solid exactly when in a cell?
-    int Segments = 100; // random segments, each walked in Steps steps: where the region
-    int Steps = 1000;   // changes, do the two share a piece of plane, each on its side?
-    long long WrongLeaves = 0, Changes = 0, Missing = 0, WrongSides = 0;
-    long long SolidButEmpty = 0; // of WrongLeaves: a solid leaf where no cell is
-  };
+  using Plane = ConvexPolygon::Plane;
 
   /// Build from the boundary faces of `cells` (their planes must be computed) and the
-  /// model points; with `check`, run it.  Returns IsBuilt().
-  bool Build(const ConvexCells& cells, const double* model, SelfCheck* check = nullptr);
+  /// model points.  With `keepRegions`, keep what FindRegion needs too (the tests' brute-force
+  /// check; the sort has no use for it).  Returns IsBuilt().
+  bool Build(const ConvexCells& cells, const double* model, bool keepRegions = false);
   void Clear();
 
   bool IsBuilt() const { return this->Built; }
@@ -93,9 +84,15 @@ public:
   /// Every piece of plane between two regions.
   const std::vector<Adjacency>& GetAdjacencies() const { return this->Adjacencies; }
   /// The order's pieces: the first this many of GetAdjacencies() -- with LeavesLeftOut(),
-  /// all but those between a leaf and a cell of GetOverlappingCells() (see Build).
+  /// all but those between a leaf and a cell of GetOverlappingCells() (PutLeftOutLast says
+  /// why).
   size_t GetNumberOfOrderingAdjacencies() const { return this->OrderingAdjacencies; }
+  /// The planes of the tree's nodes, which Adjacency::Plane indexes.
   const std::vector<Plane>& GetPlanes() const { return this->Planes; }
+  /// After Build with keepRegions: the empty region holding point x inside GetBounds() --
+  /// its id (n and on, as in GetAdjacencies()) -- or -1 where x lies in a solid leaf (inside
+  /// the mesh, as far as the boundary faces say).  -1 without keepRegions.
+  std::int32_t FindRegion(const ConvexPolygon::Point& x) const;
   /// Pairs of cells whose relation the tree does not give -- cells that overlap (both touch a
   /// leaf found inside one and outside the other), cells with a face in common that could
   /// not be oriented -- each once, (smaller, larger): the sort compares them with the
@@ -126,7 +123,7 @@ public:
   /// right along every ray.
   const std::vector<std::int32_t>& GetOverlappingCells() const { return this->OverlappingCells; }
   /// Whether the overlapping cells' pieces of plane with leaves are left out of the order:
-  /// where at least one cell in 200 overlaps another for certain (see Build).
+  /// where at least one cell in 200 overlaps another for certain (PutLeftOutLast says why).
   bool LeavesLeftOut() const
   {
     return !this->OverlappingCells.empty() &&
@@ -144,9 +141,21 @@ public:
   size_t GetMemorySize() const;
 
 private:
-  void RunSelfCheck(const ConvexCells& cells, const void* tree,
-    const std::vector<std::int8_t>& state, const std::vector<std::int32_t>& nodeOfLeaf,
-    SelfCheck& check) const;
+  bool MeasureBox(const BoundaryFaces& faces, const double* model, double& diagonal, double& scale);
+  bool BuildTree(
+    const BoundaryFaces& faces, const double* model, BoundaryTree& tree, double& diagonal);
+  void FindTestedPairs(
+    const ConvexCells& cells, const BoundaryFaces& faces, const TreeLeaves& leaves);
+  void AddPairsAroundConflicts(const TreeLeaves& leaves);
+  void AddFacingPairs(const ConvexCells& cells, const BoundaryFaces& faces);
+  void FinishTestedPairs(const ConvexCells& cells);
+  void FindPairPlanes(const ConvexCells& cells, const double* model);
+  void ListCellsOfPairs(const ConvexCells& cells, const double* model);
+  std::vector<std::int32_t> CellsOfPairs(std::uint8_t overlapping) const;
+  void ComputeCellCentres(const ConvexCells& cells, const double* model);
+  void FindAdjacencies(const BoundaryTree& tree, const TreeLeaves& leaves);
+  void AddSlidingInterfaces(const BoundaryTree& tree, std::int32_t k);
+  void PutLeftOutLast();
 
   bool Built = false;
   std::string Reason;
@@ -164,6 +173,9 @@ private:
   double CentreOrigin[3] = { 0, 0, 0 };
   size_t OrderingAdjacencies = 0;
   size_t CellCount = 0;
+  // With keepRegions: the tree's nodes and planes, and each leaf's region (FindRegion).
+  BoundaryTree RegionTree;
+  std::vector<std::int32_t> LeafRegions;
 };
 
 }

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(NNSVolumeUnitTests
+  Unit/NNSExteriorSelfCheck.cxx
   Unit/TestBadInput.cxx
   Unit/TestDeterminism.cxx
   Unit/TestExactSort.cxx

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The exterior space (vtkNNSExteriorSpace.h) against brute force: random points of the box
-// must lie in a solid leaf exactly when some cell holds them, and along random segments
-// every change of region -- a cell or an empty leaf, one of them a leaf -- must cross a
-// piece of plane the exterior space lists between the two, each on its side.  That is what
-// makes the exact sort's topological order of cells and leaves correct on every ray; the
+// The exterior space (vtkNNSExteriorSpace.h) against brute force (NNSExteriorSelfCheck.h):
+// random points of the box must lie in a solid leaf exactly when some cell holds them, and
+// along random segments every change of region -- a cell or an empty leaf, one of them a leaf
+// -- must cross a piece of plane the exterior space lists between the two, each on its side.  That
+// is what makes the exact sort's topological order of cells and leaves correct on every ray; the
 // orders themselves are checked by the ray oracle in TestExactSort.cxx.
+#include "NNSExteriorSelfCheck.h"
 #include "NNSTestScenes.h"
 
 #include "vtkNNSConvexCells.h"
@@ -33,16 +34,20 @@
 
 namespace
 {
-nnsvolume::ExteriorSpace::SelfCheck CheckScene(const std::string& name, vtkUnstructuredGrid* grid)
+nnsexterior::SelfCheck CheckScene(const std::string& name, vtkUnstructuredGrid* grid)
 {
   nnsvolume::ConvexCells cells;
   cells.Build(grid);
   cells.ComputePlanes(grid, true, 1e-9); // every cell's planes, for the brute force
   nnsvolume::ModelPoints points;
   nnsvolume::ExteriorSpace exterior;
-  nnsvolume::ExteriorSpace::SelfCheck check;
-  const bool built = exterior.Build(cells, points.Read(grid), &check);
+  nnsexterior::SelfCheck check;
+  const bool built = exterior.Build(cells, points.Read(grid), true);
   EXPECT_TRUE(built) << name << ": " << exterior.GetReason();
+  if (built)
+  {
+    nnsexterior::RunSelfCheck(cells, exterior, check);
+  }
   // | scene | cells | leaves | empty | pieces of plane | region changes | wrong leaves | missing |
   // wrong side |
   std::printf("| %s | %lld | %lld | %d | %zu | %lld | %lld | %lld | %lld |\n", name.c_str(),
