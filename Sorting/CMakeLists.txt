@@ -5,9 +5,12 @@ set(private_classes
   vtkNNSBoundaryTree
   vtkNNSConvexCells
   vtkNNSConvexPolygon
+  vtkNNSCycleBreaking
   vtkNNSExteriorSpace
+  vtkNNSNearestFirst
   vtkNNSOrderings
   vtkNNSPairTests
+  vtkNNSRelationThenDepth
   vtkNNSTreeLeaves)
 
 set(private_sources)
@@ -16,6 +19,13 @@ foreach (class IN LISTS private_classes)
   list(APPEND private_sources "${class}.cxx")
   list(APPEND private_headers "${class}.h")
 endforeach ()
+# Private headers with no source of their own.
+list(APPEND private_headers
+  vtkNNSComponentWalker.h
+  vtkNNSCompressedRows.h
+  vtkNNSOrderingStatistics.h
+  vtkNNSPhaseTimer.h
+  vtkNNSScreenDepth.h)
 
 nnsvolume_add_private_objects(NNSVolumeSortingPrivate
   EXPORT_DEFINE Sorting_EXPORTS

@@ -21,40 +21,24 @@
  *   leaves become nodes of the relation too, each piece of plane between two regions an
  *   edge, and only what the leaves cannot order is compared.
  *
- * Not part of the public API, nor exported: the unit tests compile this file in
- * (Testing/CMakeLists.txt).
+ * This header also includes the orderings' statistics and OrderByRelationThenDepth
+ * (vtkNNSRelationThenDepth.h), for callers.  Not part of the public API, nor exported: the
+ * unit tests link the sort's private objects (Testing/CMakeLists.txt).
  */
 
 #ifndef vtkNNSOrderings_h
 #define vtkNNSOrderings_h
 
-#include "NNSVolumeSortingModule.h" // For export macro
 #include "vtkNNSConvexCells.h"
+#include "vtkNNSOrderingStatistics.h"
 #include "vtkNNSPairTests.h"
+#include "vtkNNSRelationThenDepth.h"
 
-#include <cstdint>
-#include <utility>
 #include <vector>
 
 namespace nnsvolume
 {
 class ExteriorSpace;
-
-/// What one ordering did, for vtkNNSVisibilitySort's statistics.
-struct OrderingStatistics
-{
-  PairStatistics Pairs;
-  long long Moves = 0;               // ListOrder: cells moved to the head of the list
-  long long CyclesBroken = 0;        // cycles broken (one cell taken out of each)
-  long long FaceRelations = 0;       // GraphOrder: pairs ordered by a shared face
-  long long CandidatePairs = 0;      // GraphOrder: boundary pairs with overlapping screen boxes
-  long long PairRelations = 0;       // GraphOrder: boundary pairs given an order by the tests
-  std::vector<vtkIdType> CycleCells; // cell indices that took part in a broken cycle
-  // GraphOrder, for profiling: seconds per phase in the order the phases ran, and the sizes
-  // of what the ordering built (vtkNNSVisibilitySort::GetPhaseTime, GetCounterValue).
-  std::vector<std::pair<const char*, double>> Phases;
-  std::vector<std::pair<const char*, long long>> Counters;
-};
 
 /// Rough order: cell indices, rearmost Z farthest first (ties by index).
 void RoughOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order);
@@ -64,21 +48,6 @@ void RoughOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vt
  * Needs planes and extents for every cell.
  */
 void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order,
-  OrderingStatistics& statistics);
-
-/**
- * The order GraphOrder gives a strongly connected component of cells and leaves that holds
- * cells which overlap (no exact order exists): the cells `kept` (cell ids),
- * related by `edges` (indices into kept, first drawn before second: the component's own
- * relations -- shared faces, interfaces, tested pairs), in a topological order of that
- * relation, each of its cycles broken by the paper's rule, and where it leaves cells
- * unordered, the one whose centre is farthest from the eye first: a depth order wherever the
- * relation says nothing, as vtkCellCenterDepthSort's everywhere.  A cell the relation holds
- * back is drawn right after the last cell it waits for.  Appended to `out`.
- */
-void OrderByRelationThenDepth(const ConvexCells& cells, const ScreenView& view,
-  const std::vector<std::int32_t>& kept,
-  const std::vector<std::pair<std::int32_t, std::int32_t>>& edges, std::vector<vtkIdType>& out,
   OrderingStatistics& statistics);
 
 /**

@@ -8,6 +8,7 @@ add_executable(NNSVolumeUnitTests
   Unit/TestDeterminism.cxx
   Unit/TestExactSort.cxx
   Unit/TestExteriorSpace.cxx
+  Unit/TestGraphAlgorithms.cxx
   Unit/TestOracle.cxx
   Unit/TestPairTests.cxx
   Unit/TestRayIntegral.cxx
