@@ -10,6 +10,9 @@ set(private_classes
   vtkNNSNearestFirst
   vtkNNSOrderings
   vtkNNSPairTests
+  vtkNNSScreenHulls
+  vtkNNSScreenView
+  vtkNNSSeparatingPlane
   vtkNNSRelationThenDepth
   vtkNNSTreeLeaves)
 
