@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSCellTetrahedra.h"
 
-#include "vtkNNSConvexCells.h" // CellChecker, SplitCell, Orientation
+#include "vtkNNSCellChecks.h" // For CellChecker, SplitCell, Orientation, ScratchArray
 
 #include "vtkBoundingBox.h"
 #include "vtkCellType.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSTetrahedronProjection.h"
 
-#include "vtkNNSConvexCells.h" // For Orientation
+#include "vtkNNSCellChecks.h" // For Orientation
 #include "vtkNNSRayIntegral.h"
 
 #include "vtkMath.h"

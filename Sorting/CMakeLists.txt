@@ -3,16 +3,23 @@
 set(private_classes
   vtkNNSBoundaryFaces
   vtkNNSBoundaryTree
+  vtkNNSCellChecks
+  vtkNNSCellDefect
+  vtkNNSCellShape
   vtkNNSConvexCells
   vtkNNSConvexPolygon
   vtkNNSCycleBreaking
   vtkNNSExteriorSpace
+  vtkNNSFacePlanes
   vtkNNSNearestFirst
   vtkNNSOrderings
   vtkNNSPairTests
+  vtkNNSPolyhedronFaces
   vtkNNSScreenHulls
   vtkNNSScreenView
   vtkNNSSeparatingPlane
+  vtkNNSSharedFaces
+  vtkNNSSpatialOrder
   vtkNNSRelationThenDepth
   vtkNNSTreeLeaves)
 

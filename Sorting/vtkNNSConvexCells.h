@@ -5,33 +5,25 @@
  *
  * Built when the input changes, not each frame (Stein, Becker & Max 1994, "The Sorting
  * Algorithm": "This pre-processing is all performed while reading in the meshed
- * topology").  For every linear 3-D cell it keeps the vertices and the faces; for the
- * faces it finds which ones two cells share (the same vertex ids), so that the exact
- * sort can order face neighbours by the shared face alone, and it computes, for the cells
- * that need them, each face's outward plane by Newell's method through the face centroid
- * with the per-face tolerance delta of section "Non-planar Faces".
+ * topology").  ConvexCells::Build keeps, for every input cell that CellChecker takes
+ * (vtkNNSCellChecks.h), its vertices and its faces (a non-convex cell as its tetrahedra),
+ * renumbers the cells along a space-filling curve (vtkNNSSpatialOrder.h) and finds the faces
+ * two cells share (vtkNNSSharedFaces.h), so that the exact sort can order face neighbours by
+ * the shared face alone; ComputePlanes then gives the cells that need them their outward
+ * face planes with the per-face tolerance delta of section "Non-planar Faces"
+ * (vtkNNSFacePlanes.h).  Each stage's code is in the file named after it.
  *
- * Not part of the public API.  Exported are only the cell checks and the split
- * (CellShape, CellChecker, SplitCell, DescribeDefects), which the Rendering module's
- * vtkNNSCellTetrahedra uses too; the unit tests compile this file in (Testing/CMakeLists.txt).
+ * Not part of the public API: the module's library and the unit tests link it from the
+ * module's object library (Sorting/CMakeLists.txt).
  */
 
 #ifndef vtkNNSConvexCells_h
 #define vtkNNSConvexCells_h
 
-#include "NNSVolumeSortingModule.h" // For export macro
-#include "vtkIdList.h"              // For vtkNew<vtkIdList>
-#include "vtkMath.h"                // For Orientation
-#include "vtkNew.h"                 // For vtkNew
+#include "vtkNNSCellChecks.h"  // For CellChecker, CellShape, PolyShape, the cell geometry
+#include "vtkNNSFacePlanes.h"  // For FacePlane
+#include "vtkNNSSharedFaces.h" // For SharedFace
 #include "vtkType.h"
-#include "vtkVersionMacros.h" // For VTK_MAJOR_VERSION, VTK_MINOR_VERSION
-
-// Polyhedron faces are kept in vtkCellArrays since VTK 9.4 (PolyhedronFaceStream).
-#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 4)
-#define NNSVOLUME_VTK_CELL_ARRAY_FACES 1
-#else
-#define NNSVOLUME_VTK_CELL_ARRAY_FACES 0
-#endif
 
 #include <algorithm>
 #include <array>
@@ -41,167 +33,25 @@
 #include <utility>
 #include <vector>
 
-class vtkDataArray;
 class vtkDataSet;
-class vtkUnstructuredGrid;
 
 namespace nnsvolume
 {
-
-/// Six times the signed volume of tetrahedron (a, b, c, d): which side of plane (a, b, c)
-/// point d is on.
-inline double Orientation(const double* a, const double* b, const double* c, const double* d)
-{
-  double u[3], v[3], w[3], vw[3];
-  vtkMath::Subtract(b, a, u);
-  vtkMath::Subtract(c, a, v);
-  vtkMath::Subtract(d, a, w);
-  vtkMath::Cross(v, w, vw);
-  return vtkMath::Dot(u, vw);
-}
 
 /// The one infinity of the sort's code (the Z of points on or behind the eye plane, empty
 /// extents).
 constexpr double Infinity = std::numeric_limits<double>::infinity();
 
-/**
- * A data set's points as 3 doubles each, for the sort and the renderer: the data set's own
- * array when its points are doubles (read in place), else a copy, made again only when the
- * points change.
- */
-class NNSVOLUMESORTING_EXPORT ModelPoints
-{
-public:
-  /// Read the input's points; the pointer is valid until the input's points change.
-  const double* Read(vtkDataSet* input);
-  const double* Get() const { return this->Data; }
-  /// Bytes of the copy (0 when the points are read in place).
-  size_t GetCopySize() const { return this->Copy.capacity() * sizeof(double); }
-
-private:
-  const double* Data = nullptr;
-  std::vector<double> Copy;
-  vtkDataArray* CopiedPoints = nullptr; // what Copy was made of, and when
-  vtkMTimeType CopiedTime = 0;
-};
-
-/// The face and edge tables of a linear 3-D cell, in local vertex indices.
-struct NNSVOLUMESORTING_EXPORT CellShape
-{
-  int NumberOfPoints = 0;
-  int NumberOfFaces = 0;
-  const int* FaceOffsets = nullptr; // NumberOfFaces + 1 offsets into FaceVertices
-  const int* FaceVertices = nullptr;
-  int NumberOfEdges = 0;
-  const int* Edges = nullptr; // 2 per edge
-
-  /// The shape of a fixed-topology VTK cell type, or nullptr (polyhedra, other cells).
-  static const CellShape* ForType(int cellType);
-};
-
-/// An outward face plane n.x + d = 0 (|n| = 1, model coordinates) and its tolerance.
-struct FacePlane
-{
-  double N[3];
-  double D;
-  double Delta; // the paper's delta: largest vertex distance from the plane, plus the floor
-};
-
-/// A face two cells share: the face's plane separates them exactly.
-struct SharedFace
-{
-  std::int32_t A;       // cell index of one side
-  std::int32_t B;       // cell index of the other side, above A
-  std::uint8_t FaceOfA; // local face index in A
-  std::uint8_t FaceOfB; // local face index in B
-  std::int8_t Sign;     // +1 when the Newell normal of A's vertex order points out of A
-};
-
-/// A polyhedron's face and edge lists, in local vertex indices; faces consistently oriented.
-struct PolyShape
-{
-  std::vector<int> FaceOffsets;
-  std::vector<int> FaceVertices;
-  std::vector<int> Edges;
-  std::vector<vtkIdType> Stream; // the face stream as the grid gives it (PolyhedronFaceStream)
-};
-
-/**
- * The face stream of polyhedron `cellId` in VTK's legacy layout -- the number of faces, then
- * for each face its number of points and its point ids -- read only inside the grid's face
- * arrays, from either form VTK has kept them in (one id array before VTK 9.4, two cell
- * arrays since).  False, with an empty stream, when the cell has no stream or its stream
- * runs out of the arrays.
- */
-bool PolyhedronFaceStream(
-  vtkUnstructuredGrid* grid, vtkIdType cellId, std::vector<vtkIdType>& stream);
-
-/// Why a cell cannot be sorted (None: it can), in the order the checks are made.
-enum class CellDefect
-{
-  None,
-  NotLinear3D, // not a linear 3-D cell (2-D cells, lines, vertices, higher-order cells)
-  BadIds,      // point ids out of range, or the wrong number of them
-  BadFaces,    // a polyhedron whose faces are not a closed, orientable surface of its points
-  TooLarge,    // a polyhedron of more than 254 faces or with a face of more than 255 vertices
-  NonFinite,   // a NaN or infinite coordinate
-  OutOfRange,  // coordinates beyond 1e100, or a cell smaller than 1e-100 across
-  ZeroVolume,  // repeated points, all points coplanar
-  NonConvex,   // faces that fold over: a bow-tie face, a twisted cell
-  Count
-};
-
-/// "2 with NaN or infinite coordinates, 1 of zero volume": counts (by CellDefect) in words.
-NNSVOLUMESORTING_EXPORT std::string DescribeDefects(
-  const vtkIdType counts[static_cast<int>(CellDefect::Count)]);
-
-/**
- * The check of one cell that decides whether the sort (and so the renderer) takes it: the
- * ids before any point is read through them, the polyhedron's faces, then the geometry:
- * the cell is split into fan tetrahedra (cell centroid, face centroid, face edge), which all
- * have the same orientation for a convex cell.  Shared by the sort and the renderer, so that
- * both leave out the same cells.
- */
-class NNSVOLUMESORTING_EXPORT CellChecker
-{
-public:
-  explicit CellChecker(vtkDataSet* input);
-  /// The checks in order; without geometry, only those before the points are read (the ids,
-  /// the polyhedron's faces), for a cell whose geometry was checked already.
-  CellDefect Check(vtkIdType cellId, bool geometry = true);
-
-  // After Check: the cell's shape (nullptr for a polyhedron, whose faces are in Poly), its
-  // point ids, and (when it passed) the largest face non-planarity over the cell's size.
-  const CellShape* Shape = nullptr;
-  vtkIdType NumberOfPoints = 0;
-  const vtkIdType* PointIds = nullptr;
-  PolyShape Poly;
-  double Warp = 0;
-
-private:
-  vtkDataSet* Input;
-  vtkUnstructuredGrid* Grid;
-  vtkIdType NumberOfInputPoints;
-  vtkNew<vtkIdList> IdList;
-  std::vector<std::array<double, 3>> Points;
-};
-
-/**
- * The tetrahedra a cell is drawn as (vtkNNSCellTetrahedra) and, where it cannot be sorted
- * whole, sorted as: the star from its smallest-id vertex over the fans of the faces away
- * from it, each face fanned from its own smallest-id vertex, so that two cells sharing a face
- * split it along the same diagonal.  With anyApex (cells that are not convex) the apex is
- * the first vertex by id from which the pieces do not overlap (all turn the same way), the
- * smallest id when there is none.  `checker` must just have checked `cellId` with a result
- * of None or NonConvex (the ids are good); the tetrahedra are appended to `tetrahedra`.
- */
-NNSVOLUMESORTING_EXPORT void SplitCell(const CellChecker& checker, vtkDataSet* input,
-  vtkIdType cellId, std::vector<std::array<vtkIdType, 4>>& tetrahedra, bool anyApex);
-
-/// Cells with a face off its plane by more than this fraction of the cell's size are
-/// reported (their order may be approximate).
+/// Cells with a face off its plane by more than this fraction of the cell's size are still
+/// sorted whole (section "Non-planar Faces": delta grows with the deviation), but reported:
+/// their order may be approximate.
 constexpr double WarpLimit = 0.05;
 
+/**
+ * The sortable cells of a data set, as convex polyhedra: each cell's points, faces and
+ * edges, which faces it shares with which cell, and (after ComputePlanes) its face planes.
+ * Cells are numbered along a space-filling curve (InputId() gives a cell's input id).
+ */
 class ConvexCells
 {
 public:
@@ -218,6 +68,7 @@ public:
   /**
    * The outward normal (not normalised) and the centroid of shared face s, from the
    * points `model` (3 doubles per input point).  Returns false for a face of no area.
+   * (vtkNNSFacePlanes.cxx)
    */
   bool SharedFaceNormal(
     const SharedFace& s, const double* model, double normal[3], double centroid[3]) const;
@@ -225,7 +76,7 @@ public:
   /**
    * Compute the outward face planes of the cells that need them: every cell when
    * allCells, else the cells on a boundary (a face no other cell shares).  deltaFloor is
-   * the least tolerance, as a fraction of each cell's diameter.
+   * the least tolerance, as a fraction of each cell's diameter.  (vtkNNSFacePlanes.cxx)
    */
   void ComputePlanes(vtkDataSet* input, bool allCells, double deltaFloor);
 
@@ -290,6 +141,7 @@ public:
   /// centroid), a face of no area.  Made by ComputePlanes().
   const std::vector<std::array<float, 4>>& GetSharedPlanes() const { return this->SharedPlanes; }
   /// Do cells a and b have a shared face (one oriented, in GetSharedFaces())?
+  /// (vtkNNSSharedFaces.cxx)
   bool AreFaceNeighbours(std::int32_t a, std::int32_t b) const;
   /// The pairs of cells with a face in common that could not be oriented (no area, or both
   /// cells on one side of it: a cell folded over its neighbour): their relation is left to
@@ -324,23 +176,31 @@ public:
 
   /// The mean of cell c's points, from the model points (3 doubles a point).
   void Centre(const double* model, vtkIdType c, double centre[3]) const;
+  /// The mean of cell c's points, read from the input.
+  void Centre(vtkDataSet* input, vtkIdType c, double centre[3]) const;
 
   /// Bytes held, for the memory benchmark.
   size_t GetMemorySize() const;
 
 private:
-  /// Renumber the cells along a space-filling curve through their centres, so that cells
-  /// near each other in space are near each other in memory: the exact sort's walks go
-  /// from cell to neighbouring cell, and meshes often come numbered in no spatial order
-  /// (gmsh's are close to random).  The order then leaves cell indices at InputId().
+  /// Cell cellId, not convex, as the tetrahedra of its SplitCell that have a volume (the
+  /// checker has just checked it); false when none has.
+  bool AddTetrahedra(const CellChecker& checker, vtkDataSet* input, vtkIdType cellId,
+    std::vector<std::array<vtkIdType, 4>>& tetrahedra);
+  /// Renumber the cells in their SpatialOrder (vtkNNSSpatialOrder.h), so that cells near
+  /// each other in space are near each other in memory.  The order then leaves cell indices
+  /// at InputId().
   void OrderSpatially(vtkDataSet* input);
-  /// The mean of cell c's points.
-  void Centre(vtkDataSet* input, vtkIdType c, double centre[3]) const;
-  /// A shared face's Sign: +1 when the Newell normal of A's vertex order points out of A
-  /// (A's centre behind the face's plane, B's in front), -1 the other way, 0 when the plane
-  /// does not separate the two centres (a cell folded over the other) or has no area.
-  std::int8_t OrientFace(vtkDataSet* input, const SharedFace& face) const;
+
+  // The shared faces (vtkNNSSharedFaces.cxx): matched by their vertex ids, oriented, and
+  // the boundary faces marked.
   void FindSharedFaces(vtkDataSet* input);
+  /// Each pair of cells on one face into SharedFaces (not yet oriented); the faces of one
+  /// cell, or of cells that do not pair, marked in Boundary.
+  void MatchFaces();
+  /// Orient SharedFaces; returns those that order their two cells.  The pairs of the others
+  /// go to FoldedPairs, and their faces to Boundary unless another cell orders them.
+  std::vector<SharedFace> OrientSharedFaces(vtkDataSet* input);
   /// Quadrilaterals that the cells on their two sides split into triangles along different
   /// diagonals (vtkDataSetTriangleFilter does this to neighbouring hexahedra): their
   /// triangles stop being boundary faces, and each cell of one side is ordered against each
@@ -379,66 +239,6 @@ private:
   vtkIdType NumberOfSplitQuadrilaterals = 0;
   double LargestWarp = 0;
 };
-
-/**
- * Scratch space for n elements of a cell (its points, a face's vertices, a projected
- * outline): on the stack up to N, on the heap beyond, so that a cell of any size fits and
- * the common small cell costs no allocation.
- */
-template <typename T, int N>
-class ScratchArray
-{
-public:
-  explicit ScratchArray(int n)
-  {
-    if (n > N)
-    {
-      this->Heap.resize(n);
-      this->Data = this->Heap.data();
-    }
-  }
-  ScratchArray(const ScratchArray&) = delete;
-  ScratchArray& operator=(const ScratchArray&) = delete;
-  T* data() { return this->Data; }
-  T& operator[](int i) { return this->Data[i]; }
-
-private:
-  T Stack[N];
-  std::vector<T> Heap;
-  T* Data = this->Stack;
-};
-
-/**
- * For records sorted by their edge (members Low and High, the edge's two point ids) first:
- * visit(a, b) for each two records a < b (indices) on one edge -- the faces around it.
- */
-template <typename Record, typename Visit>
-void ForEachPairOnAnEdge(const std::vector<Record>& records, Visit&& visit)
-{
-  for (size_t i = 0; i < records.size();)
-  {
-    size_t j = i + 1;
-    while (
-      j < records.size() && records[j].Low == records[i].Low && records[j].High == records[i].High)
-    {
-      ++j;
-    }
-    for (size_t a = i; a < j; ++a)
-    {
-      for (size_t b = a + 1; b < j; ++b)
-      {
-        visit(a, b);
-      }
-    }
-    i = j;
-  }
-}
-
-/**
- * Newell's method (section "Non-planar Faces"): the area-weighted normal of the polygon of
- * n points (not normalised), and its centroid.
- */
-void NewellNormal(const double (*points)[3], int n, double normal[3], double centroid[3]);
 
 }
 

@@ -12,7 +12,7 @@
 #define NNSSortedPieces_h
 
 #include "NNSRayOracle.h"
-#include "vtkNNSConvexCells.h"
+#include "vtkNNSCellChecks.h" // For CellChecker, SplitCell
 #include "vtkNNSVisibilitySort.h"
 
 #include "vtkIdList.h"

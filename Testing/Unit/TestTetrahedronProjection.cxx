@@ -3,7 +3,7 @@
 // window: Shirley and Tuckman's class 1 and class 2, faces and edges seen edge-on, the cut at
 // the near plane, and the thick vertex's values.  Rendering's vtkNNSTetrahedronProjection.cxx
 // is compiled into this program (it is not exported).
-#include "vtkNNSConvexCells.h" // For Orientation
+#include "vtkNNSCellChecks.h" // For Orientation
 #include "vtkNNSTetrahedronProjection.h"
 
 #include <gtest/gtest.h>
