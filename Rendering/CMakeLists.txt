@@ -26,7 +26,12 @@ endforeach ()
 # both link.  Header-only ones are listed in private_headers alone.
 set(private_classes
   vtkNNSCellTetrahedra
-  vtkNNSTetrahedronProjection)
+  vtkNNSFanBuilder
+  vtkNNSOpacityTable
+  vtkNNSPreIntegrationTable
+  vtkNNSScalarColors
+  vtkNNSTetrahedronProjection
+  vtkNNSViewPoints)
 set(private_headers
   vtkNNSRayIntegral.h)
 
@@ -44,7 +49,8 @@ nnsvolume_add_private_objects(NNSVolumeRenderingPrivate
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonMath
-    VTK::RenderingCore)
+    VTK::RenderingCore
+    VTK::RenderingVolume)
 
 vtk_module_add_module(NNSVolume::Rendering
   CLASSES

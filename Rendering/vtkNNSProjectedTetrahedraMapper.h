@@ -160,6 +160,13 @@ public:
   vtkIdType GetNumberOfRenderedTetrahedra() const;
   vtkIdType GetNumberOfClippedTetrahedra() const;
 
+  /**
+   * Seconds the last split of the input's cells into tetrahedra took (0 before the first).
+   * The split is done when the input changes, not every render; each split is also logged
+   * at vtkLogger's TRACE verbosity.
+   */
+  double GetLastSplitTime() const;
+
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 

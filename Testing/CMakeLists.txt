@@ -8,12 +8,17 @@ add_executable(NNSVolumeUnitTests
   Unit/TestDeterminism.cxx
   Unit/TestExactSort.cxx
   Unit/TestExteriorSpace.cxx
+  Unit/TestFanBuilder.cxx
   Unit/TestGraphAlgorithms.cxx
+  Unit/TestOpacityTable.cxx
   Unit/TestOracle.cxx
   Unit/TestPairTests.cxx
+  Unit/TestPreIntegrationTable.cxx
   Unit/TestRayIntegral.cxx
   Unit/TestRoughSort.cxx
-  Unit/TestTetrahedronProjection.cxx)
+  Unit/TestScalarColors.cxx
+  Unit/TestTetrahedronProjection.cxx
+  Unit/TestViewPoints.cxx)
 # The private classes the tests reach come from the modules' object libraries (the same
 # objects the libraries are made of).
 target_link_libraries(NNSVolumeUnitTests

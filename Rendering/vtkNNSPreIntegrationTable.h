@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   vtkNNSPreIntegrationTable.h
+ * @brief  PRE_INTEGRATED_COLOR's node table: the colour and the opacity transfer functions'
+ * control points merged into one sorted table, with no OpenGL in it (private).
+ *
+ * Beyond Stein, Becker & Max (1994): the scalar, not the colour, is interpolated to where a
+ * pixel's ray enters and leaves a tetrahedron, and the fragment shader integrates the
+ * emission-absorption model of the paper's section "Volume Rendering" through the transfer
+ * functions themselves.  For piecewise-linear functions that is exact when the ray's segment
+ * is cut at every control point of either function: this table holds those points, sorted,
+ * each with the colour and the extinction there (5 doubles per node: scalar, R, G, B,
+ * extinction per world unit), two nodes at a scalar where a function jumps.  Functions that
+ * are not piecewise linear in RGB (a midpoint or sharpness other than 0.5 and 0, a colour
+ * space other than RGB, log scale) are sampled 32 times between their points.
+ *
+ * The shader reads the scalars in the table's units, (s - offset) / scale, so that the table
+ * spans [0, 1] in float; the point scalars are kept in the same units.  Not part of the
+ * public API.
+ */
+
+#ifndef vtkNNSPreIntegrationTable_h
+#define vtkNNSPreIntegrationTable_h
+
+#include "vtkType.h"
+
+#include <cstddef>
+#include <vector>
+
+class vtkColorTransferFunction;
+class vtkDataArray;
+class vtkPiecewiseFunction;
+class vtkVolumeProperty;
+
+namespace nnsvolume
+{
+
+class PreIntegrationTable
+{
+public:
+  /// The most nodes a table holds (4,096, with the two of a jump counted apart).
+  static constexpr int MaximumNodes = 4096;
+
+  /**
+   * Both functions' control points merged into one sorted table, 5 doubles per node (scalar,
+   * R, G, B, extinction = max(0, opacity) / unitDistance), the finite ends of `dataRange`
+   * added as points; where a function has two nodes at one scalar (a jump) or the functions'
+   * values differ just below and above a scalar, the node below comes first.
+   */
+  static std::vector<double> Merge(vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity,
+    double unitDistance, const double dataRange[2]);
+
+  /**
+   * The table of the property's first component's functions (a grey function as an RGB one)
+   * over the range of the finite `scalars` (component 0), and those scalars in the table's
+   * units (NaN where not finite).  Returns whether the node table differs from the last one.
+   */
+  bool Build(vtkDataArray* scalars, vtkVolumeProperty* property, double unitDistance);
+
+  std::size_t GetNumberOfNodes() const { return this->Nodes.size() / 5; }
+  /// 5 doubles per node: scalar, R, G, B, extinction per world unit.
+  const std::vector<double>& GetNodes() const { return this->Nodes; }
+  /// The nodes' scalars in the table's units, ascending.
+  const std::vector<double>& GetNodeScalars() const { return this->NodeScalars; }
+  /// The point scalars of the last Build in the table's units.
+  const std::vector<double>& GetScalars() const { return this->Scalars; }
+  /// The table's units: s is (s - offset) / scale in them.
+  double GetOffset() const { return this->Offset; }
+  double GetScale() const { return this->Scale; }
+
+  /**
+   * The nodes for the shader's uniform arrays of `capacity` nodes, in float: RGB and the
+   * extinction per unit of `lengthScale` (at most 1e30) four to a node, the scalars in the
+   * table's units four to a vec4, zeros past the last node.  Computed again only when the
+   * table or the scale changed since the last call.
+   */
+  void Pack(int capacity, double lengthScale);
+  const std::vector<float>& GetPackedValues() const { return this->PackedValues; }
+  const std::vector<float>& GetPackedScalars() const { return this->PackedScalars; }
+
+  /// Nodes the shader's arrays are made for: a power of two from 16 up, at least the nodes.
+  int GetCapacity() const;
+
+private:
+  std::vector<double> Nodes;
+  std::vector<double> NodeScalars;
+  std::vector<double> Scalars;
+  double Offset = 0, Scale = 1;
+  int Version = 0;
+
+  std::vector<float> PackedValues;
+  std::vector<float> PackedScalars;
+  int PackedVersion = -1;
+  double PackedLength = 0;
+};
+
+}
+
+#endif
