@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
+#include "vtkNNSCellChecks.h" // For ModelPoints
 #include "vtkNNSCellTetrahedra.h"
-#include "vtkNNSConvexCells.h" // ModelPoints
 #include "vtkNNSFanBuilder.h"
 #include "vtkNNSOpacityTable.h"
 #include "vtkNNSPreIntegrationTable.h"
