@@ -3,6 +3,7 @@
 set(private_classes
   vtkNNSBoundaryFaces
   vtkNNSBoundaryTree
+  vtkNNSCandidatePairs
   vtkNNSCellChecks
   vtkNNSCellDefect
   vtkNNSCellShape
@@ -11,16 +12,20 @@ set(private_classes
   vtkNNSCycleBreaking
   vtkNNSExteriorSpace
   vtkNNSFacePlanes
+  vtkNNSFaceRelations
+  vtkNNSListOrder
   vtkNNSNearestFirst
   vtkNNSOrderings
   vtkNNSPairTests
+  vtkNNSPairVerdicts
   vtkNNSPolyhedronFaces
+  vtkNNSRelationThenDepth
+  vtkNNSScreenBins
   vtkNNSScreenHulls
   vtkNNSScreenView
   vtkNNSSeparatingPlane
   vtkNNSSharedFaces
   vtkNNSSpatialOrder
-  vtkNNSRelationThenDepth
   vtkNNSTreeLeaves)
 
 set(private_sources)

@@ -21,15 +21,17 @@
  *   leaves become nodes of the relation too, each piece of plane between two regions an
  *   edge, and only what the leaves cannot order is compared.
  *
- * This header also includes the orderings' statistics and OrderByRelationThenDepth
- * (vtkNNSRelationThenDepth.h), for callers.  Not part of the public API, nor exported: the
- * unit tests link the sort's private objects (Testing/CMakeLists.txt).
+ * This header also includes RoughOrder and ListOrder (vtkNNSListOrder.h), the orderings'
+ * statistics and OrderByRelationThenDepth (vtkNNSRelationThenDepth.h), for callers.  Not part of
+ * the public API, nor exported: the unit tests link the sort's private objects
+ * (Testing/CMakeLists.txt).
  */
 
 #ifndef vtkNNSOrderings_h
 #define vtkNNSOrderings_h
 
 #include "vtkNNSConvexCells.h"
+#include "vtkNNSListOrder.h"
 #include "vtkNNSOrderingStatistics.h"
 #include "vtkNNSPairTests.h"
 #include "vtkNNSRelationThenDepth.h"
@@ -39,16 +41,6 @@
 namespace nnsvolume
 {
 class ExteriorSpace;
-
-/// Rough order: cell indices, rearmost Z farthest first (ties by index).
-void RoughOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order);
-
-/**
- * The paper's list algorithm, from the rough order in `order` (replaced by the result).
- * Needs planes and extents for every cell.
- */
-void ListOrder(const ConvexCells& cells, const ScreenView& view, std::vector<vtkIdType>& order,
-  OrderingStatistics& statistics);
 
 /**
  * The exact graph order, back to front.  Needs planes for the boundary cells; computes the
