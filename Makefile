@@ -1,6 +1,7 @@
 # NNSVolume: the README's commands.
 #
 #   make demo      renders the built-in dataset to a PNG and prints its path
+#   make bench     builds, runs the benchmarks and writes docs/benchmarks.md (BENCH_QUICK=1: quick)
 #   make test      builds and runs the whole test suite headless (under Xvfb)
 #   make build     installs missing Debian packages, configures and builds into build/
 #   make install   installs into /usr/local, or PREFIX=... (also on an existing build)
@@ -26,7 +27,7 @@ VTK91 := $(CURDIR)/$(BUILD_DIR)/vtk9.1
 VTK91_LIB := $(VTK91)/prefix/usr/lib/$(MULTIARCH)
 VTK91_ENV := LD_LIBRARY_PATH=$(VTK91_LIB)
 
-.PHONY: all deps fuzz-deps configure build demo test test-vtk91 test-sanitize test-fuzz install clean
+.PHONY: all deps fuzz-deps configure build demo bench test test-vtk91 test-sanitize test-fuzz install clean
 
 all: build
 
@@ -48,6 +49,9 @@ build: configure
 
 demo: build
 	@$(XVFB) $(BUILD_DIR)/bin/nnsvolume render -o $(DEMO_PNG)
+
+bench: build
+	$(XVFB) $(PYTHON) Testing/Benchmarks/run_benchmarks.py --build-dir $(BUILD_DIR) $(if $(filter 1,$(BENCH_QUICK)),--quick)
 
 test: build
 	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS)

@@ -5,12 +5,12 @@
 // vtkOpenGLProjectedTetrahedraMapper (vtkCellCenterDepthSort), on the same tetrahedralised
 // wavelets, transfer functions (an opacity ramp with a narrow peak: five control points) and
 // window, side by side in one run.  Prints a table of median frame seconds and the ratios to
-// the stock mapper.  Needs an X display (xvfb-run -a).
-//
-//   NNSVolumeBenchmarkRender [max-tetrahedra] [frames] [window-size] [min-tetrahedra]
+// the stock mapper.  Needs an X display (sh Module/with-xvfb.sh ...).  Run with --help for the
+// options.
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "NNSBenchmarkData.h"
+#include "NNSBenchmarkOptions.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -25,6 +25,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVersion.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -32,6 +33,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace
@@ -50,11 +53,21 @@ vtkRenderWindow* Window(int size)
   return window;
 }
 
-// Wall-clock seconds; with NNS_BENCHMARK_CPU set, the process's CPU seconds (all threads,
-// llvmpipe's included), which other programs on a shared machine disturb less.
-double Now()
+struct Settings
 {
-  if (std::getenv("NNS_BENCHMARK_CPU"))
+  double MaxCells = 1.0e6;
+  double MinCells = 0.0;
+  int Frames = 5;
+  int Window = 512;
+  bool CpuTime = false;
+  std::string WaveletDir;
+};
+
+// Wall-clock seconds; with --cpu-time, the process's CPU seconds (all threads, llvmpipe's
+// included), which other programs on a shared machine disturb less.
+double Now(bool cpuTime)
+{
+  if (cpuTime)
   {
     timespec t;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -64,7 +77,7 @@ double Now()
 }
 
 double MedianFrame(
-  vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, int frames, int size)
+  vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* grid, const Settings& settings)
 {
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(37, 0.1, 0.2, 0.8);
@@ -86,63 +99,111 @@ double MedianFrame(
   volume->SetProperty(property);
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
-  vtkRenderWindow* window = Window(size);
+  vtkRenderWindow* window = Window(settings.Window);
   window->GetRenderers()->RemoveAllItems();
   window->AddRenderer(renderer);
   renderer->ResetCamera();
   window->Render(); // warm-up: preparation, shaders
   std::vector<double> seconds;
-  for (int f = 0; f < frames; ++f)
+  for (int f = 0; f < settings.Frames; ++f)
   {
     renderer->GetActiveCamera()->Azimuth(23);
     renderer->GetActiveCamera()->Elevation(7);
     renderer->GetActiveCamera()->OrthogonalizeViewUp();
     renderer->ResetCameraClippingRange();
-    const double start = Now();
+    const double start = Now(settings.CpuTime);
     window->Render();
-    seconds.push_back(Now() - start);
+    seconds.push_back(Now(settings.CpuTime) - start);
   }
   window->RemoveRenderer(renderer);
   std::sort(seconds.begin(), seconds.end());
   return seconds[seconds.size() / 2];
 }
+
+// The "OpenGL renderer string" line of the window's capabilities (after a first render).
+std::string Renderer(vtkRenderWindow* window)
+{
+  window->Render();
+  const char* capabilities = window->ReportCapabilities();
+  std::istringstream lines(capabilities ? capabilities : "");
+  const std::string key = "OpenGL renderer string:";
+  for (std::string line; std::getline(lines, line);)
+  {
+    if (line.compare(0, key.size(), key) == 0)
+    {
+      const size_t start = line.find_first_not_of(' ', key.size());
+      return start == std::string::npos ? std::string() : line.substr(start);
+    }
+  }
+  return "unknown";
+}
+
+// One row: the stock mapper, then each of ours, on one wavelet.
+void TimeRow(vtkUnstructuredGrid* grid, const Settings& settings)
+{
+  vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
+  const double reference = MedianFrame(stock, grid, settings);
+  std::printf("| %lld | %.4f |", static_cast<long long>(grid->GetNumberOfCells()), reference);
+  for (int method : { vtkNNSProjectedTetrahedraMapper::WILLIAMS_MAX_COLOR,
+         vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR,
+         vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR })
+  {
+    vtkNew<vtkNNSProjectedTetrahedraMapper> nns;
+    nns->SetColorMethod(method);
+    const double ours = MedianFrame(nns, grid, settings);
+    std::printf(" %.4f | %.2f |", ours, ours / reference);
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
 }
 
 int main(int argc, char* argv[])
 {
-  const double maxCells = argc > 1 ? std::atof(argv[1]) : 1.0e6;
-  const int frames = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
-  const int size = argc > 3 ? std::max(64, std::atoi(argv[3])) : 512;
-  const double minCells = argc > 4 ? std::atof(argv[4]) : 0.0;
+  Settings settings;
+  nnsbenchmark::Options options("NNSVolumeBenchmarkRender",
+    "Median frame seconds (sort and render, the camera turning every frame) of\n"
+    "vtkNNSProjectedTetrahedraMapper's colour methods against VTK's stock\n"
+    "vtkOpenGLProjectedTetrahedraMapper on tetrahedralised wavelets.  Needs an X display.");
+  options.Double("--max-cells", &settings.MaxCells, "N", "wavelets up to N tetrahedra");
+  options.Double("--min-cells", &settings.MinCells, "N", "wavelets from N tetrahedra on");
+  options.Int("--frames", &settings.Frames, "N", "frames timed per mapper, after a warm-up");
+  options.Int("--window", &settings.Window, "PIXELS", "the square window's width");
+  options.Flag("--cpu-time", &settings.CpuTime,
+    "time the process's CPU seconds (all threads) instead of wall-clock seconds");
+  options.String("--wavelet-dir", &settings.WaveletDir, "DIR",
+    "read the wavelets that NNSVolumeBenchmarkWavelets wrote there instead of making them");
+  int status = 0;
+  if (!options.Parse(argc, argv, status))
+  {
+    return status;
+  }
+  settings.Frames = std::max(1, settings.Frames);
+  settings.Window = std::max(64, settings.Window);
+  std::printf("VTK version: %s\n", vtkVersion::GetVTKVersion());
+  std::printf("OpenGL renderer: %s\n", Renderer(Window(settings.Window)).c_str());
+  std::printf("Clock: %s\n\n",
+    settings.CpuTime ? "CPU seconds per frame, all threads" : "wall-clock seconds per frame");
   std::printf("| tetrahedra | stock s | default s | ratio | per-fragment s | ratio | "
               "pre-integrated s | ratio |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (int m : { 13, 22, 29, 40, 46, 58 })
+  for (int m : nnsbenchmark::RenderWaveletSizes)
   {
-    if (5.0 * m * m * m > maxCells * 1.01)
+    const long long cells = nnsbenchmark::WaveletCells(m);
+    if (cells > settings.MaxCells * 1.01)
     {
       break;
     }
-    if (5.0 * m * m * m < minCells * 0.99)
+    if (cells < settings.MinCells * 0.99)
     {
       continue;
     }
-    auto grid = nnsbenchmark::MakeWavelet(m);
-    const long long cells = grid->GetNumberOfCells();
-    vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
-    const double reference = MedianFrame(stock, grid, frames, size);
-    std::printf("| %lld | %.4f |", cells, reference);
-    for (int method : { vtkNNSProjectedTetrahedraMapper::WILLIAMS_MAX_COLOR,
-           vtkNNSProjectedTetrahedraMapper::PER_FRAGMENT_COLOR,
-           vtkNNSProjectedTetrahedraMapper::PRE_INTEGRATED_COLOR })
+    auto grid = nnsbenchmark::LoadWavelet(settings.WaveletDir, m);
+    if (!grid)
     {
-      vtkNew<vtkNNSProjectedTetrahedraMapper> nns;
-      nns->SetColorMethod(method);
-      const double ours = MedianFrame(nns, grid, frames, size);
-      std::printf(" %.4f | %.2f |", ours, ours / reference);
+      return 1;
     }
-    std::printf("\n");
-    std::fflush(stdout);
+    TimeRow(grid, settings);
   }
   return 0;
 }

@@ -5,11 +5,11 @@
 // memory over its first two frames minus the resident memory before it was made), in bytes
 // per cell.
 // Each sort runs in its own forked process, so one sort's freed memory cannot hide another's.
-//
-//   NNSVolumeBenchmarkSortMemory [wavelet size m: 5 m^3 cells, default 58 = 975,560 cells]
+// Run with --help for the options.
 #include "vtkNNSVisibilitySort.h"
 
 #include "NNSBenchmarkData.h"
+#include "NNSBenchmarkOptions.h"
 
 #include "vtkCamera.h"
 #include "vtkCellCenterDepthSort.h"
@@ -118,65 +118,95 @@ Figures Measure(int method, vtkUnstructuredGrid* grid)
   }
   return figures;
 }
+
+// One sort measured in a child process; false where the child failed.
+bool MeasureInChild(int method, vtkUnstructuredGrid* grid, Figures& figures)
+{
+  int channel[2];
+  if (pipe(channel) != 0)
+  {
+    std::perror("pipe");
+    return false;
+  }
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    close(channel[0]);
+    const Figures measured = Measure(method, grid);
+    const ssize_t written = write(channel[1], &measured, sizeof(measured));
+    _exit(written == sizeof(measured) ? 0 : 1);
+  }
+  close(channel[1]);
+  const ssize_t got = read(channel[0], &figures, sizeof(figures));
+  close(channel[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return got == sizeof(figures) && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
 }
 
 int main(int argc, char* argv[])
 {
-  const int m = argc > 1 ? std::max(2, std::atoi(argv[1])) : 58;
-  auto grid = nnsbenchmark::MakeWavelet(m);
+  int m = nnsbenchmark::MemoryWaveletSize;
+  std::string waveletDir;
+  nnsbenchmark::Options options("NNSVolumeBenchmarkSortMemory",
+    "The memory vtkNNSVisibilitySort (ROUGH, EXACT) and vtkCellCenterDepthSort keep between\n"
+    "frames and need at their peak, in bytes per cell, on a tetrahedralised wavelet.");
+  options.Int("--size", &m, "M", "the wavelet's size: 5 M^3 tetrahedra (58: 975,560)");
+  options.String("--wavelet-dir", &waveletDir, "DIR",
+    "read the wavelet that NNSVolumeBenchmarkWavelets wrote there instead of making it");
+  int status = 0;
+  if (!options.Parse(argc, argv, status))
+  {
+    return status;
+  }
+  auto grid = nnsbenchmark::LoadWavelet(waveletDir, std::max(2, m));
+  if (!grid)
+  {
+    return 1;
+  }
   const double cells = static_cast<double>(grid->GetNumberOfCells());
   // Touch every page of the grid before forking, so no sort is charged for reading it in.
   grid->GetBounds();
 
   std::printf("%lld tetrahedra (wavelet %d^3)\n\n", static_cast<long long>(cells), m);
-  std::printf("| sort | kept between frames, B/cell | peak extra, B/cell | "
-              "GetMemorySize, B/cell |\n");
-  std::printf("|---|---:|---:|---:|\n");
+  std::printf("| sort | kept between frames, B/cell | kept / centre | peak extra, B/cell | "
+              "peak / centre | GetMemorySize, B/cell |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|\n");
   const int methods[] = { -1, vtkNNSVisibilitySort::ROUGH, vtkNNSVisibilitySort::EXACT };
+  Figures centre{ 0, 0, -1, 0 };
+  int failed = 0;
   for (int method : methods)
   {
-    int channel[2];
-    if (pipe(channel) != 0)
-    {
-      std::perror("pipe");
-      return 1;
-    }
-    const pid_t child = fork();
-    if (child == 0)
-    {
-      close(channel[0]);
-      const Figures figures = Measure(method, grid);
-      const ssize_t written = write(channel[1], &figures, sizeof(figures));
-      _exit(written == sizeof(figures) ? 0 : 1);
-    }
-    close(channel[1]);
-    Figures figures{};
-    const ssize_t got = read(channel[0], &figures, sizeof(figures));
-    close(channel[0]);
-    int status = 0;
-    waitpid(child, &status, 0);
     const char* name = method < 0             ? "vtkCellCenterDepthSort"
       : method == vtkNNSVisibilitySort::ROUGH ? "vtkNNSVisibilitySort ROUGH"
                                               : "vtkNNSVisibilitySort EXACT";
-    if (got != sizeof(figures) || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    Figures figures{};
+    if (!MeasureInChild(method, grid, figures))
     {
-      std::printf("| %s | failed | failed | failed |\n", name);
+      std::printf("| %s | failed | | failed | | failed |\n", name);
+      ++failed;
       continue;
+    }
+    if (method < 0)
+    {
+      centre = figures;
     }
     if (figures.Cells != static_cast<long long>(cells))
     {
       std::fprintf(stderr, "%s returned %lld of %.0f cells\n", name, figures.Cells, cells);
     }
+    std::printf("| %s | %.1f | %.2f | %.1f | %.2f |", name, figures.Kept / cells,
+      figures.Kept / centre.Kept, figures.Peak / cells, figures.Peak / centre.Peak);
     if (figures.Reported < 0)
     {
-      std::printf("| %s | %.1f | %.1f | — |\n", name, figures.Kept / cells, figures.Peak / cells);
+      std::printf(" — |\n");
     }
     else
     {
-      std::printf("| %s | %.1f | %.1f | %.1f |\n", name, figures.Kept / cells, figures.Peak / cells,
-        figures.Reported / cells);
+      std::printf(" %.1f |\n", figures.Reported / cells);
     }
     std::fflush(stdout);
   }
-  return 0;
+  return failed ? 1 : 0;
 }

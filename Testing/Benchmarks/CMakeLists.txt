@@ -1,15 +1,20 @@
-# Benchmark programs: they print tables and are run by hand (see README), never by ctest.
+# Benchmark programs: they print tables and are run by `make bench`
+# (Testing/Benchmarks/run_benchmarks.py, see docs/benchmarks.md) or by hand, never by ctest.
+# Each takes named options; --help lists them.
+set(nnsvolume_benchmark_vtk_modules
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonSystem
+  VTK::FiltersGeneral
+  VTK::ImagingCore
+  VTK::IOXML
+  VTK::RenderingCore)
+
 add_executable(NNSVolumeBenchmarkSort BenchmarkSort.cxx)
 target_link_libraries(NNSVolumeBenchmarkSort
   PRIVATE
     NNSVolume::Sorting
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonSystem
-    VTK::FiltersGeneral
-    VTK::ImagingCore
-    VTK::IOXML
-    VTK::RenderingCore)
+    ${nnsvolume_benchmark_vtk_modules})
 target_compile_definitions(NNSVolumeBenchmarkSort
   PRIVATE NNSVOLUME_TEST_DATA="${PROJECT_SOURCE_DIR}/Testing/Data")
 
@@ -17,12 +22,7 @@ add_executable(NNSVolumeBenchmarkRender BenchmarkRender.cxx)
 target_link_libraries(NNSVolumeBenchmarkRender
   PRIVATE
     NNSVolume::Rendering
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonSystem
-    VTK::FiltersGeneral
-    VTK::ImagingCore
-    VTK::RenderingCore
+    ${nnsvolume_benchmark_vtk_modules}
     VTK::RenderingOpenGL2
     VTK::RenderingVolume
     VTK::RenderingVolumeOpenGL2)
@@ -33,8 +33,10 @@ add_executable(NNSVolumeBenchmarkSortMemory BenchmarkSortMemory.cxx)
 target_link_libraries(NNSVolumeBenchmarkSortMemory
   PRIVATE
     NNSVolume::Sorting
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::FiltersGeneral
-    VTK::ImagingCore
-    VTK::RenderingCore)
+    ${nnsvolume_benchmark_vtk_modules})
+
+# Writes the wavelets above as .vtu files once, for --wavelet-dir.
+add_executable(NNSVolumeBenchmarkWavelets BenchmarkWavelets.cxx)
+target_link_libraries(NNSVolumeBenchmarkWavelets
+  PRIVATE
+    ${nnsvolume_benchmark_vtk_modules})
