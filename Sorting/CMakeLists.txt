@@ -10,12 +10,14 @@ set(private_classes
   vtkNNSConvexCells
   vtkNNSConvexPolygon
   vtkNNSCycleBreaking
+  vtkNNSExteriorCycles
+  vtkNNSExteriorGraphOrder
   vtkNNSExteriorSpace
   vtkNNSFacePlanes
   vtkNNSFaceRelations
+  vtkNNSGraphOrder
   vtkNNSListOrder
   vtkNNSNearestFirst
-  vtkNNSOrderings
   vtkNNSPairTests
   vtkNNSPairVerdicts
   vtkNNSPolyhedronFaces
@@ -39,6 +41,7 @@ list(APPEND private_headers
   vtkNNSComponentWalker.h
   vtkNNSCompressedRows.h
   vtkNNSOrderingStatistics.h
+  vtkNNSOrderings.h
   vtkNNSPhaseTimer.h
   vtkNNSScreenDepth.h)
 
