@@ -30,6 +30,7 @@ set(private_classes
   vtkNNSOpacityTable
   vtkNNSPreIntegrationTable
   vtkNNSScalarColors
+  vtkNNSSegmentTable
   vtkNNSTetrahedronProjection
   vtkNNSViewPoints)
 set(private_headers

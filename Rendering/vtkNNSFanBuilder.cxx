@@ -13,7 +13,7 @@ std::vector<VertexAttribute> FanBuilder::Attributes(const VertexLayout& layout)
   if (layout.PreIntegrated)
   {
     return { { "vertexClip", 0, 4 }, { "vertexFrontEye", 4, 3 }, { "vertexBackEye", 7, 3 },
-      { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 3 } };
+      { "vertexInverseW", 10, 2 }, { "vertexScalars", 12, 2 } };
   }
   if (layout.PerFragment)
   {
@@ -42,7 +42,7 @@ void FanBuilder::Clear()
 //------------------------------------------------------------------------------
 // One vertex of a tetrahedron's fan: a thin vertex (front = back) or the thick one.
 void FanBuilder::AppendVertex(const ProjectedCorner& front, const ProjectedCorner& back,
-  const double color[3], const double opacity[3], int walk)
+  const double color[3], const double opacity[3])
 {
   const VertexLayout& layout = this->Settings.Layout;
   const size_t base = this->Vertices.size();
@@ -59,7 +59,7 @@ void FanBuilder::AppendVertex(const ProjectedCorner& front, const ProjectedCorne
   v[3] = 1.0f;
   if (layout.PerFragment)
   {
-    this->AppendPerFragment(v, front, back, walk);
+    this->AppendPerFragment(v, front, back);
     return;
   }
   for (int k = 0; k < 3; ++k)
@@ -72,7 +72,7 @@ void FanBuilder::AppendVertex(const ProjectedCorner& front, const ProjectedCorne
 //------------------------------------------------------------------------------
 // The per-fragment methods' attributes of vertex v past its position.
 void FanBuilder::AppendPerFragment(
-  float* v, const ProjectedCorner& front, const ProjectedCorner& back, int walk) const
+  float* v, const ProjectedCorner& front, const ProjectedCorner& back) const
 {
   const VertexLayout& layout = this->Settings.Layout;
   // In units of the longest edge (LengthScale): eye coordinates over it, extinctions times
@@ -81,7 +81,7 @@ void FanBuilder::AppendPerFragment(
   const double wf = layout.LengthScale / front.Clip[3], wb = layout.LengthScale / back.Clip[3];
   if (layout.PreIntegrated)
   {
-    // No colours: the front and back points, 1 / w, the scalars and the start piece.
+    // No colours: the front and back points, 1 / w and the scalars.
     for (int k = 0; k < 3; ++k)
     {
       v[4 + k] = static_cast<float>(front.Eye[k] / layout.LengthScale * wf);
@@ -91,7 +91,6 @@ void FanBuilder::AppendPerFragment(
     v[11] = static_cast<float>(wb);
     v[12] = static_cast<float>(front.Scalar * wf);
     v[13] = static_cast<float>(back.Scalar * wb);
-    v[14] = static_cast<float>(walk);
     return;
   }
   for (int k = 0; k < 3; ++k)
@@ -110,7 +109,7 @@ void FanBuilder::AppendPerFragment(
 //------------------------------------------------------------------------------
 // One tetrahedron in front of the near plane: the fan of Shirley and Tuckman's triangles
 // around the thick vertex, appended to the vertex and index lists.
-void FanBuilder::AppendFan(const ProjectedCorner* const c[4], bool constantTau, int walk)
+void FanBuilder::AppendFan(const ProjectedCorner* const c[4], bool constantTau)
 {
   const FanSettings& fan = this->Settings;
   const TetrahedronProjection projection = ProjectTetrahedron(c);
@@ -122,13 +121,13 @@ void FanBuilder::AppendFan(const ProjectedCorner* const c[4], bool constantTau, 
   ThickVertexValues(
     projection, fan.Thick, fan.LinearOpacity, constantTau, thickColor, thickOpacity);
   const auto base = static_cast<unsigned int>(this->Vertices.size() / fan.Layout.Stride());
-  this->AppendVertex(projection.Front, projection.Back, thickColor, thickOpacity, walk);
+  this->AppendVertex(projection.Front, projection.Back, thickColor, thickOpacity);
   for (int i = 0; i < projection.ThinCount; ++i)
   {
     const ProjectedCorner& v = *c[projection.Thin[i]];
     const double opacity[3] = { fan.LinearOpacity ? 0.0 : v.Tau, 0.0,
       !fan.LinearOpacity && constantTau ? 1.0 : 0.0 };
-    this->AppendVertex(v, v, v.Color, opacity, walk);
+    this->AppendVertex(v, v, v.Color, opacity);
   }
   for (int i = 0; i < projection.ThinCount; ++i)
   {
@@ -161,27 +160,18 @@ void FanBuilder::AppendTetrahedron(vtkIdType cell, const std::array<vtkIdType, 4
     k.Scalar = preIntegrated ? in.Scalars[p] : 0.0;
     c[i] = &k;
   }
-  int walk = 0;
-  if (preIntegrated)
+  if (preIntegrated &&
+    !(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) && std::isfinite(c[2]->Scalar) &&
+      std::isfinite(c[3]->Scalar)))
   {
-    if (!(std::isfinite(c[0]->Scalar) && std::isfinite(c[1]->Scalar) &&
-          std::isfinite(c[2]->Scalar) && std::isfinite(c[3]->Scalar)))
-    {
-      return; // no scalar to integrate through
-    }
-    // 2 + the piece of the node table holding the lowest scalar: the shader walks from there.
-    const double low =
-      std::min(std::min(c[0]->Scalar, c[1]->Scalar), std::min(c[2]->Scalar, c[3]->Scalar));
-    const std::vector<double>& nodes = *in.NodeScalars;
-    walk =
-      2 + static_cast<int>(std::upper_bound(nodes.begin(), nodes.end(), low) - nodes.begin()) - 1;
+    return; // no scalar to integrate through
   }
   const bool constantTau =
     c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
   const int inside = ClipToNearPlane(c, this->Settings.Parallel, this->CutCorners, this->CutPieces);
   if (inside == 4)
   {
-    this->AppendFan(c, constantTau, walk);
+    this->AppendFan(c, constantTau);
     return;
   }
   this->Clipped += inside > 0 ? 1 : 0;
@@ -189,7 +179,7 @@ void FanBuilder::AppendTetrahedron(vtkIdType cell, const std::array<vtkIdType, 4
   {
     const ProjectedCorner* piece[4] = { &this->CutCorners[p[0]], &this->CutCorners[p[1]],
       &this->CutCorners[p[2]], &this->CutCorners[p[3]] };
-    this->AppendFan(piece, constantTau, walk);
+    this->AppendFan(piece, constantTau);
   }
 }
 

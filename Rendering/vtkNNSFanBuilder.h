@@ -14,8 +14,8 @@
  * A vertex holds `Stride` floats, its position in normalised device coordinates with w = 1
  * first, then the colour method's attributes (Attributes()): the thick vertex's colour and
  * opacity terms for the paper's methods; the front and back colours, extinctions, eye points
- * and 1 / w for PER_FRAGMENT_COLOR; the front and back eye points, 1 / w, scalars and the
- * node table's start piece for PRE_INTEGRATED_COLOR.  Not part of the public API.
+ * and 1 / w for PER_FRAGMENT_COLOR; the front and back eye points, 1 / w and scalars for
+ * PRE_INTEGRATED_COLOR.  Not part of the public API.
  */
 
 #ifndef vtkNNSFanBuilder_h
@@ -37,8 +37,8 @@ struct VertexLayout
   bool PreIntegrated = false; ///< PRE_INTEGRATED_COLOR
   double LengthScale = 1;     ///< the grid's longest edge: per-fragment lengths in its units
 
-  /// Floats per vertex: 10 for the paper's methods, 20 per fragment, 15 pre-integrated.
-  int Stride() const { return this->PreIntegrated ? 15 : (this->PerFragment ? 20 : 10); }
+  /// Floats per vertex: 10 for the paper's methods, 20 per fragment, 14 pre-integrated.
+  int Stride() const { return this->PreIntegrated ? 14 : (this->PerFragment ? 20 : 10); }
 };
 
 /// One attribute of the vertices: the shader's name, its first float and its floats.
@@ -65,10 +65,8 @@ struct FanInputs
   const double* ClipPoints = nullptr; ///< 4 per point
   const float* Colors = nullptr;      ///< RGBA per point or cell (ScalarColors)
   const double* Tau = nullptr;        ///< extinction per point or cell
-  /// PRE_INTEGRATED_COLOR: the point scalars and the node scalars, ascending, in the node
-  /// table's units (PreIntegrationTable).
+  /// PRE_INTEGRATED_COLOR: the point scalars in the node table's units (PreIntegrationTable).
   const double* Scalars = nullptr;
-  const std::vector<double>* NodeScalars = nullptr;
 };
 
 class FanBuilder
@@ -104,11 +102,10 @@ public:
   vtkIdType GetNumberOfClipped() const { return this->Clipped; }
 
 private:
-  void AppendFan(const ProjectedCorner* const c[4], bool constantTau, int walk);
+  void AppendFan(const ProjectedCorner* const c[4], bool constantTau);
   void AppendVertex(const ProjectedCorner& front, const ProjectedCorner& back,
-    const double color[3], const double opacity[3], int walk);
-  void AppendPerFragment(
-    float* v, const ProjectedCorner& front, const ProjectedCorner& back, int walk) const;
+    const double color[3], const double opacity[3]);
+  void AppendPerFragment(float* v, const ProjectedCorner& front, const ProjectedCorner& back) const;
 
   FanSettings Settings;
   FanInputs Inputs;

@@ -199,43 +199,7 @@ bool PreIntegrationTable::Build(
   {
     this->NodeScalars[k] = (this->Nodes[5 * k] - this->Offset) / this->Scale;
   }
-  ++this->Version;
   return changed;
-}
-
-//------------------------------------------------------------------------------
-void PreIntegrationTable::Pack(int capacity, double lengthScale)
-{
-  if (this->PackedVersion == this->Version && this->PackedLength == lengthScale)
-  {
-    return;
-  }
-  const int count = static_cast<int>(this->GetNumberOfNodes());
-  this->PackedValues.assign(4 * static_cast<size_t>(capacity), 0.0f);
-  this->PackedScalars.assign(static_cast<size_t>(capacity), 0.0f);
-  for (int k = 0; k < count; ++k)
-  {
-    const double* node = this->Nodes.data() + 5 * k;
-    this->PackedScalars[k] = static_cast<float>((node[0] - this->Offset) / this->Scale);
-    for (int c = 0; c < 3; ++c)
-    {
-      this->PackedValues[4 * k + c] = static_cast<float>(node[1 + c]);
-    }
-    this->PackedValues[4 * k + 3] = static_cast<float>(std::min(node[4] * lengthScale, 1e30));
-  }
-  this->PackedVersion = this->Version;
-  this->PackedLength = lengthScale;
-}
-
-//------------------------------------------------------------------------------
-int PreIntegrationTable::GetCapacity() const
-{
-  int capacity = 16;
-  while (capacity < static_cast<int>(this->Nodes.size() / 5))
-  {
-    capacity *= 2;
-  }
-  return capacity;
 }
 
 }

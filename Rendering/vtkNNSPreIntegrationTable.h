@@ -14,9 +14,10 @@
  * are not piecewise linear in RGB (a midpoint or sharpness other than 0.5 and 0, a colour
  * space other than RGB, log scale) are sampled 32 times between their points.
  *
- * The shader reads the scalars in the table's units, (s - offset) / scale, so that the table
- * spans [0, 1] in float; the point scalars are kept in the same units.  Not part of the
- * public API.
+ * The scalars are kept in the table's units, (s - offset) / scale, so that the table spans
+ * [0, 1]; the point scalars are given in the same units, which the shader reads in float.
+ * The tables the shader looks segments up in are built from these nodes (SegmentTable).
+ * Not part of the public API.
  */
 
 #ifndef vtkNNSPreIntegrationTable_h
@@ -38,8 +39,8 @@ namespace nnsvolume
 class PreIntegrationTable
 {
 public:
-  /// The most nodes a table holds (4,096, with the two of a jump counted apart).
-  static constexpr int MaximumNodes = 4096;
+  /// The most nodes a table holds (65,536, with the two of a jump counted apart).
+  static constexpr int MaximumNodes = 65536;
 
   /**
    * Both functions' control points merged into one sorted table, 5 doubles per node (scalar,
@@ -68,30 +69,11 @@ public:
   double GetOffset() const { return this->Offset; }
   double GetScale() const { return this->Scale; }
 
-  /**
-   * The nodes for the shader's uniform arrays of `capacity` nodes, in float: RGB and the
-   * extinction per unit of `lengthScale` (at most 1e30) four to a node, the scalars in the
-   * table's units four to a vec4, zeros past the last node.  Computed again only when the
-   * table or the scale changed since the last call.
-   */
-  void Pack(int capacity, double lengthScale);
-  const std::vector<float>& GetPackedValues() const { return this->PackedValues; }
-  const std::vector<float>& GetPackedScalars() const { return this->PackedScalars; }
-
-  /// Nodes the shader's arrays are made for: a power of two from 16 up, at least the nodes.
-  int GetCapacity() const;
-
 private:
   std::vector<double> Nodes;
   std::vector<double> NodeScalars;
   std::vector<double> Scalars;
   double Offset = 0, Scale = 1;
-  int Version = 0;
-
-  std::vector<float> PackedValues;
-  std::vector<float> PackedScalars;
-  int PackedVersion = -1;
-  double PackedLength = 0;
 };
 
 }

@@ -7,6 +7,7 @@
 #include "vtkNNSOpacityTable.h"
 #include "vtkNNSPreIntegrationTable.h"
 #include "vtkNNSScalarColors.h"
+#include "vtkNNSSegmentTable.h"
 #include "vtkNNSViewPoints.h"
 #include "vtkNNSVisibilitySort.h"
 
@@ -97,6 +98,9 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   double LastSplitTime = 0;
   nnsvolume::ScalarColors Colors;
   nnsvolume::PreIntegrationTable Nodes; // PRE_INTEGRATED_COLOR
+  nnsvolume::SegmentTable Segments;     // and its tables, as textures:
+  vtkNew<vtkTextureObject> SegmentColors;
+  vtkNew<vtkTextureObject> SegmentDepths;
   nnsvolume::ViewPoints View;
   nnsvolume::FanBuilder Fans;
 
@@ -107,7 +111,6 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 
   int ColorMethod = WILLIAMS_MAX_COLOR; // the one drawn: PRE_INTEGRATED may fall back
   int ProgramKey = -1;
-  bool WarnedTooManyNodes = false;
   bool WarnedFallback = false; // cell scalars or direct colours with PRE_INTEGRATED_COLOR
   bool WarnedNoCells = false;
   vtkUnstructuredGridBase* AnalyzedInput = nullptr; // compared only, never dereferenced
@@ -118,16 +121,17 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   void ChooseColorMethod(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* mapped,
     vtkVolumeProperty* property, double unit);
 
-  int NodeCapacity(vtkNNSProjectedTetrahedraMapper* self, int& colorMethod);
-  vtkShaderProgram* ReadyProgram(vtkNNSProjectedTetrahedraMapper* self,
-    vtkOpenGLRenderWindow* window, int colorMethod, int nodeCapacity);
+  vtkShaderProgram* ReadyProgram(
+    vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, int colorMethod);
   void BindTables(vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
-    vtkShaderProgram* program, int colorMethod, int nodeCapacity, double lengthScale);
+    vtkShaderProgram* program, int colorMethod, double lengthScale);
   void UpdateOpacityTables(vtkOpenGLRenderWindow* window, int size, double range, double tauScale,
     double lengthScale, int size2);
   void SetTableUniforms(
     vtkShaderProgram* program, double range, double tauScale, double lengthScale, int size2);
-  void UploadNodes(vtkShaderProgram* program, int nodeCapacity, double lengthScale);
+  void BindSegmentTables(
+    vtkOpenGLRenderWindow* window, vtkShaderProgram* program, double lengthScale);
+  void DeactivateTables();
 
   void TransformPoints(vtkRenderer* renderer, vtkMatrix4x4* model);
   void BeginFans(vtkNNSProjectedTetrahedraMapper* self, vtkRenderer* renderer, int colorMethod,
@@ -236,55 +240,17 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::ChooseColorMethod(
     return;
   }
   this->WarnedFallback = false;
-  // Warned once per table: the same table again (the data or the mapper changed, not the
-  // functions) keeps the warning given.
-  const bool changed = this->Nodes.Build(mapped, property, unit);
-  this->WarnedTooManyNodes = this->WarnedTooManyNodes && !changed;
-}
-
-//------------------------------------------------------------------------------
-// PRE_INTEGRATED: the node table's uniform arrays, a power of two of nodes (a program for
-// each), within the fragment shader's uniforms (at least 1024 components by OpenGL 3.2).
-// A table too large for them falls back to PER_FRAGMENT_COLOR (colorMethod is changed).
-int vtkNNSProjectedTetrahedraMapper::vtkInternals::NodeCapacity(
-  vtkNNSProjectedTetrahedraMapper* self, int& colorMethod)
-{
-  if (colorMethod != PRE_INTEGRATED_COLOR)
-  {
-    return 16;
-  }
-  const int nodeCapacity = this->Nodes.GetCapacity();
-  GLint components = 0;
-  glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &components);
-  if (4 * (nodeCapacity + nodeCapacity / 4 + 32) > components)
-  {
-    if (!this->WarnedTooManyNodes)
-    {
-      vtkWarningWithObjectMacro(
-        self, << "PRE_INTEGRATED_COLOR: " << this->Nodes.GetNumberOfNodes()
-              << " transfer function nodes are more than this OpenGL's fragment "
-                 "shader holds; drawing with PER_FRAGMENT_COLOR.");
-      this->WarnedTooManyNodes = true;
-    }
-    colorMethod = PER_FRAGMENT_COLOR;
-  }
-  return nodeCapacity;
+  this->Nodes.Build(mapped, property, unit);
 }
 
 //------------------------------------------------------------------------------
 // The program of the methods (shaders from Rendering/glsl/), built when they change.
 vtkShaderProgram* vtkNNSProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
-  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, int colorMethod,
-  int nodeCapacity)
+  vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, int colorMethod)
 {
   const bool perFragment = colorMethod >= PER_FRAGMENT_COLOR;
   const bool preIntegrated = colorMethod == PRE_INTEGRATED_COLOR;
-  int capacityIndex = 0;
-  while ((16 << capacityIndex) < nodeCapacity)
-  {
-    ++capacityIndex;
-  }
-  const int key = 4 * (3 * capacityIndex + self->OpacityMethod) + colorMethod;
+  const int key = 4 * self->OpacityMethod + colorMethod;
   if (self->Tris.Program && this->ProgramKey == key)
   {
     window->GetShaderCache()->ReadyShaderProgram(self->Tris.Program);
@@ -298,12 +264,11 @@ vtkShaderProgram* vtkNNSProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
   if (preIntegrated)
   {
     vtkShaderProgram::Substitute(
-      vs, "//VTK::Scalars::Dec", "in vec3 vertexScalars;\nout vec3 fScalars;");
+      vs, "//VTK::Scalars::Dec", "in vec2 vertexScalars;\nout vec2 fScalars;");
     vtkShaderProgram::Substitute(vs, "//VTK::Scalars::Impl", "fScalars = vertexScalars;");
   }
-  vtkShaderProgram::Substitute(fs, "//VTK::Defines::Dec",
-    "#define NNS_OPACITY " + std::to_string(self->OpacityMethod) + "\n#define NNS_NODES " +
-      std::to_string(nodeCapacity));
+  vtkShaderProgram::Substitute(
+    fs, "//VTK::Defines::Dec", "#define NNS_OPACITY " + std::to_string(self->OpacityMethod));
   vtkShaderProgram* program =
     window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
   if (program != self->Tris.Program)
@@ -317,14 +282,14 @@ vtkShaderProgram* vtkNNSProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
 }
 
 //------------------------------------------------------------------------------
-// The opacity tables, covering every optical depth (entry t at u = R t / (1 - t)), bound;
-// the node table's uniforms (PRE_INTEGRATED) and the tables' (TEXTURE_OPACITY) set.  The
+// The opacity tables, covering every optical depth (entry t at u = R t / (1 - t)), bound,
+// and the segment tables (PRE_INTEGRATED); the tables' uniforms set.  The
 // tables are bound for every method: without textures bound while drawing into the
 // floating-point framebuffer, Mesa's llvmpipe draws nothing (VTK 9.2 / Mesa 22.3); binding
 // them costs nothing.
 void vtkNNSProjectedTetrahedraMapper::vtkInternals::BindTables(
   vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, vtkShaderProgram* program,
-  int colorMethod, int nodeCapacity, double lengthScale)
+  int colorMethod, double lengthScale)
 {
   const bool perFragment = colorMethod >= PER_FRAGMENT_COLOR;
   const bool sampled = self->OpacityMethod == TEXTURE_OPACITY && !perFragment;
@@ -336,7 +301,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::BindTables(
   this->Table2D->Activate();
   if (colorMethod == PRE_INTEGRATED_COLOR)
   {
-    this->UploadNodes(program, nodeCapacity, lengthScale);
+    this->BindSegmentTables(window, program, lengthScale);
   }
   if (sampled)
   {
@@ -385,15 +350,57 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::SetTableUniforms(
 }
 
 //------------------------------------------------------------------------------
-// The node table in the uniform arrays, extinctions per unit of lengthScale (the shader's
-// lengths are in those units).
-void vtkNNSProjectedTetrahedraMapper::vtkInternals::UploadNodes(
-  vtkShaderProgram* program, int nodeCapacity, double lengthScale)
+// PRE_INTEGRATED_COLOR's tables (SegmentTable) as textures, uploaded when they are built again:
+// the colours filtered bilinearly within a kappa layer, the optical depths read entry by
+// entry (the shader interpolates them itself, in two floats).
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::BindSegmentTables(
+  vtkOpenGLRenderWindow* window, vtkShaderProgram* program, double lengthScale)
 {
-  this->Nodes.Pack(nodeCapacity, lengthScale);
-  program->SetUniform4fv("nodeValues", nodeCapacity, this->Nodes.GetPackedValues().data());
-  program->SetUniform4fv("nodeScalars", nodeCapacity / 4, this->Nodes.GetPackedScalars().data());
-  program->SetUniformi("nodeCount", static_cast<int>(this->Nodes.GetNumberOfNodes()));
+  using Table = nnsvolume::SegmentTable;
+  if (this->Segments.Update(this->Nodes, lengthScale) ||
+    this->SegmentColors->GetContext() != window || !this->SegmentColors->GetHandle())
+  {
+    vtkLogF(TRACE, "pre-integration tables of %zu nodes built in %.4f s",
+      this->Nodes.GetNumberOfNodes(), this->Segments.GetBuildTime());
+    for (vtkTextureObject* texture : { this->SegmentColors.Get(), this->SegmentDepths.Get() })
+    {
+      texture->SetContext(window);
+      texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    }
+    this->SegmentColors->SetMinificationFilter(vtkTextureObject::Linear);
+    this->SegmentColors->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->SegmentDepths->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->SegmentDepths->SetMagnificationFilter(vtkTextureObject::Nearest);
+    // Create*FromRaw take a non-const pointer but only read.
+    this->SegmentColors->Create2DFromRaw(Table::ColorWidth, Table::ColorHeight, 4, VTK_FLOAT,
+      const_cast<float*>(this->Segments.GetColors().data()));
+    this->SegmentDepths->Create2DFromRaw(
+      Table::DepthSamples, 1, 4, VTK_FLOAT, const_cast<float*>(this->Segments.GetDepths().data()));
+  }
+  this->SegmentColors->Activate();
+  this->SegmentDepths->Activate();
+  program->SetUniformi("segmentColors", this->SegmentColors->GetTextureUnit());
+  program->SetUniformi("segmentDepths", this->SegmentDepths->GetTextureUnit());
+  const float sizes[4] = { static_cast<float>(Table::ScalarSamples),
+    static_cast<float>(Table::KappaSamples), static_cast<float>(Table::TileColumns),
+    static_cast<float>(Table::DepthSamples) };
+  program->SetUniform4f("segmentSizes", sizes);
+  const float kappa[2] = { static_cast<float>(this->Segments.GetLogKappaMin()),
+    static_cast<float>(1.0 / (this->Segments.GetLogKappaMax() - this->Segments.GetLogKappaMin())) };
+  program->SetUniform2f("segmentKappa", kappa);
+}
+
+//------------------------------------------------------------------------------
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::DeactivateTables()
+{
+  this->Table1D->Deactivate();
+  this->Table2D->Deactivate();
+  if (this->SegmentColors->GetHandle())
+  {
+    this->SegmentColors->Deactivate();
+    this->SegmentDepths->Deactivate();
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -430,7 +437,6 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::BeginFans(
   inputs.Colors = this->Colors.GetColors();
   inputs.Tau = this->Colors.GetTau().data();
   inputs.Scalars = this->Nodes.GetScalars().data();
-  inputs.NodeScalars = &this->Nodes.GetNodeScalars();
   this->Fans.Begin(fan, inputs);
 }
 
@@ -650,6 +656,8 @@ void vtkNNSProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window
   {
     this->Internals->Table1D->ReleaseGraphicsResources(window);
     this->Internals->Table2D->ReleaseGraphicsResources(window);
+    this->Internals->SegmentColors->ReleaseGraphicsResources(window);
+    this->Internals->SegmentDepths->ReleaseGraphicsResources(window);
     this->Internals->Opacity.Invalidate();
     this->Internals->ProgramKey = -1;
   }
@@ -758,9 +766,8 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   }
 
   // The shader program of the methods, and the tables it reads.
-  int colorMethod = internals.ColorMethod;
-  const int nodeCapacity = internals.NodeCapacity(this, colorMethod);
-  vtkShaderProgram* program = internals.ReadyProgram(this, window, colorMethod, nodeCapacity);
+  const int colorMethod = internals.ColorMethod;
+  vtkShaderProgram* program = internals.ReadyProgram(this, window, colorMethod);
   if (!program)
   {
     vtkErrorMacro(<< "The projected-tetrahedra shaders did not compile.");
@@ -771,7 +778,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
     return;
   }
   const double lengthScale = internals.LengthScale();
-  internals.BindTables(this, window, program, colorMethod, nodeCapacity, lengthScale);
+  internals.BindTables(this, window, program, colorMethod, lengthScale);
 
   // The cells back to front; eye and clip coordinates of every point.
   vtkMatrix4x4* model = volume->GetMatrix();
@@ -786,8 +793,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
   const DrawState drawState(window->GetState());
   internals.BeginFans(this, renderer, colorMethod, lengthScale);
   internals.DrawSortedCells(this, window, program);
-  internals.Table1D->Deactivate();
-  internals.Table2D->Deactivate();
+  internals.DeactivateTables();
 
   internals.EndFramebuffer(this, window, framebuffer);
   this->ReportProgress(1.0, window);

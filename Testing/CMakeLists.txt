@@ -17,6 +17,7 @@ add_executable(NNSVolumeUnitTests
   Unit/TestRayIntegral.cxx
   Unit/TestRoughSort.cxx
   Unit/TestScalarColors.cxx
+  Unit/TestSegmentTable.cxx
   Unit/TestTetrahedronProjection.cxx
   Unit/TestViewPoints.cxx)
 # The private classes the tests reach come from the modules' object libraries (the same

@@ -20,7 +20,6 @@ struct Points
 {
   std::vector<double> Eye, Clip, Tau, Scalars;
   std::vector<float> Colors;
-  std::vector<double> NodeScalars;
 
   void Add(double x, double y, double z, double red, double tau, double scalar = 0)
   {
@@ -38,7 +37,6 @@ struct Points
     in.Colors = this->Colors.data();
     in.Tau = this->Tau.data();
     in.Scalars = this->Scalars.data();
-    in.NodeScalars = &this->NodeScalars;
     return in;
   }
 };
@@ -224,26 +222,30 @@ TEST(FanBuilder, PerFragmentVerticesHoldFrontAndBackOverW)
   EXPECT_FLOAT_EQ(thick[17], -0.5f / 4 * 2.0f); // back eye z
 }
 
-TEST(FanBuilder, PreIntegratedVerticesStartAtThePieceOfTheLowestScalar)
+TEST(FanBuilder, PreIntegratedVerticesHoldTheFrontAndBackScalars)
 {
   Points p;
   p.Add(0, 0, -0.5, 0, 1, 0.7);
   p.Add(1, 0, -0.5, 0, 1, 0.9);
   p.Add(0, 1, -0.5, 0, 1, 0.6);
   p.Add(0.25, 0.25, 0.5, 0, 1, 0.8);
-  p.NodeScalars = { 0.0, 0.5, 1.0 };
   nnsvolume::FanSettings settings = Paper(nnsvolume::ThickColor::None);
   settings.Layout.PerFragment = settings.Layout.PreIntegrated = true;
   nnsvolume::FanBuilder fans;
   fans.Begin(settings, p.Inputs());
   fans.AppendTetrahedron(0, Tet);
-  ASSERT_EQ(fans.GetSettings().Layout.Stride(), 15);
+  ASSERT_EQ(fans.GetSettings().Layout.Stride(), 14);
   ASSERT_EQ(fans.GetNumberOfVertices(), 4);
-  for (vtkIdType k = 0; k < 4; ++k)
+  // The thick vertex: the apex's scalar in front, the opposite face's under it behind
+  // (0.7 / 2 + 0.9 / 4 + 0.6 / 4); w = 1, so the scalars over w are the scalars.
+  EXPECT_FLOAT_EQ(Vertex(fans, 0)[12], 0.8f);
+  EXPECT_FLOAT_EQ(Vertex(fans, 0)[13], 0.725f);
+  // The thin vertices: their own scalar at both ends.
+  for (vtkIdType k = 1; k < 4; ++k)
   {
-    EXPECT_EQ(Vertex(fans, k)[14], 3.0f); // 2 + piece 1, [0.5, 1), holding 0.6
+    EXPECT_EQ(Vertex(fans, k)[12], Vertex(fans, k)[13]);
   }
-  EXPECT_FLOAT_EQ(Vertex(fans, 0)[12], 0.8f); // the apex's scalar, front
+  EXPECT_FLOAT_EQ(Vertex(fans, 1)[12], 0.7f);
   // A scalar that is not finite: nothing to integrate through, no fan.
   p.Scalars[2] = std::numeric_limits<double>::quiet_NaN();
   fans.Begin(settings, p.Inputs());

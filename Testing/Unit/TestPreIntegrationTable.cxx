@@ -2,7 +2,7 @@
 // PRE_INTEGRATED_COLOR's node table (Rendering/vtkNNSPreIntegrationTable.h), without a
 // window: the colour and opacity functions' breakpoints merged into one sorted table with
 // the values there, jumps as two nodes, the data range's ends, sampling of functions that
-// are not piecewise linear, the scalars in the table's units and the shader's packing.
+// are not piecewise linear and the scalars in the table's units.
 #include "vtkNNSPreIntegrationTable.h"
 
 #include "vtkColorTransferFunction.h"
@@ -137,68 +137,4 @@ TEST(PreIntegrationTable, BuildGivesScalarsInTheTablesUnits)
   EXPECT_FALSE(table.Build(scalars, property, 0.5));
   opacity->AddPoint(20, 0.5);
   EXPECT_TRUE(table.Build(scalars, property, 0.5));
-}
-
-TEST(PreIntegrationTable, PackedForTheShadersUniforms)
-{
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0, 0.2, 0.4, 0.6);
-  color->AddRGBPoint(1, 0.8, 0.6, 0.4);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0, 1.0);
-  opacity->AddPoint(1, 3.0);
-  vtkNew<vtkVolumeProperty> property;
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  vtkNew<vtkDoubleArray> scalars;
-  scalars->InsertNextValue(0);
-  scalars->InsertNextValue(1);
-  nnsvolume::PreIntegrationTable table;
-  table.Build(scalars, property, 1.0);
-  ASSERT_EQ(table.GetNumberOfNodes(), 2u);
-  ExpectNode(table.GetNodes(), 0, 0, 0.2, 0.4, 0.6, 1.0);
-  ExpectNode(table.GetNodes(), 1, 1, 0.8, 0.6, 0.4, 3.0);
-  EXPECT_EQ(table.GetCapacity(), 16);
-  // Extinctions per unit of the longest edge (here 2), scalars in the table's units, zeros
-  // past the last node.
-  table.Pack(16, 2.0);
-  const std::vector<float>& values = table.GetPackedValues();
-  const std::vector<float>& packed = table.GetPackedScalars();
-  ASSERT_EQ(values.size(), 64u);
-  ASSERT_EQ(packed.size(), 16u);
-  EXPECT_FLOAT_EQ(values[0], 0.2f);
-  EXPECT_FLOAT_EQ(values[3], 2.0f);
-  EXPECT_FLOAT_EQ(values[4 + 0], 0.8f);
-  EXPECT_FLOAT_EQ(values[4 + 2], 0.4f);
-  EXPECT_FLOAT_EQ(values[4 + 3], 6.0f);
-  EXPECT_FLOAT_EQ(packed[1], 1.0f);
-  for (size_t k = 8; k < values.size(); ++k)
-  {
-    EXPECT_EQ(values[k], 0.0f);
-  }
-  // Another longest edge: packed again.
-  table.Pack(16, 3.0);
-  EXPECT_FLOAT_EQ(table.GetPackedValues()[4 + 3], 9.0f);
-}
-
-TEST(PreIntegrationTable, CapacityIsAPowerOfTwoHoldingTheNodes)
-{
-  // 17 breakpoints: 17 nodes, 32 of room.
-  vtkNew<vtkColorTransferFunction> color;
-  vtkNew<vtkPiecewiseFunction> opacity;
-  for (int k = 0; k <= 16; ++k)
-  {
-    color->AddRGBPoint(k, k / 16.0, 0, 0);
-    opacity->AddPoint(k, 0.5);
-  }
-  vtkNew<vtkVolumeProperty> property;
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  vtkNew<vtkDoubleArray> scalars;
-  scalars->InsertNextValue(0);
-  scalars->InsertNextValue(16);
-  nnsvolume::PreIntegrationTable table;
-  table.Build(scalars, property, 1.0);
-  EXPECT_EQ(table.GetNumberOfNodes(), 17u);
-  EXPECT_EQ(table.GetCapacity(), 32);
 }

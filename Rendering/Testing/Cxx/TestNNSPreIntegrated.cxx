@@ -7,8 +7,9 @@
 // between the vertex values.  Asserts: the along-ray reference equals the exact model on
 // linear functions; PRE_INTEGRATED_COLOR within 1.5/255 on every function and view, also
 // with the camera inside the grid, a model transform, 40 control points, hexahedral cells,
-// and a vector's magnitude; with cell scalars, or more nodes than the shader holds, it draws
-// as PER_FRAGMENT_COLOR, with a warning.
+// a vector's magnitude and 4000 control points; with cell scalars it draws as
+// PER_FRAGMENT_COLOR, with a warning.  The opacity functions include 40-point ones and the
+// colour functions ParaView's default, "Cool to Warm" in its diverging colour space.
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
@@ -90,6 +91,29 @@ vtkSmartPointer<vtkColorTransferFunction> ThreePointColors(double low, double hi
   color->AddRGBPoint(0.5 * (low + high), 0.95, 0.95, 0.4);
   color->AddRGBPoint(high, 0.85, 0.1, 0.1);
   return color;
+}
+
+// ParaView's default colour map, "Cool to Warm", in its diverging colour space.
+vtkSmartPointer<vtkColorTransferFunction> CoolToWarm(double low, double high)
+{
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  color->SetColorSpaceToDiverging();
+  color->AddRGBPoint(low, 0.23137254902, 0.298039215686, 0.752941176471);
+  color->AddRGBPoint(0.5 * (low + high), 0.865, 0.865, 0.865);
+  color->AddRGBPoint(high, 0.705882352941, 0.0156862745098, 0.149019607843);
+  return color;
+}
+
+// 40 control points: 20 bands, each rising from 0 to 0.8 and falling back.
+std::vector<std::pair<double, double>> Bands()
+{
+  std::vector<std::pair<double, double>> points;
+  for (int b = 0; b < 20; ++b)
+  {
+    points.push_back({ b / 20.0, 0.0 });
+    points.push_back({ (b + 0.5) / 20.0, 0.8 });
+  }
+  return points;
 }
 
 vtkSmartPointer<vtkImageData> Draw(vtkUnstructuredGridVolumeMapper* mapper,
@@ -202,6 +226,7 @@ int TestNNSPreIntegrated(int, char*[])
     const char* Name;
     vtkSmartPointer<vtkPiecewiseFunction> Opacity;
     double Unit;
+    vtkSmartPointer<vtkColorTransferFunction> Color; // the three-point one when null
   };
   const std::vector<Case> cases = {
     { "tent 6% wide at 55%, peak 1", Opacity(low, high, { { 0.52, 0 }, { 0.55, 1 }, { 0.58, 0 } }),
@@ -217,6 +242,10 @@ int TestNNSPreIntegrated(int, char*[])
     // Optically thick: up to 10 optical depths in one tetrahedron.
     { "thick band 40-60% (unit distance 0.1)",
       Opacity(low, high, { { 0.4, 0 }, { 0.45, 1 }, { 0.55, 1 }, { 0.6, 0 } }), 0.1 },
+    { "40 points: 20 bands", Opacity(low, high, Bands()), unit },
+    { "tent, ParaView's Cool to Warm (diverging)",
+      Opacity(low, high, { { 0.52, 0 }, { 0.55, 1 }, { 0.58, 0 } }), unit, CoolToWarm(low, high) },
+    { "40 points, Cool to Warm", Opacity(low, high, Bands()), unit, CoolToWarm(low, high) },
   };
   const int methods[4] = { vtkNNSProjectedTetrahedraMapper::AVERAGE_COLOR,
     vtkNNSProjectedTetrahedraMapper::WILLIAMS_MAX_COLOR,
@@ -244,7 +273,7 @@ int TestNNSPreIntegrated(int, char*[])
               "per-fragment | pre-integrated |\n|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases)
   {
-    auto property = nnsrenderscenes::MakeProperty(color, c.Opacity, c.Unit);
+    auto property = nnsrenderscenes::MakeProperty(c.Color ? c.Color : color, c.Opacity, c.Unit);
     for (int view = 0; view < 2; ++view)
     {
       auto camera = nnsrenderscenes::SceneCamera(grid, view ? -55 : 30, view ? 35 : 20, view == 1);
@@ -375,8 +404,7 @@ int TestNNSPreIntegrated(int, char*[])
     Check(fallback.Differing == 0, "cell scalars: drawn as PER_FRAGMENT_COLOR");
   }
   {
-    // More nodes than the fragment shader's uniforms hold (4000; llvmpipe holds about 3200):
-    // drawn as PER_FRAGMENT_COLOR, with one warning, over two frames.
+    // 4000 control points: pre-integrated as well, with no warning, over two frames.
     std::vector<std::pair<double, double>> points;
     for (int k = 0; k < 4000; ++k)
     {
@@ -384,12 +412,21 @@ int TestNNSPreIntegrated(int, char*[])
     }
     auto property = nnsrenderscenes::MakeProperty(color, Opacity(low, high, points), unit);
     auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
-    const Fallback fallback =
-      DrawFallback(grid, property, camera, [](vtkNNSProjectedTetrahedraMapper*) {});
-    std::printf("4000 nodes: %d warning(s), %d values differ from PER_FRAGMENT_COLOR\n",
-      fallback.Warnings, fallback.Differing);
-    Check(fallback.Warnings == 1, "4000 nodes: one warning");
-    Check(fallback.Differing == 0, "4000 nodes: drawn as PER_FRAGMENT_COLOR");
+    const auto reference = nnsreference::Render(
+      grid, nullptr, property, camera, nullptr, Size, Size, Background, 1, true);
+    int warnings = 0;
+    vtkNew<vtkCallbackCommand> counter;
+    counter->SetClientData(&warnings);
+    counter->SetCallback(
+      [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    mapper->SetColorMethodToPreIntegrated();
+    mapper->AddObserver(vtkCommand::WarningEvent, counter);
+    Draw(mapper, grid, property, camera);
+    const double error = Error(mapper, grid, property, camera, reference);
+    std::printf("4000 control points: pre-integrated %.2f, %d warning(s)\n", error, warnings);
+    Check(warnings == 0, "4000 control points: no warning");
+    Check(error <= 1.5, "4000 control points: pre-integrated within 1.5/255");
   }
   return nnstest::Result();
 }
