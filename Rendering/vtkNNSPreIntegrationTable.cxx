@@ -15,19 +15,24 @@ namespace nnsvolume
 {
 namespace
 {
+// The function's own node at x, if it has one there: the first of several at one scalar, or
+// the last with `above`; -1 if none.  xs: its nodes' scalars, ascending.
+int NodeAt(const std::vector<double>& xs, double x, bool above)
+{
+  const auto range = std::equal_range(xs.begin(), xs.end(), x);
+  if (range.first == range.second)
+  {
+    return -1;
+  }
+  return static_cast<int>((above ? range.second - 1 : range.first) - xs.begin());
+}
+
 // A function's values just below and just above x: its own nodes at x where it has them
 // (the first and the last of two at one scalar), else its value there.
 void ColorAt(vtkColorTransferFunction* color, const std::vector<double>& colorX, double x,
   bool above, double rgb[3])
 {
-  int found = -1;
-  for (int i = 0; i < color->GetSize(); ++i)
-  {
-    if (colorX[i] == x && (found < 0 || above))
-    {
-      found = i;
-    }
-  }
+  const int found = NodeAt(colorX, x, above);
   if (found < 0)
   {
     color->GetColor(x, rgb);
@@ -41,14 +46,7 @@ void ColorAt(vtkColorTransferFunction* color, const std::vector<double>& colorX,
 double OpacityAt(
   vtkPiecewiseFunction* opacity, const std::vector<double>& opacityX, double x, bool above)
 {
-  int found = -1;
-  for (int i = 0; i < opacity->GetSize(); ++i)
-  {
-    if (opacityX[i] == x && (found < 0 || above))
-    {
-      found = i;
-    }
-  }
+  const int found = NodeAt(opacityX, x, above);
   if (found < 0)
   {
     return opacity->GetValue(x);
@@ -123,7 +121,7 @@ vtkSmartPointer<vtkColorTransferFunction> ColorFunction(vtkVolumeProperty* prope
 
 //------------------------------------------------------------------------------
 std::vector<double> PreIntegrationTable::Merge(vtkColorTransferFunction* color,
-  vtkPiecewiseFunction* opacity, double unitDistance, const double dataRange[2])
+  vtkPiecewiseFunction* opacity, double unitDistance, const double dataRange[2], bool* truncated)
 {
   std::vector<double> colorX, opacityX;
   const bool linear = ControlPoints(color, opacity, colorX, opacityX);
@@ -148,6 +146,10 @@ std::vector<double> PreIntegrationTable::Merge(vtkColorTransferFunction* color,
   {
     if (nodes.size() / 5 + 2 > static_cast<size_t>(MaximumNodes))
     {
+      if (truncated)
+      {
+        *truncated = true;
+      }
       break;
     }
     double below[5] = { x, 0, 0, 0, 0 }, above[5] = { x, 0, 0, 0, 0 };
@@ -179,8 +181,9 @@ bool PreIntegrationTable::Build(
       range[1] = std::max(range[1], value);
     }
   }
-  std::vector<double> nodes =
-    Merge(ColorFunction(property), property->GetScalarOpacity(0), unitDistance, range);
+  this->Truncated = false;
+  std::vector<double> nodes = Merge(
+    ColorFunction(property), property->GetScalarOpacity(0), unitDistance, range, &this->Truncated);
   const bool changed = nodes != this->Nodes;
   this->Nodes.swap(nodes);
   const size_t count = this->Nodes.size() / 5;

@@ -46,10 +46,11 @@ public:
    * Both functions' control points merged into one sorted table, 5 doubles per node (scalar,
    * R, G, B, extinction = max(0, opacity) / unitDistance), the finite ends of `dataRange`
    * added as points; where a function has two nodes at one scalar (a jump) or the functions'
-   * values differ just below and above a scalar, the node below comes first.
+   * values differ just below and above a scalar, the node below comes first.  Past
+   * MaximumNodes the table ends (`truncated` set): the last node's values then hold above it.
    */
   static std::vector<double> Merge(vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity,
-    double unitDistance, const double dataRange[2]);
+    double unitDistance, const double dataRange[2], bool* truncated = nullptr);
 
   /**
    * The table of the property's first component's functions (a grey function as an RGB one)
@@ -59,6 +60,8 @@ public:
   bool Build(vtkDataArray* scalars, vtkVolumeProperty* property, double unitDistance);
 
   std::size_t GetNumberOfNodes() const { return this->Nodes.size() / 5; }
+  /// Whether the last Build's functions had more than MaximumNodes nodes.
+  bool IsTruncated() const { return this->Truncated; }
   /// 5 doubles per node: scalar, R, G, B, extinction per world unit.
   const std::vector<double>& GetNodes() const { return this->Nodes; }
   /// The nodes' scalars in the table's units, ascending.
@@ -74,6 +77,7 @@ private:
   std::vector<double> NodeScalars;
   std::vector<double> Scalars;
   double Offset = 0, Scale = 1;
+  bool Truncated = false;
 };
 
 }

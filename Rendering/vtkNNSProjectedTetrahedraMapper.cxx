@@ -240,7 +240,16 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::ChooseColorMethod(
     return;
   }
   this->WarnedFallback = false;
-  this->Nodes.Build(mapped, property, unit);
+  // Warned once per table: the same table again (the data or the mapper changed, not the
+  // functions) keeps the warning given.
+  if (this->Nodes.Build(mapped, property, unit) && this->Nodes.IsTruncated())
+  {
+    const std::vector<double>& nodes = this->Nodes.GetNodes();
+    vtkWarningWithObjectMacro(
+      self, << "PRE_INTEGRATED_COLOR: the transfer functions have more than "
+            << nnsvolume::PreIntegrationTable::MaximumNodes << " nodes; above the scalar "
+            << nodes[nodes.size() - 5] << " they are drawn as constant.");
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -644,6 +653,12 @@ vtkIdType vtkNNSProjectedTetrahedraMapper::GetNumberOfClippedTetrahedra() const
 }
 
 //------------------------------------------------------------------------------
+double vtkNNSProjectedTetrahedraMapper::GetLastPreIntegrationTime() const
+{
+  return this->Internals->Segments.GetBuildTime();
+}
+
+//------------------------------------------------------------------------------
 double vtkNNSProjectedTetrahedraMapper::GetLastSplitTime() const
 {
   return this->Internals->LastSplitTime;
@@ -829,4 +844,5 @@ void vtkNNSProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfRenderedTetrahedra: " << this->GetNumberOfRenderedTetrahedra() << "\n";
   os << indent << "NumberOfClippedTetrahedra: " << this->GetNumberOfClippedTetrahedra() << "\n";
   os << indent << "LastSplitTime: " << this->GetLastSplitTime() << "\n";
+  os << indent << "LastPreIntegrationTime: " << this->GetLastPreIntegrationTime() << "\n";
 }

@@ -26,18 +26,16 @@
  *   back values, so each pixel is the ray integral through the tetrahedron;
  *   PRE_INTEGRATED_COLOR, beyond that, interpolates the scalar (not the colour) to where
  *   the pixel's ray enters and leaves the tetrahedron and integrates the emission-absorption
- *   model through the transfer functions themselves, exactly for piecewise-linear ones: the
- *   segment is cut at every control point its scalar range crosses, colour and extinction
- *   are linear in each piece, and each piece's Williams-Max integral is composited front to
- *   back (as Moreland and Angel 2004's partial pre-integration, without its table).  The
- *   control points of both functions go to the shader as one sorted table in uniform arrays
- *   (scalars with the RGB and extinction there; two entries at a jump), so discontinuous
- *   functions and functions with many points are exact; more nodes than the fragment
- *   shader's uniforms hold (about 3,200 on llvmpipe, 200 at OpenGL 3.2's minimum) draw as
- *   PER_FRAGMENT_COLOR, with a warning.  Functions that are not piecewise linear
- *   in RGB (a midpoint or sharpness other than 0.5 and 0, a colour space other than RGB,
- *   log scale) are sampled 32 times between their points.  A tetrahedron with a NaN or
- *   infinite scalar at a vertex is left out by this method.
+ *   model through the transfer functions themselves.  Each segment is looked up in
+ *   pre-integration tables (Röttger, Kraus & Ertl 2000; Engel, Kraus & Ertl 2001) indexed
+ *   by its front and back scalars and its length per unit of scalar, built exactly at their
+ *   grid points from both functions' control points (two at a jump), with the opacity exact
+ *   from the integral of the extinction: a fragment costs the same whatever the functions,
+ *   40 control points or 4,000.  Functions that are not piecewise linear in RGB (a midpoint
+ *   or sharpness other than 0.5 and 0, a colour space other than RGB, log scale) are
+ *   sampled 32 times between their points.  The tables are built again only when the
+ *   functions change (GetLastPreIntegrationTime).  A tetrahedron with a NaN or infinite
+ *   scalar at a vertex is left out by this method.
  *
  * The optical model is VTK's: per point (or cell) colour from the colour transfer function
  * and extinction tau = scalar opacity / ScalarOpacityUnitDistance per world unit, source
@@ -166,6 +164,14 @@ public:
    * at vtkLogger's TRACE verbosity.
    */
   double GetLastSplitTime() const;
+
+  /**
+   * PRE_INTEGRATED_COLOR: seconds the last build of the pre-integration tables took (0
+   * before the first).  They are built again only when a transfer function, the scalar range,
+   * the unit distance or the grid's scale changes, not every render; each build is also
+   * logged at vtkLogger's TRACE verbosity.
+   */
+  double GetLastPreIntegrationTime() const;
 
   void Render(vtkRenderer* renderer, vtkVolume* volume) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;

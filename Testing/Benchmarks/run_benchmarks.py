@@ -58,6 +58,9 @@ FULL = dict(
     pv_extent=20,
     pv_frames=5,
     pv_ranks=[1, 2],
+    tf_wavelet="wavelet-40.vtu",
+    tf_frames=5,
+    tf_size=400,
 )
 QUICK = dict(
     name="quick",
@@ -72,6 +75,9 @@ QUICK = dict(
     pv_extent=12,
     pv_frames=3,
     pv_ranks=[1],
+    tf_wavelet="wavelet-22.vtu",
+    tf_frames=2,
+    tf_size=256,
 )
 
 COMMITTED_MESHES = ["openfoam/flange-whole.vtu", "openfoam/flange-decomposed.vtu",
@@ -151,14 +157,17 @@ def generator_key(files, *settings):
 class Mesh:
     """One built mesh: its file, the stamp beside it, and how long it took."""
 
-    def __init__(self, path, key):
+    def __init__(self, path, key, also=()):
         self.path = path
         self.stamp = path + ".stamp"
         self.key = key
+        self.also = also  # more files the generator makes beside it
         self.seconds = None  # None: reused
 
     def current(self):
         if not os.path.isfile(self.path) or not os.path.isfile(self.stamp):
+            return False
+        if not all(os.path.exists(p) for p in self.also):
             return False
         return read_text(self.stamp) == self.key
 
@@ -203,9 +212,12 @@ def build_wavelets(bench, build, cells):
 
 
 def build_flange(bench):
-    """The decomposed flange-xl: snappyHexMesh's flange on the finer background mesh."""
+    """The decomposed flange-xl: snappyHexMesh's flange on the finer background mesh, and the
+    same mesh as an OpenFOAM case (flange-xl-case/case.foam) for ParaView's reader."""
     script = os.path.join(DATA, "openfoam", "make_mesh.sh")
-    mesh = Mesh(os.path.join(bench, "meshes", "flange-xl-decomposed.vtu"), None)
+    case = os.path.join(bench, "meshes", "flange-xl-case")
+    mesh = Mesh(os.path.join(bench, "meshes", "flange-xl-decomposed.vtu"), None,
+                also=[os.path.join(case, "case.foam")])
     install_packages(["openfoam", "openfoam-examples"], "The large flange")
     mesh.key = generator_key([script, os.path.join(DATA, "openfoam", "write_vtu.py")],
                              "FLANGE_BLOCKS=" + FLANGE_BLOCKS,
@@ -222,12 +234,15 @@ def build_flange(bench):
         environment = dict(os.environ, FLANGE_BLOCKS=FLANGE_BLOCKS, TMPDIR=scratch)
         run_quietly(["sh", script, work], env=environment)
         os.replace(os.path.join(work, "flange-decomposed.vtu"), mesh.path)
+        shutil.rmtree(case, ignore_errors=True)
+        os.replace(os.path.join(work, "flange-case"), case)
         if sha256(os.path.join(work, "flange-whole.vtu")) != sha256(
                 os.path.join(DATA, "openfoam", "flange-xl-whole.vtu")):
             say("  note: its whole cells differ from Testing/Data/openfoam/flange-xl-whole.vtu")
         shutil.rmtree(os.path.join(bench, "work"), ignore_errors=True)
 
     mesh.build(make)
+    mesh.case = os.path.join(case, "case.foam")
     return mesh
 
 
@@ -345,7 +360,7 @@ class Run:
         return None
 
 
-def run_benchmarks(form, build, wavelets, meshes):
+def run_benchmarks(form, build, wavelets, meshes, foam_case):
     binary = os.path.join(build, "bin")
     sort_command = [os.path.join(binary, "NNSVolumeBenchmarkSort"),
                     "--max-cells", str(form["wavelet_cells"]), "--views", str(form["sort_views"]),
@@ -368,6 +383,11 @@ def run_benchmarks(form, build, wavelets, meshes):
         PYTHON, os.path.join(HERE, "BenchmarkParallel.py"), "--plugin", plugins[0],
         "--extent", str(form["pv_extent"]), "--frames", str(form["pv_frames"]),
         "--ranks"] + [str(r) for r in form["pv_ranks"]]).start()
+    runs["transfer"] = Run("ParaView, transfer functions", [
+        "pvbatch", "--force-offscreen-rendering", os.path.join(HERE, "BenchmarkTransferFunctions.py"),
+        "--plugin", plugins[0], "--mesh", os.path.join(wavelets, form["tf_wavelet"]),
+        "--foam", foam_case, "--frames", str(form["tf_frames"]), "--size",
+        str(form["tf_size"])]).start()
     return runs
 
 
@@ -449,7 +469,20 @@ def section(form, runs, started, loads, durations):
               paraview.output.splitlines()[0] + "; \"NNS Volume\" with its defaults against "
               "\"Volume\" with the projected tetrahedra mapper, seconds per frame:", ""]
     lines += paraview.tables()[0] if paraview.tables() else ["(no table)"]
+    lines += transfer_section(runs["transfer"])
     return "\n".join(lines) + "\n"
+
+
+def transfer_section(transfer):
+    """The transfer-function benchmark's tables, each under the line that names its mesh."""
+    lines = ["", "### ParaView, transfer functions", "", "    " + transfer.shown(), "",
+             transfer.output.splitlines()[0] + "; \"NNS Volume\" with its default colour method "
+             "(pre-integrated) and with Williams-Max, each over \"Volume\" with the projected "
+             "tetrahedra mapper:"]
+    for line in transfer.output.splitlines()[1:]:
+        if line.startswith("|") or line.endswith(":"):
+            lines += [line] if line.startswith("|") else ["", line.replace(ROOT + "/", ""), ""]
+    return lines
 
 
 def write_document(path, results):
@@ -481,13 +514,16 @@ def main(argv):
     say(f"== Meshes, under {relative(bench)}/meshes")
     wavelets = build_wavelets(bench, build, form["wavelet_cells"])
     meshes = [os.path.join(DATA, m) for m in COMMITTED_MESHES]
+    foam_case = os.path.join(DATA, "openfoam", "flange-case", "case.foam")
     if form["large_meshes"]:
-        meshes += [build_flange(bench).path, build_gmsh_part(bench).path]
+        flange = build_flange(bench)
+        meshes += [flange.path, build_gmsh_part(bench).path]
+        foam_case = flange.case
     mesh_seconds = time.monotonic() - begin
     if args.meshes_only:
         return
 
-    runs = run_benchmarks(form, build, wavelets, meshes)
+    runs = run_benchmarks(form, build, wavelets, meshes, foam_case)
     seconds = time.monotonic() - begin - mesh_seconds
     results = section(form, runs, started, (load, os.getloadavg()[0]), (mesh_seconds, seconds))
     write_document(output, results)

@@ -138,3 +138,37 @@ TEST(PreIntegrationTable, BuildGivesScalarsInTheTablesUnits)
   opacity->AddPoint(20, 0.5);
   EXPECT_TRUE(table.Build(scalars, property, 0.5));
 }
+
+TEST(PreIntegrationTable, MoreNodesThanTheTableHoldsAreCutAndSaidSo)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0, 0, 0, 1);
+  color->AddRGBPoint(1, 1, 0, 0);
+  // All the points at once: AddPoint sorts the function each time.
+  const int points = nnsvolume::PreIntegrationTable::MaximumNodes + 4000;
+  std::vector<double> xy;
+  for (int k = 0; k < points; ++k)
+  {
+    xy.insert(xy.end(), { k / (points - 1.0), k % 2 ? 0.9 : 0.1 });
+  }
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->FillFromDataPointer(points, xy.data());
+  const double range[2] = { 0, 1 };
+  bool truncated = false;
+  const std::vector<double> nodes =
+    nnsvolume::PreIntegrationTable::Merge(color, opacity, 1, range, &truncated);
+  EXPECT_TRUE(truncated);
+  EXPECT_LE(nodes.size() / 5, static_cast<size_t>(nnsvolume::PreIntegrationTable::MaximumNodes));
+  EXPECT_GT(
+    nodes.size() / 5, static_cast<size_t>(nnsvolume::PreIntegrationTable::MaximumNodes) - 2);
+  // Within the table, nothing lost.
+  truncated = false;
+  vtkNew<vtkPiecewiseFunction> fewer;
+  for (int k = 0; k < 1000; ++k)
+  {
+    fewer->AddPoint(k / 999.0, k % 2 ? 0.9 : 0.1);
+  }
+  EXPECT_EQ(
+    nnsvolume::PreIntegrationTable::Merge(color, fewer, 1, range, &truncated).size(), 1000u * 5u);
+  EXPECT_FALSE(truncated);
+}

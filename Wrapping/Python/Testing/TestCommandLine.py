@@ -519,6 +519,9 @@ class CommandLine(unittest.TestCase):
         self.assertIn("pair-tests", phases)
         self.assertIn("components", phases)
         self.assertIn("exterior leaves", out.split("fine sort built: ")[1].splitlines()[0])
+        # The default colour method's tables, timed.
+        built = float(out.split("pre-integration tables: built in ")[1].split(" s")[0])
+        self.assertGreater(built, 0.0)
 
     def test_no_exterior_space_reaches_the_sort(self):
         code, out, err, _output = self.render("--no-exterior-space", "--stats")

@@ -571,6 +571,8 @@ def _statistics(grid, sort, mapper):
     lines.append(f"tetrahedra drawn: {mapper.GetNumberOfRenderedTetrahedra()} "
                  f"({mapper.GetNumberOfClippedTetrahedra()} clipped by the near plane), "
                  f"methods {mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}")
+    if mapper.GetColorMethod() == mapper.PRE_INTEGRATED_COLOR:
+        lines.append(f"pre-integration tables: built in {mapper.GetLastPreIntegrationTime():.4f} s")
     return lines
 
 
