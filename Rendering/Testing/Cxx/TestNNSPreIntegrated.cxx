@@ -7,10 +7,12 @@
 // between the vertex values.  Asserts: the along-ray reference equals the exact model on
 // linear functions; PRE_INTEGRATED_COLOR within 1.5/255 on every function and view, also
 // with the camera inside the grid, a model transform, 40 control points, hexahedral cells,
-// a vector's magnitude and 4000 control points; with cell scalars it draws as
-// PER_FRAGMENT_COLOR, with a warning.  The opacity functions include 40-point ones and the
-// colour functions ParaView's default, "Cool to Warm" in its diverging colour space.
+// a vector's magnitude and 4000 control points; more nodes than the table holds give one
+// warning; with cell scalars it draws as PER_FRAGMENT_COLOR, with a warning.  The opacity functions
+// include 40-point ones and the colour functions ParaView's default, "Cool to Warm" in its
+// diverging colour space.
 #include "vtkNNSCellTetrahedra.h"
+#include "vtkNNSPreIntegrationTable.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
 #include "NNSMapperPicture.h"
@@ -427,6 +429,23 @@ int TestNNSPreIntegrated(int, char*[])
     std::printf("4000 control points: pre-integrated %.2f, %d warning(s)\n", error, warnings);
     Check(warnings == 0, "4000 control points: no warning");
     Check(error <= 1.5, "4000 control points: pre-integrated within 1.5/255");
+
+    // More nodes than the table holds: one warning, over two frames.
+    const int many = nnsvolume::PreIntegrationTable::MaximumNodes + 1000;
+    std::vector<double> xy;
+    for (int k = 0; k < many; ++k)
+    {
+      xy.push_back(low + (high - low) * k / (many - 1.0));
+      xy.push_back(0.5 + 0.4 * std::sin(0.37 * k));
+    }
+    vtkNew<vtkPiecewiseFunction> manyPoints;
+    manyPoints->FillFromDataPointer(many, xy.data()); // AddPoint would sort each time
+    auto manyProperty = nnsrenderscenes::MakeProperty(color, manyPoints, unit);
+    warnings = 0;
+    Draw(mapper, grid, manyProperty, camera);
+    Draw(mapper, grid, manyProperty, camera);
+    std::printf("%d control points: %d warning(s)\n", many, warnings);
+    Check(warnings == 1, "more nodes than the table holds: one warning");
   }
   return nnstest::Result();
 }
