@@ -6,16 +6,107 @@
 #include "vtkBoundingBox.h"
 #include "vtkCellType.h"
 #include "vtkDataSet.h"
+#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkOrderedTriangulator.h"
+#include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVersionMacros.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace nnsvolume
 {
+namespace
+{
+// A convex cell's tetrahedra as vtkDataSetTriangleFilter makes them (and ParaView's "Volume"
+// draws them): the cell's points, with their point ids, through vtkOrderedTriangulator in the
+// cell's parametric coordinates, with its templates; a polyhedron through its own
+// triangulation.  Where faces are not planar, the cell is then the same solid as the filter's
+// tetrahedra, and its scalar the same piecewise-linear field.  Flat tetrahedra are left out.
+class VTKTriangulation
+{
+public:
+  VTKTriangulation()
+  {
+    this->Triangulator->PreSortedOff();
+    this->Triangulator->UseTemplatesOn();
+  }
+
+  void Split(vtkDataSet* input, vtkIdType c, std::vector<std::array<vtkIdType, 4>>& out)
+  {
+    input->GetCell(c, this->Cell);
+    this->Ids->Reset();
+    if (this->Cell->GetCellType() == VTK_POLYHEDRON)
+    {
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+      this->Cell->TriangulateIds(0, this->Ids);
+#else
+      this->Cell->Triangulate(0, this->Ids, this->Points);
+#endif
+    }
+    else
+    {
+      this->Ordered(input);
+    }
+    for (vtkIdType t = 0; t + 3 < this->Ids->GetNumberOfIds(); t += 4)
+    {
+      std::array<vtkIdType, 4> tet;
+      for (int k = 0; k < 4; ++k)
+      {
+        tet[k] = this->Ids->GetId(t + k);
+      }
+      double x[4][3];
+      for (int k = 0; k < 4; ++k)
+      {
+        input->GetPoint(tet[k], x[k]);
+      }
+      if (Orientation(x[0], x[1], x[2], x[3]) != 0)
+      {
+        out.push_back(tet);
+      }
+    }
+  }
+
+private:
+  void Ordered(vtkDataSet* input)
+  {
+    const int type = this->Cell->GetCellType();
+    const vtkIdType n = this->Cell->GetNumberOfPoints();
+    const double* parametric = this->Cell->GetParametricCoords();
+    // vtkDataSetTriangleFilter gives the wedge's points in the order of its flipped first face.
+    static const vtkIdType wedge[6] = { 3, 4, 5, 0, 1, 2 };
+    this->Triangulator->InitTriangulation(0.0, 1.0, 0.0, 1.0, 0.0, 1.0, static_cast<int>(n));
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      const vtkIdType local = type == VTK_WEDGE ? wedge[j] : j;
+      double x[3];
+      this->Cell->GetPoints()->GetPoint(local, x);
+      this->Triangulator->InsertPoint(
+        this->Cell->GetPointId(local), x, const_cast<double*>(parametric + 3 * j), 0);
+    }
+    if (this->Cell->IsPrimaryCell())
+    {
+      this->Triangulator->TemplateTriangulate(
+        type, static_cast<int>(n), this->Cell->GetNumberOfEdges());
+    }
+    else
+    {
+      this->Triangulator->Triangulate();
+    }
+    this->Points->Reset();
+    this->Triangulator->AddTetras(0, this->Ids, this->Points);
+  }
+
+  vtkNew<vtkGenericCell> Cell;
+  vtkNew<vtkOrderedTriangulator> Triangulator;
+  vtkNew<vtkIdList> Ids;
+  vtkNew<vtkPoints> Points;
+};
+}
 
 //------------------------------------------------------------------------------
 void CellTetrahedra::Build(vtkDataSet* input, const unsigned char* knownDefects)
@@ -28,6 +119,7 @@ void CellTetrahedra::Build(vtkDataSet* input, const unsigned char* knownDefects)
   this->InnerFaces.clear();
   this->MaximumEdgeLength = 0;
   CellChecker checker(input);
+  VTKTriangulation triangulation;
   vtkIdType defects[static_cast<int>(CellDefect::Count)] = {};
 
   for (vtkIdType c = 0; c < cells; ++c)
@@ -42,7 +134,11 @@ void CellTetrahedra::Build(vtkDataSet* input, const unsigned char* knownDefects)
       defect = CellDefect::BadIds; // cannot happen: the sort has read the same cell
     }
     const vtkIdType firstTetrahedron = static_cast<vtkIdType>(this->Tetrahedra.size());
-    if (defect == CellDefect::None || defect == CellDefect::NonConvex)
+    if (defect == CellDefect::None && input->GetCellType(c) != VTK_TETRA)
+    {
+      triangulation.Split(input, c, this->Tetrahedra);
+    }
+    else if (defect == CellDefect::None || defect == CellDefect::NonConvex)
     {
       SplitCell(checker, input, c, this->Tetrahedra, defect == CellDefect::NonConvex);
     }

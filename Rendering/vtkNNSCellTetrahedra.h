@@ -4,12 +4,14 @@
  * @brief  Each convex cell split into tetrahedra, drawn back to front among themselves (private).
  *
  * Stein, Becker & Max (1994), "The Sorting Algorithm": the polyhedra are sorted whole and
- * "each polyhedron can then be subdivided into a set of tetrahedra for rendering".  A cell
- * is split as a star from its vertex of smallest point id over the triangles of the faces
- * not touching it, each face fanned from its own smallest-id vertex, so that two cells
- * sharing a face split it along the same diagonal: a hexahedron or voxel gives 6
- * tetrahedra, a wedge 3, a pyramid 2, prisms and convex polyhedra a fan.  The pieces of one
- * cell meet face to face, so their order for a view follows from the faces they share.
+ * "each polyhedron can then be subdivided into a set of tetrahedra for rendering".  A convex
+ * cell is split as vtkDataSetTriangleFilter splits it (vtkOrderedTriangulator over its points
+ * and point ids, with its templates; a polyhedron by its own triangulation), so that where
+ * its faces are not planar it is the solid, and carries the scalar field, of the tetrahedra
+ * ParaView's "Volume" draws.  A cell that is not convex is split as the sort splits it
+ * (SplitCell: the star from its vertex of smallest point id), since the sort orders those
+ * tetrahedra one by one.  The pieces of one cell meet face to face, so their order for a view
+ * follows from the faces they share.
  *
  * Not part of the public API.
  */

@@ -448,6 +448,10 @@ inline vtkRenderWindow* SharedWindow(int size)
     window->SetMultiSamples(0);
     nnstest::AtEnd().push_back([]() { window = nullptr; });
   }
+  else if (window->GetSize()[0] != size || window->GetSize()[1] != size)
+  {
+    window->SetSize(size, size);
+  }
   return window;
 }
 }

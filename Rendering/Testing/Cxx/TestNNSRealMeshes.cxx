@@ -12,7 +12,9 @@
 // zero volume the filter makes), its order has at most a tenth of the
 // violations on the ray oracle (whole cells and the pieces of split cells) of VTK's
 // vtkCellCenterDepthSort of the same cells, and the NNS picture has no more pixels off by
-// more than 16/255 and no larger RMS than the stock one.
+// more than 16/255 and no larger RMS than the stock one.  With a tent of opacity,
+// pre-integrated, against the true picture on the filter's tetrahedra: the whole cells within
+// 0.1/255 RMS of those tetrahedra.
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
@@ -178,8 +180,60 @@ void Mesh(const char* file, bool tetrahedralised = false)
 }
 }
 
+// A tent of opacity 8 % of the range wide, pre-integrated, against the true picture on
+// vtkDataSetTriangleFilter's tetrahedra (ParaView's "Volume" path): the whole cells within
+// 0.1/255 RMS of those tetrahedra drawn by the same mapper, and no more pixels off by more
+// than 16/255.
+void Tent(const char* file)
+{
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/openfoam/" + file).c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  vtkNew<vtkDataSetTriangleFilter> triangulate;
+  triangulate->SetInputData(grid);
+  triangulate->Update();
+  vtkUnstructuredGrid* tetrahedra = triangulate->GetOutput();
+  double range[2], bounds[6];
+  grid->GetPointData()->GetScalars()->GetRange(range);
+  grid->GetBounds(bounds);
+  auto color = vtkSmartPointer<vtkColorTransferFunction>::New();
+  color->AddRGBPoint(range[0], 0.1, 0.2, 0.85);
+  color->AddRGBPoint(0.5 * (range[0] + range[1]), 0.95, 0.95, 0.4);
+  color->AddRGBPoint(range[1], 0.85, 0.1, 0.1);
+  auto opacity = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  const double middle = 0.5 * (range[0] + range[1]), half = 0.04 * (range[1] - range[0]);
+  opacity->AddPoint(middle - half, 0);
+  opacity->AddPoint(middle, 1);
+  opacity->AddPoint(middle + half, 0);
+  auto property = nnsrenderscenes::MakeProperty(color, opacity, 0.05 * (bounds[1] - bounds[0]));
+  const double background[3] = { 0, 0, 0 };
+  auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
+  // Smaller than the other pictures: the along-ray reference is the costly part.
+  constexpr int size = 128;
+  const auto reference = nnsreference::Render(
+    tetrahedra, nullptr, property, camera, nullptr, size, size, background, 1, true);
+  PictureError errors[2];
+  vtkUnstructuredGrid* forms[2] = { grid, tetrahedra };
+  for (int f = 0; f < 2; ++f)
+  {
+    vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
+    mapper->SetColorMethodToPreIntegrated();
+    errors[f] =
+      Compare(nnsmapperpicture::Draw(mapper, forms[f], property, camera, size), reference);
+  }
+  std::printf("tent, pre-integrated, %s: whole cells RMS %.2f (%lld > 16), tetrahedra %.2f "
+              "(%lld)\n",
+    file, errors[0].RMS, errors[0].Off, errors[1].RMS, errors[1].Off);
+  const std::string label = std::string(file) + ", tent: ";
+  Check(errors[0].RMS <= errors[1].RMS + 0.1, label + "whole cells within 0.1/255 of tetrahedra");
+  Check(errors[0].Off <= errors[1].Off, label + "no more pixels off than the tetrahedra");
+}
+
 int TestNNSRealMeshes(int, char*[])
 {
+  Tent("flange-whole.vtu");
+  Tent("flange-decomposed.vtu");
   Mesh("flange-whole.vtu");
   Mesh("flange-decomposed.vtu");
   Mesh("flange-whole.vtu", true);

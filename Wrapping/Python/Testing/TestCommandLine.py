@@ -574,7 +574,7 @@ class CommandLine(unittest.TestCase):
         self.assertIn("/usr/bin/python3", last)
 
     def test_readme_python_example(self):
-        """The README's example, run as it stands, prints an error of about 1 to 2."""
+        """The README's example, run as it stands, prints an error of about 0.3."""
         readme = os.path.join(os.environ.get("NNSVOLUME_SOURCE_DIR", "."), "README.md")
         with open(readme, encoding="utf-8") as handle:
             text = handle.read()
@@ -585,8 +585,8 @@ class CommandLine(unittest.TestCase):
                                  timeout=300, cwd=tempfile.gettempdir())
         self.assertEqual(process.returncode, 0, process.stderr)
         error = float(process.stdout.split("error =")[1].split()[0])
-        self.assertGreater(error, 0.5)
-        self.assertLess(error, 3.0)
+        self.assertGreater(error, 0.05)
+        self.assertLess(error, 1.0)
 
 
 def wavelet_scene():
