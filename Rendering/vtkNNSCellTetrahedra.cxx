@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 namespace nnsvolume
 {
@@ -27,6 +29,10 @@ namespace
 // cell's parametric coordinates, with its templates; a polyhedron through its own
 // triangulation.  Where faces are not planar, the cell is then the same solid as the filter's
 // tetrahedra, and its scalar the same piecewise-linear field.  Flat tetrahedra are left out.
+// With templates the triangulator works in parametric coordinates and orders the points by
+// id, so a cell type's tetrahedra depend only on the order of its point ids: they are kept
+// per type and order, and a cell whose ids come in an order seen before takes them from
+// there.
 class VTKTriangulation
 {
 public:
@@ -48,9 +54,10 @@ public:
       this->Cell->Triangulate(0, this->Ids, this->Points);
 #endif
     }
-    else
+    else if (!this->FromCache())
     {
       this->Ordered(input);
+      this->Remember();
     }
     for (vtkIdType t = 0; t + 3 < this->Ids->GetNumberOfIds(); t += 4)
     {
@@ -72,6 +79,72 @@ public:
   }
 
 private:
+  // The key of the cell's type and the order of its point ids (4 bits a point); false for a
+  // cell of more than 13 points or one that is not a primary cell.
+  bool Key(std::uint64_t& key) const
+  {
+    const int n = static_cast<int>(this->Cell->GetNumberOfPoints());
+    if (n > 13 || !this->Cell->IsPrimaryCell())
+    {
+      return false;
+    }
+    std::array<int, 13> local;
+    for (int j = 0; j < n; ++j)
+    {
+      local[j] = j;
+    }
+    vtkGenericCell* cell = this->Cell;
+    std::sort(local.begin(), local.begin() + n,
+      [cell](int a, int b) { return cell->GetPointId(a) < cell->GetPointId(b); });
+    key = static_cast<std::uint64_t>(this->Cell->GetCellType());
+    for (int j = 0; j < n; ++j)
+    {
+      key = (key << 4) | static_cast<std::uint64_t>(local[j]);
+    }
+    return true;
+  }
+
+  bool FromCache()
+  {
+    std::uint64_t key;
+    if (!this->Key(key))
+    {
+      return false;
+    }
+    const auto found = this->Cache.find(key);
+    if (found == this->Cache.end())
+    {
+      return false;
+    }
+    for (int local : found->second)
+    {
+      this->Ids->InsertNextId(this->Cell->GetPointId(local));
+    }
+    return true;
+  }
+
+  // The triangulator's tetrahedra in the cell's own point numbers, under the cell's key.
+  void Remember()
+  {
+    std::uint64_t key;
+    if (!this->Key(key))
+    {
+      return;
+    }
+    std::vector<int>& local = this->Cache[key];
+    local.clear();
+    const int n = static_cast<int>(this->Cell->GetNumberOfPoints());
+    for (vtkIdType t = 0; t < this->Ids->GetNumberOfIds(); ++t)
+    {
+      int j = 0;
+      while (j < n && this->Cell->GetPointId(j) != this->Ids->GetId(t))
+      {
+        ++j;
+      }
+      local.push_back(j);
+    }
+  }
+
   void Ordered(vtkDataSet* input)
   {
     const int type = this->Cell->GetCellType();
@@ -105,6 +178,7 @@ private:
   vtkNew<vtkOrderedTriangulator> Triangulator;
   vtkNew<vtkIdList> Ids;
   vtkNew<vtkPoints> Points;
+  std::unordered_map<std::uint64_t, std::vector<int>> Cache;
 };
 }
 

@@ -135,8 +135,8 @@ private:
 };
 
 /**
- * The tetrahedra a cell is drawn as (vtkNNSCellTetrahedra) and, where it cannot be sorted
- * whole, sorted as: the star from its smallest-id vertex over the fans of the faces away
+ * The tetrahedra a cell that cannot be sorted whole (not convex) is sorted and drawn as, and
+ * those the checks split a cell into: the star from its smallest-id vertex over the fans of the faces away
  * from it, each face fanned from its own smallest-id vertex, so that two cells sharing a face
  * split it along the same diagonal.  With anyApex (cells that are not convex) the apex is
  * the first vertex by id from which the pieces do not overlap (all turn the same way), the

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(NNSVolumeUnitTests
   Unit/NNSExteriorSelfCheck.cxx
   Unit/TestBadInput.cxx
+  Unit/TestCellTetrahedra.cxx
   Unit/TestDeterminism.cxx
   Unit/TestExactSort.cxx
   Unit/TestExteriorSpace.cxx
