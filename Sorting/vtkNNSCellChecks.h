@@ -136,12 +136,12 @@ private:
 
 /**
  * The tetrahedra a cell that cannot be sorted whole (not convex) is sorted and drawn as, and
- * those the checks split a cell into: the star from its smallest-id vertex over the fans of the faces away
- * from it, each face fanned from its own smallest-id vertex, so that two cells sharing a face
- * split it along the same diagonal.  With anyApex (cells that are not convex) the apex is
- * the first vertex by id from which the pieces do not overlap (all turn the same way), the
- * smallest id when there is none.  `checker` must just have checked `cellId` with a result
- * of None or NonConvex (the ids are good); the tetrahedra are appended to `tetrahedra`.
+ * those the checks split a cell into: the star from its smallest-id vertex over the fans of the
+ * faces away from it, each face fanned from its own smallest-id vertex, so that two cells sharing a
+ * face split it along the same diagonal.  With anyApex (cells that are not convex) the apex is the
+ * first vertex by id from which the pieces do not overlap (all turn the same way), the smallest id
+ * when there is none.  `checker` must just have checked `cellId` with a result of None or NonConvex
+ * (the ids are good); the tetrahedra are appended to `tetrahedra`.
  */
 NNSVOLUMESORTING_EXPORT void SplitCell(const CellChecker& checker, vtkDataSet* input,
   vtkIdType cellId, std::vector<std::array<vtkIdType, 4>>& tetrahedra, bool anyApex);
