@@ -366,11 +366,14 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::BindSegmentTables(
   vtkOpenGLRenderWindow* window, vtkShaderProgram* program, double lengthScale)
 {
   using Table = nnsvolume::SegmentTable;
-  if (this->Segments.Update(this->Nodes, lengthScale) ||
-    this->SegmentColors->GetContext() != window || !this->SegmentColors->GetHandle())
+  const bool built = this->Segments.Update(this->Nodes, lengthScale);
+  if (built)
   {
     vtkLogF(TRACE, "pre-integration tables of %zu nodes built in %.4f s",
       this->Nodes.GetNumberOfNodes(), this->Segments.GetBuildTime());
+  }
+  if (built || this->SegmentColors->GetContext() != window || !this->SegmentColors->GetHandle())
+  {
     for (vtkTextureObject* texture : { this->SegmentColors.Get(), this->SegmentDepths.Get() })
     {
       texture->SetContext(window);
