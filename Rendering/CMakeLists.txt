@@ -26,6 +26,8 @@ endforeach ()
 # both link.  Header-only ones are listed in private_headers alone.
 set(private_classes
   vtkNNSCellTetrahedra
+  vtkNNSCurvedCells
+  vtkNNSLatticeDomain
   vtkNNSFanBuilder
   vtkNNSOpacityTable
   vtkNNSPreIntegrationTable
@@ -50,6 +52,7 @@ nnsvolume_add_private_objects(NNSVolumeRenderingPrivate
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonMath
+    VTK::CommonSystem
     VTK::RenderingCore
     VTK::RenderingVolume)
 

@@ -3,6 +3,7 @@
 
 #include "vtkNNSCellChecks.h" // For ModelPoints
 #include "vtkNNSCellTetrahedra.h"
+#include "vtkNNSCurvedCells.h"
 #include "vtkNNSFanBuilder.h"
 #include "vtkNNSOpacityTable.h"
 #include "vtkNNSPreIntegrationTable.h"
@@ -90,6 +91,9 @@ struct DrawState
 // program's key and the fans' buffers (the superclass's VBO and Tris).
 struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 {
+  // The input's curved cells subdivided, when it has any: the grid drawn instead of it.
+  nnsvolume::CurvedCells Curved;
+  bool DrawsCurved = false;
   nnsvolume::CellTetrahedra Tetrahedra;
   // The input's points, 3 doubles each (read in place or copied: ModelPoints).
   nnsvolume::ModelPoints Points;
@@ -116,6 +120,12 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   vtkUnstructuredGridBase* AnalyzedInput = nullptr; // compared only, never dereferenced
 
   bool HasTetrahedra(vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input);
+  vtkUnstructuredGridBase* Drawn(vtkUnstructuredGridBase* input) const
+  {
+    return this->DrawsCurved ? static_cast<vtkUnstructuredGridBase*>(this->Curved.GetOutput())
+                             : input;
+  }
+  bool SubdivideCurvedCells(vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input);
   bool MapScalars(vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
     vtkVolumeProperty* property);
   void ChooseColorMethod(vtkNNSProjectedTetrahedraMapper* self, vtkDataArray* mapped,
@@ -170,9 +180,14 @@ bool vtkNNSProjectedTetrahedraMapper::vtkInternals::HasTetrahedra(
     }
     else
     {
+      std::string reason = this->DrawsCurved ? this->Curved.GetSkipReason() : std::string();
+      if (!this->Tetrahedra.GetSkipReason().empty())
+      {
+        reason += (reason.empty() ? "" : ", ") + this->Tetrahedra.GetSkipReason();
+      }
       vtkErrorWithObjectMacro(self, << "The input has no 3-D cells to render: all its "
                                     << input->GetNumberOfCells() << " cells are left out ("
-                                    << this->Tetrahedra.GetSkipReason() << ").");
+                                    << reason << ").");
     }
     this->WarnedNoCells = true;
   }
@@ -462,7 +477,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::DrawSortedCells(
   const bool parallel = this->Fans.GetSettings().Parallel;
   const double* eye = this->View.GetEye();
   const double* direction = this->View.GetDirection();
-  const vtkIdType totalCells = self->GetInput()->GetNumberOfCells();
+  const vtkIdType totalCells = this->Drawn(self->GetInput())->GetNumberOfCells();
   vtkIdType cellsDone = 0;
   double nextProgress = 0;
   for (vtkIdTypeArray* ids = self->VisibilitySort->GetNextCells(); ids;
@@ -616,31 +631,16 @@ vtkNNSProjectedTetrahedraMapper::~vtkNNSProjectedTetrahedraMapper()
 //------------------------------------------------------------------------------
 const char* vtkNNSProjectedTetrahedraMapper::GetOpacityMethodAsString()
 {
-  switch (this->OpacityMethod)
-  {
-    case LINEAR_OPACITY:
-      return "LINEAR_OPACITY";
-    case EXACT_OPACITY:
-      return "EXACT_OPACITY";
-    default:
-      return "TEXTURE_OPACITY";
-  }
+  static const char* const names[] = { "LINEAR_OPACITY", "TEXTURE_OPACITY", "EXACT_OPACITY" };
+  return names[std::min(std::max(this->OpacityMethod, 0), 2)];
 }
 
 //------------------------------------------------------------------------------
 const char* vtkNNSProjectedTetrahedraMapper::GetColorMethodAsString()
 {
-  switch (this->ColorMethod)
-  {
-    case AVERAGE_COLOR:
-      return "AVERAGE_COLOR";
-    case PER_FRAGMENT_COLOR:
-      return "PER_FRAGMENT_COLOR";
-    case PRE_INTEGRATED_COLOR:
-      return "PRE_INTEGRATED_COLOR";
-    default:
-      return "WILLIAMS_MAX_COLOR";
-  }
+  static const char* const names[] = { "AVERAGE_COLOR", "WILLIAMS_MAX_COLOR", "PER_FRAGMENT_COLOR",
+    "PRE_INTEGRATED_COLOR" };
+  return names[std::min(std::max(this->ColorMethod, 0), 3)];
 }
 
 //------------------------------------------------------------------------------
@@ -659,6 +659,18 @@ vtkIdType vtkNNSProjectedTetrahedraMapper::GetNumberOfClippedTetrahedra() const
 double vtkNNSProjectedTetrahedraMapper::GetLastPreIntegrationTime() const
 {
   return this->Internals->Segments.GetBuildTime();
+}
+
+//------------------------------------------------------------------------------
+double vtkNNSProjectedTetrahedraMapper::GetLastSubdivisionTime() const
+{
+  return this->Internals->DrawsCurved ? this->Internals->Curved.GetBuildTime() : 0.0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkNNSProjectedTetrahedraMapper::GetNumberOfCurvedPieces() const
+{
+  return this->Internals->DrawsCurved ? this->Internals->Curved.GetNumberOfPieces() : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -683,15 +695,47 @@ void vtkNNSProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window
 }
 
 //------------------------------------------------------------------------------
+// Subdivide the input's curved cells (vtkNNSCurvedCells.h) when the input, the tolerance or
+// the scalars that bound the field error changed; true when it did.
+bool vtkNNSProjectedTetrahedraMapper::vtkInternals::SubdivideCurvedCells(
+  vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input)
+{
+  int cellFlag = 0;
+  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, self->ScalarMode,
+                                    self->ArrayAccessMode, self->ArrayId, self->ArrayName, cellFlag)
+                                : nullptr;
+  scalars = cellFlag == 0 ? scalars : nullptr; // cell scalars are constant in a cell
+  const int component = self->VectorMode == MAGNITUDE ? -1
+    : self->VectorMode == COMPONENT && scalars
+    ? std::min(self->VectorComponent, scalars->GetNumberOfComponents() - 1)
+    : 0;
+  if (!this->Curved.Update(input, scalars, component, self->CurvedTolerance))
+  {
+    return false;
+  }
+  this->DrawsCurved = this->Curved.GetNumberOfCurvedCells() > 0;
+  if (!this->Curved.GetWarning().empty())
+  {
+    vtkWarningWithObjectMacro(self, << this->Curved.GetWarning());
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkNNSProjectedTetrahedraMapper::AnalyzeInput()
 {
   vtkInternals& internals = *this->Internals;
-  vtkUnstructuredGridBase* input = this->GetInput();
-  // The split depends on the input alone: changing a method or the array does not redo it.
-  if (!input || (internals.AnalyzedInput == input && this->InputAnalyzedTime > input->GetMTime()))
+  vtkUnstructuredGridBase* given = this->GetInput();
+  // The split depends on the input alone, and the subdivision of curved cells on the
+  // tolerance and the scalars too: changing a method does not redo them.
+  const bool subdivided = internals.SubdivideCurvedCells(this, given);
+  if (!given ||
+    (!subdivided && internals.AnalyzedInput == given &&
+      this->InputAnalyzedTime > given->GetMTime()))
   {
     return;
   }
+  vtkUnstructuredGridBase* input = internals.Drawn(given);
   // With the NNS sort, its checks of the cells serve the split too (they are the same).
   auto* nnsSort = vtkNNSVisibilitySort::SafeDownCast(this->VisibilitySort);
   const unsigned char* defects = nnsSort ? nnsSort->GetCellDefects(input) : nullptr;
@@ -704,7 +748,7 @@ void vtkNNSProjectedTetrahedraMapper::AnalyzeInput()
   internals.NumberOfPoints = input->GetNumberOfPoints();
   internals.ModelPoints = internals.Points.Read(input);
   internals.WarnedNoCells = false;
-  internals.AnalyzedInput = input;
+  internals.AnalyzedInput = given;
   this->InputAnalyzedTime.Modified();
 }
 
@@ -745,6 +789,7 @@ void vtkNNSProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* v
   {
     return;
   }
+  input = this->Internals->Drawn(input);
 
   // Colours and extinctions, in floating point, when the data or the transfer functions
   // change.
@@ -800,7 +845,7 @@ void vtkNNSProjectedTetrahedraMapper::ProjectTetrahedra(
 
   // The cells back to front; eye and clip coordinates of every point.
   vtkMatrix4x4* model = volume->GetMatrix();
-  this->VisibilitySort->SetInput(this->GetInput());
+  this->VisibilitySort->SetInput(internals.Drawn(this->GetInput()));
   this->VisibilitySort->SetDirectionToBackToFront();
   this->VisibilitySort->SetModelTransform(model);
   this->VisibilitySort->SetCamera(renderer->GetActiveCamera());
@@ -844,6 +889,9 @@ void vtkNNSProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityTableRange: " << this->OpacityTableRange << "\n";
   os << indent << "VectorMode: " << this->VectorMode << "\n";
   os << indent << "VectorComponent: " << this->VectorComponent << "\n";
+  os << indent << "CurvedTolerance: " << this->CurvedTolerance << "\n";
+  os << indent << "NumberOfCurvedPieces: " << this->GetNumberOfCurvedPieces() << "\n";
+  os << indent << "LastSubdivisionTime: " << this->GetLastSubdivisionTime() << "\n";
   os << indent << "NumberOfRenderedTetrahedra: " << this->GetNumberOfRenderedTetrahedra() << "\n";
   os << indent << "NumberOfClippedTetrahedra: " << this->GetNumberOfClippedTetrahedra() << "\n";
   os << indent << "LastSplitTime: " << this->GetLastSplitTime() << "\n";

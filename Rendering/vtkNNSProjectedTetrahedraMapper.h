@@ -152,6 +152,28 @@ public:
   vtkGetMacro(OpacityTableRange, double);
   ///@}
 
+  ///@{
+  /**
+   * Curved cells (quadratic, Lagrange and Bézier tetrahedra, hexahedra, wedges, pyramids) are
+   * subdivided into linear cells of their own family, each as finely as it needs, 1 to 8
+   * divisions per edge: until, at the points of the next finer lattice, the isoparametric map
+   * is within CurvedTolerance times the cell's size (its nodes' bounding-box diagonal) and the
+   * scalar within CurvedTolerance times the scalar's range of their linear interpolation, as
+   * vtkTessellatorFilter bounds its chord and field errors.  The pieces are then sorted and
+   * drawn as linear cells are.  The subdivision is made when the input, the tolerance or the
+   * scalar array changes, not every render.  Default 0.01.
+   */
+  vtkSetClampMacro(CurvedTolerance, double, 1e-4, 1.0);
+  vtkGetMacro(CurvedTolerance, double);
+  ///@}
+
+  /**
+   * The linear cells the last subdivision made of the input's curved cells (0 when it has
+   * none), and the seconds it took.
+   */
+  vtkIdType GetNumberOfCurvedPieces() const;
+  double GetLastSubdivisionTime() const;
+
   /**
    * Tetrahedra drawn in the last render, and how many of them the near plane clipped.
    */
@@ -213,6 +235,7 @@ protected:
   double OpacityTableRange = 4.0;
   int VectorMode = FIRST_COMPONENT;
   int VectorComponent = 0;
+  double CurvedTolerance = 0.01;
 
 private:
   vtkNNSProjectedTetrahedraMapper(const vtkNNSProjectedTetrahedraMapper&) = delete;

@@ -6,6 +6,7 @@ add_executable(NNSVolumeUnitTests
   Unit/NNSExteriorSelfCheck.cxx
   Unit/TestBadInput.cxx
   Unit/TestCellTetrahedra.cxx
+  Unit/TestCurvedCells.cxx
   Unit/TestDeterminism.cxx
   Unit/TestExactSort.cxx
   Unit/TestExteriorSpace.cxx
@@ -34,6 +35,7 @@ target_link_libraries(NNSVolumeUnitTests
     VTK::CommonSystem
     VTK::CommonTransforms
     VTK::FiltersGeneral
+    VTK::FiltersSources
     VTK::IOXML
     VTK::RenderingCore
     GTest::gtest_main)

@@ -12,6 +12,7 @@ vtk_add_test_cxx(NNSVolumeRenderingCxxTests tests
   TestNNSBadInput.cxx,NO_VALID
   TestNNSEdgeOn.cxx,NO_VALID
   TestNNSPreIntegrated.cxx,NO_VALID
+  TestNNSCurvedCells.cxx,NO_VALID
   TestNNSGLState.cxx,NO_VALID
   TestNNSFigure7_a,TestNNSFigure7.cxx
   TestNNSFigure7_b,TestNNSFigure7.cxx

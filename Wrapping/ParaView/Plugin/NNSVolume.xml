@@ -64,6 +64,13 @@
           <Entry value="3" text="Pre-integrated (exact transfer function)" />
         </EnumerationDomain>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CurvedTolerance" command="SetCurvedTolerance"
+        default_values="0.01" number_of_elements="1">
+        <Documentation>Quadratic, Lagrange and Bézier cells are subdivided into linear ones
+          until their geometry and scalar are within this fraction of the cell's size and of
+          the scalar range (as Tessellate's chord and field errors).</Documentation>
+        <DoubleRangeDomain name="range" min="0.0001" max="1" />
+      </DoubleVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UnstructuredGridRepresentation">
@@ -83,6 +90,7 @@
             <Property name="UseExteriorSpace" panel_visibility="advanced" />
             <Property name="OpacityMethod" />
             <Property name="ColorMethod" />
+            <Property name="CurvedTolerance" />
             <Property name="SelectMapper" exposed_name="NNSSelectMapper"
               panel_visibility="advanced" />
             <Hints>

@@ -17,6 +17,8 @@ Usage: pvpython TestNNSVolumePlugin.py NNSVolume.so BASELINE.png FLANGE/case.foa
    by ParaView's OpenFOAM reader, with "Decompose polyhedra" off and on, "NNS Volume" gives
    the mapper the dataset's own cells: the sort orders as many cells as the reader gives,
    less those it reports skipped (ParaView's own path would hand it their tetrahedra).
+4. Quadratic tetrahedra, bent, read by ParaView's XML reader: "NNS Volume" subdivides them
+   as its CurvedTolerance says and covers the footprint of ParaView's "Volume".
 """
 import os
 import sys
@@ -293,4 +295,74 @@ for decompose in (0, 1):
     Delete(display)
     Delete(distance)
     Delete(reader)
+
+# ----------------------------------------------------------------------------- curved cells
+# Quadratic tetrahedra bent into a quarter annulus, read by ParaView's XML reader, with
+# ParaView's default transfer functions: "NNS Volume" subdivides them (more cells sorted than
+# the file has, more still at a finer CurvedTolerance) and covers the footprint that "Volume"
+# (the cells split through their nodes) covers.
+import math
+import tempfile
+from paraview.simple import XMLUnstructuredGridReader
+from vtkmodules.vtkCommonDataModel import VTK_QUADRATIC_TETRA
+from vtkmodules.vtkFiltersSources import vtkCellTypeSource
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+source = vtkCellTypeSource()
+source.SetCellType(VTK_QUADRATIC_TETRA)
+source.SetBlocksDimensions(3, 3, 3)
+source.Update()
+curved_grid = source.GetOutput()
+uvw = vtk_to_numpy(curved_grid.GetPoints().GetData()).astype(float) / 3.0
+bent = np.stack([(1 + uvw[:, 0]) * np.cos(uvw[:, 1] * math.pi / 2),
+                 (1 + uvw[:, 0]) * np.sin(uvw[:, 1] * math.pi / 2), uvw[:, 2]], axis=1)
+curved_grid.GetPoints().SetData(numpy_to_vtk(bent, deep=True))
+field = numpy_to_vtk(0.5 + 0.5 * np.sin(2 * uvw[:, 0] + 1.5 * uvw[:, 1]), deep=True)
+field.SetName("field")
+curved_grid.GetPointData().SetScalars(field)
+curved_path = os.path.join(out_dir or tempfile.mkdtemp(), "TestNNSVolumePlugin-curved.vtu")
+writer = vtkXMLUnstructuredGridWriter()
+writer.SetFileName(curved_path)
+writer.SetInputData(curved_grid)
+writer.Write()
+curved = XMLUnstructuredGridReader(FileName=[curved_path])
+
+
+def grab_curved(representation_type, setup=None):
+    curved_display = Show(curved, view)
+    curved_display.ColorArrayName = ["POINTS", "field"]
+    curved_display.SetRepresentationType(representation_type)
+    if setup:
+        setup(curved_display)
+    view.ResetCamera()
+    Render(view)
+    grabber = vtkWindowToImageFilter()
+    grabber.SetInput(view.GetRenderWindow())
+    grabber.ReadFrontBufferOff()
+    grabber.Update()
+    out = grabber.GetOutput()
+    width, height, _ = out.GetDimensions()
+    pixels = vtk_to_numpy(out.GetPointData().GetScalars()).reshape(height, width, -1)[:, :, :3]
+    return curved_display, pixels.astype(float)
+
+
+display, curved_nns = grab_curved("NNS Volume")
+nns_vtk = display.GetClientSideObject().GetActiveRepresentation()
+coarse_cells = int(printed().get("NumberOfSortedCells", -1))
+display.CurvedTolerance = 0.002
+Render(view)
+fine_cells = int(printed().get("NumberOfSortedCells", -1))
+tolerance = printed().get("CurvedTolerance")
+Delete(display)
+_, curved_stock = grab_curved("Volume", lambda d: setattr(d, "SelectMapper", "Projected tetra"))
+lit_nns = curved_nns.sum(axis=2) > 3
+lit_stock = curved_stock.sum(axis=2) > 3
+overlap = (lit_nns & lit_stock).sum() / max(1, (lit_nns | lit_stock).sum())
+print("curved: %d quadratic tetrahedra, %d and %d sorted (tolerance 0.01, %s), %.3f lit "
+      "(Volume %.3f), overlap %.3f" % (curved_grid.GetNumberOfCells(), coarse_cells, fine_cells,
+                                      tolerance, lit_nns.mean(), lit_stock.mean(), overlap))
+if not curved_grid.GetNumberOfCells() < coarse_cells < fine_cells or tolerance != "0.002":
+    fail("the quadratic tetrahedra were not subdivided as CurvedTolerance says")
+if lit_nns.mean() < 0.05 or overlap < 0.95:
+    fail("NNS Volume does not cover the quadratic grid's footprint (overlap %.3f)" % overlap)
 print("OK")

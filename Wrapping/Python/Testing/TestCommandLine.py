@@ -1,6 +1,7 @@
 """The ``nnsvolume`` command line and the Python helpers, run as a user would."""
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -431,7 +432,7 @@ class CommandLine(unittest.TestCase):
             code, _out, err = run("render", "-o", self.path("x.png"), env=env)
             self.assertOneLineError(code, err, "xvfb-run", display)
 
-    def test_nonlinear_cells_are_named(self):
+    def test_curved_cells_are_subdivided(self):
         quadratic = vtk.vtkUnstructuredGrid()
         points = vtk.vtkPoints()
         corners = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
@@ -447,9 +448,30 @@ class CommandLine(unittest.TestCase):
         for i in range(10):
             values.InsertNextValue(i)
         quadratic.GetPointData().SetScalars(values)
-        code, _out, err = run("render", self.write(quadratic, "quadratic.vtu"),
-                              "-o", self.path("x.png"), "--size", "64", "64")
-        self.assertOneLineError(code, err, "non-linear (quadratic or higher order)")
+        # A curved tetrahedron (its mid-edge nodes pulled out): drawn, subdivided.
+        for i, (a, b) in enumerate(edges):
+            mid = [(corners[a][k] + corners[b][k]) / 2 for k in range(3)]
+            points.SetPoint(4 + i, [m + 0.1 * (m - 0.25) for m in mid])
+        output = self.path("quadratic.png")
+        code, out, err = run("render", self.write(quadratic, "quadratic.vtu"), "-o", output,
+                             "--size", "64", "64", "--stats", "--curved-tolerance", "0.001")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(err.strip(), "")
+        self.assertPicture(output, 64, 64)
+        pieces = int(re.search(r"curved cells: (\d+) linear pieces", out).group(1))
+        self.assertGreater(pieces, 8)
+        code, out, err = run("render", self.path("quadratic.vtu"), "-o", output,
+                             "--size", "64", "64", "--stats", "--curved-tolerance", "1")
+        self.assertEqual(code, 0, err)
+        self.assertIn("curved cells: 1 linear pieces", out)
+        # A Lagrange hexahedron of 9 points (no order has 9): one warning, the rest drawn.
+        quadratic.InsertNextCell(vtk.VTK_LAGRANGE_HEXAHEDRON, 9, list(range(9)))
+        code, out, err = run("render", self.write(quadratic, "bad-lagrange.vtu"), "-o", output,
+                             "--size", "64", "64")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertIn("Left out 1 of 2 curved cells: 1 with no HigherOrderDegrees", err)
+        self.assertPicture(output, 64, 64)
 
     def test_image_data_and_structured_grids(self):
         wavelet = vtk.vtkRTAnalyticSource()

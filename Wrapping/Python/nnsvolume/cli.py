@@ -573,6 +573,10 @@ def _statistics(grid, sort, mapper):
                  f"methods {mapper.GetOpacityMethodAsString()} + {mapper.GetColorMethodAsString()}")
     if mapper.GetColorMethod() == mapper.PRE_INTEGRATED_COLOR:
         lines.append(f"pre-integration tables: built in {mapper.GetLastPreIntegrationTime():.4f} s")
+    if mapper.GetNumberOfCurvedPieces():
+        lines.append(f"curved cells: {mapper.GetNumberOfCurvedPieces()} linear pieces, made in "
+                     f"{mapper.GetLastSubdivisionTime():.4f} s (tolerance "
+                     f"{mapper.GetCurvedTolerance():g})")
     return lines
 
 
@@ -588,12 +592,8 @@ def _render(args):
         raise UserError(str(error)) from None
     _check_size(args)
     grid = read_grid(args.input) if args.input else demo_grid()
-    solid, nonlinear = _count_3d(grid)
-    if solid == 0:
-        if nonlinear:
-            raise UserError(f"{args.input or 'the grid'}: its {nonlinear} 3-D cells are "
-                            "non-linear (quadratic or higher order), which are not supported: "
-                            "tessellate them first (vtkTessellatorFilter, ParaView's Tessellate)")
+    solid, curved = _count_3d(grid)
+    if solid + curved == 0:
         raise UserError(f"{args.input or 'the grid'}: no 3-D cells to volume-render")
     kind, name = _choose_array(grid, args.array)
     mapper = vtkNNSProjectedTetrahedraMapper()
@@ -611,6 +611,7 @@ def _render(args):
         source.AddObserver(vtkCommand.ErrorEvent, errors)
     prop = _build_property(args, grid, kind, name, mapper)
     mapper.SetOpacityMethod(OPACITY_METHODS[args.opacity_method])
+    mapper.SetCurvedTolerance(args.curved_tolerance)
     mapper.SetColorMethod(COLOR_METHODS[args.color_method])
     progress = _Progress("rendering", not args.quiet)
     statistics = []
@@ -814,6 +815,10 @@ def _parser():
                         help="colour along each ray: average, Williams-Max thick vertex, the "
                         "exact integral per fragment of the vertex colours, or the transfer "
                         "functions pre-integrated along the ray (exact for the true picture)")
+    render.add_argument("--curved-tolerance", type=_positive, default=0.01, metavar="T",
+                        help="quadratic, Lagrange and Bezier cells: subdivide each until its "
+                        "geometry and scalar are within T of the cell's size and of the scalar "
+                        "range (default 0.01; 1e-4 to 1)")
     render.add_argument("--stats", action="store_true",
                         help="print the sort's statistics (pairs per test of the paper, cycles, "
                         "times of the first render) and the tetrahedra drawn")

@@ -175,6 +175,18 @@ int vtkNNSUnstructuredGridVolumeRepresentation::GetUseExteriorSpace()
 }
 
 //------------------------------------------------------------------------------
+void vtkNNSUnstructuredGridVolumeRepresentation::SetCurvedTolerance(double tolerance)
+{
+  this->NNSMapper->SetCurvedTolerance(tolerance);
+  this->MarkModified();
+}
+
+double vtkNNSUnstructuredGridVolumeRepresentation::GetCurvedTolerance()
+{
+  return this->NNSMapper->GetCurvedTolerance();
+}
+
+//------------------------------------------------------------------------------
 void vtkNNSUnstructuredGridVolumeRepresentation::SetOpacityMethod(int method)
 {
   this->NNSMapper->SetOpacityMethod(method);
@@ -206,6 +218,7 @@ void vtkNNSUnstructuredGridVolumeRepresentation::PrintSelf(ostream& os, vtkInden
   os << indent << "UseExteriorSpace: " << this->GetUseExteriorSpace() << "\n";
   os << indent << "OpacityMethod: " << this->GetOpacityMethod() << "\n";
   os << indent << "ColorMethod: " << this->GetColorMethod() << "\n";
+  os << indent << "CurvedTolerance: " << this->GetCurvedTolerance() << "\n";
   os << indent << "VolumeMapperNames:";
   for (vtkIdType i = 0; i < this->VolumeMapperNames->GetNumberOfValues(); ++i)
   {

@@ -69,6 +69,16 @@ public:
 
   ///@{
   /**
+   * The mapper's CurvedTolerance (vtkNNSProjectedTetrahedraMapper; default 0.01): quadratic,
+   * Lagrange and Bézier cells are subdivided until their geometry and scalar are within it,
+   * as fractions of the cell's size and of the scalar range.
+   */
+  void SetCurvedTolerance(double tolerance);
+  double GetCurvedTolerance();
+  ///@}
+
+  ///@{
+  /**
    * The volume mappers by name, vtkNNSProjectedTetrahedraMapper's first, then those ParaView
    * registers (AddVolumeMapper hides the superclass's to list them).  A null or empty name
    * selects vtkNNSProjectedTetrahedraMapper, the default.
