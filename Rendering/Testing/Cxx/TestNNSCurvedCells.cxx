@@ -32,6 +32,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
+#include "vtkXMLUnstructuredGridReader.h"
 
 #include <cmath>
 #include <cstdio>
@@ -155,6 +156,60 @@ struct Family
   int Blocks;
   int Order;
 };
+
+// ParaView's default colour map (Cool to Warm, diverging) and a ramp of opacity over the
+// grid's scalar range, `depth` optical depths across `length`.
+vtkSmartPointer<vtkVolumeProperty> DefaultProperty(vtkUnstructuredGrid* grid, double unit)
+{
+  double range[2];
+  grid->GetPointData()->GetScalars()->GetRange(range);
+  vtkNew<vtkColorTransferFunction> color;
+  color->SetColorSpaceToDiverging();
+  color->AddRGBPoint(range[0], 0.23137254902, 0.298039215686, 0.752941176471);
+  color->AddRGBPoint(0.5 * (range[0] + range[1]), 0.865, 0.865, 0.865);
+  color->AddRGBPoint(range[1], 0.705882352941, 0.0156862745098, 0.149019607843);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(range[0], 0.0);
+  opacity->AddPoint(range[1], 0.9);
+  return nnsrenderscenes::MakeProperty(color, opacity, unit);
+}
+
+// The table's rows for one grid, and its checks; returns the worst error of the grid split
+// through its nodes and drawn by vtkNNSProjectedTetrahedraMapper.
+double Row(const char* name, vtkUnstructuredGrid* grid, double unit, int level, double tolerance,
+  bool convergence)
+{
+  auto property = DefaultProperty(grid, unit);
+  auto nodeTetrahedra = NodeTetrahedra(grid);
+  double linearised = 0;
+  for (const bool axis : { false, true })
+  {
+    auto camera = View(grid, axis);
+    const auto truth = Truth(grid, property, camera, level);
+    vtkNew<vtkOpenGLProjectedTetrahedraMapper> stockMapper;
+    const Score stock =
+      Compare(nnsmapperpicture::Draw(stockMapper, nodeTetrahedra, property, camera, Size), truth);
+    const Score ours = Compare(Ours(grid, property, camera, tolerance), truth);
+    const Score ourStock = Compare(Ours(nodeTetrahedra, property, camera, tolerance), truth);
+    const Score corners = Compare(Ours(grid, property, camera, 1.0), truth);
+    std::printf("%-28s %-8s %9.2f (%4d) %9.2f (%4d) %9.2f (%4d) %9.2f (%4d)\n", name,
+      axis ? "axis" : "oblique", stock.RMS, stock.Off, ours.RMS, ours.Off, ourStock.RMS,
+      ourStock.Off, corners.RMS, corners.Off);
+    const std::string what = std::string(name) + (axis ? ", axis view" : ", oblique");
+    Check(ours.RMS <= 1.5, what + ": within 1.5/255 of the true picture");
+    Check(ours.RMS < stock.RMS, what + ": truer than VTK's stock path");
+    Check(ours.Undrawn <= stock.Undrawn, what + ": the whole footprint drawn");
+    Check(corners.RMS > 1.5, what + ": cells cut at their corners are caught");
+    linearised = std::max(linearised, ourStock.RMS);
+    if (convergence)
+    {
+      const auto finer = Truth(grid, property, camera, 2 * level);
+      std::printf(
+        "  reference %d^3 against %d^3 pieces: %.3f\n", level, 2 * level, Difference(truth, finer));
+    }
+  }
+  return linearised;
+}
 }
 
 int TestNNSCurvedCells(int argc, char* argv[])
@@ -169,17 +224,6 @@ int TestNNSCurvedCells(int argc, char* argv[])
     tolerance =
       std::strcmp(argv[a], "--tolerance") == 0 && a + 1 < argc ? std::atof(argv[a + 1]) : tolerance;
   }
-  // ParaView's default colour map (Cool to Warm, diverging) and a ramp of opacity.
-  vtkNew<vtkColorTransferFunction> color;
-  color->SetColorSpaceToDiverging();
-  color->AddRGBPoint(0.0, 0.23137254902, 0.298039215686, 0.752941176471);
-  color->AddRGBPoint(0.5, 0.865, 0.865, 0.865);
-  color->AddRGBPoint(1.0, 0.705882352941, 0.0156862745098, 0.149019607843);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(1.0, 0.9);
-  auto property = nnsrenderscenes::MakeProperty(color, opacity, 0.4);
-
   const Family families[] = { { "quadratic tetrahedra", VTK_QUADRATIC_TETRA, 4, 2 },
     { "quadratic hexahedra", VTK_QUADRATIC_HEXAHEDRON, 4, 2 },
     { "Lagrange hexahedra, order 3", VTK_LAGRANGE_HEXAHEDRON, 4, 3 },
@@ -191,36 +235,14 @@ int TestNNSCurvedCells(int argc, char* argv[])
   for (const Family& family : families)
   {
     auto grid = nnstest::CurvedGrid(family.Type, family.Blocks, family.Order);
-    auto nodeTetrahedra = NodeTetrahedra(grid);
-    double linearised = 0;
-    for (const bool axis : { false, true })
-    {
-      auto camera = View(grid, axis);
-      const auto truth = Truth(grid, property, camera, level);
-      vtkNew<vtkOpenGLProjectedTetrahedraMapper> stockMapper;
-      const Score stock =
-        Compare(nnsmapperpicture::Draw(stockMapper, nodeTetrahedra, property, camera, Size), truth);
-      const Score ours = Compare(Ours(grid, property, camera, tolerance), truth);
-      const Score ourStock = Compare(Ours(nodeTetrahedra, property, camera, 0.01), truth);
-      const Score corners = Compare(Ours(grid, property, camera, 1.0), truth);
-      std::printf("%-28s %-8s %9.2f (%4d) %9.2f (%4d) %9.2f (%4d) %9.2f (%4d)\n", family.Name,
-        axis ? "axis" : "oblique", stock.RMS, stock.Off, ours.RMS, ours.Off, ourStock.RMS,
-        ourStock.Off, corners.RMS, corners.Off);
-      const std::string what = std::string(family.Name) + (axis ? ", axis view" : ", oblique");
-      Check(ours.RMS <= 1.5, what + ": within 1.5/255 of the true picture");
-      Check(ours.RMS < stock.RMS, what + ": truer than VTK's stock path");
-      Check(ours.Undrawn <= stock.Undrawn, what + ": the whole footprint drawn");
-      linearised = std::max(linearised, ourStock.RMS);
-      Check(corners.RMS > 1.5, what + ": cells cut at their corners are caught");
-      if (convergence)
-      {
-        const auto finer = Truth(grid, property, camera, 2 * level);
-        std::printf("  reference %d^3 against %d^3 pieces: %.3f\n", level, 2 * level,
-          Difference(truth, finer));
-      }
-    }
+    const double linearised = Row(family.Name, grid, 0.4, level, tolerance, convergence);
     Check(
       linearised > 1.5, std::string(family.Name) + ": cells split through their nodes are caught");
   }
+  // A real mesh: gmsh's second-order tetrahedra of a CAD part (Testing/Data/gmsh).
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(NNSVOLUME_TEST_DATA "/gmsh/part-quadratic.vtu");
+  reader->Update();
+  Row("gmsh part, order 2", reader->GetOutput(), 0.6, level, tolerance, convergence);
   return nnstest::Result();
 }
