@@ -17,6 +17,7 @@
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVersionMacros.h"
 
 #include <algorithm>
 #include <array>
@@ -571,11 +572,12 @@ std::vector<Domain> Domains(const CellLattice& lattice, Shape shape, vtkIdList* 
   return DomainsOf(shape, ids->GetPointer(0), lattice.GetCornerCoords(), cube);
 }
 
-// The divisions per edge (1, 2, 4, ... MaximumLevel) at which the cell in `lattice` is within
-// `tolerance` of its map.
+// The divisions per edge (1, 2, 3, 4, 6 or MaximumLevel: the error falls as their square) at
+// which the cell in `lattice` is within `tolerance` of its map.
 int RequiredLevel(CellLattice& lattice, std::vector<Domain>& domains, double tolerance)
 {
-  for (int level = 1;; level *= 2)
+  static const int levels[] = { 1, 2, 3, 4, 6, nnsvolume::CurvedCells::MaximumLevel };
+  for (const int level : levels)
   {
     double error = 0.0;
     for (Domain& d : domains)
@@ -584,11 +586,12 @@ int RequiredLevel(CellLattice& lattice, std::vector<Domain>& domains, double tol
       lattice.Evaluate(d);
       error = std::max(error, lattice.Error(d));
     }
-    if (error <= tolerance || 2 * level > nnsvolume::CurvedCells::MaximumLevel)
+    if (error <= tolerance)
     {
       return level;
     }
   }
+  return nnsvolume::CurvedCells::MaximumLevel;
 }
 
 // Cut curved cell `cellId` (in `lattice`, point ids `ids`) at `level` divisions per edge:
@@ -625,6 +628,7 @@ bool CurvedCells::HasCurvedCells(vtkUnstructuredGridBase* input)
   {
     return false;
   }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0) // VTK 9.1 has no distinct-types array
   if (auto* grid = vtkUnstructuredGrid::SafeDownCast(input))
   {
     vtkUnsignedCharArray* types = grid->GetDistinctCellTypesArray();
@@ -637,6 +641,7 @@ bool CurvedCells::HasCurvedCells(vtkUnstructuredGridBase* input)
     }
     return false;
   }
+#endif
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
   {
     if (CurvedCells::IsCurved(input->GetCellType(c)))

@@ -8,21 +8,23 @@
  * Algorithm"); the quadratic, Lagrange and Bézier cells that finite-element codes write have
  * curved edges and faces and a scalar that is not linear inside.  Each such cell is replaced by
  * linear cells of its own family on a regular lattice of its parametric domain, n divisions per
- * edge (hexahedra for hexahedra, wedges for wedges, tetrahedra for tetrahedra and pyramids,
- * the tetrahedra by Freudenthal's subdivision), each lattice point placed by the cell's
- * isoparametric map (vtkCell::EvaluateLocation) and carrying every point array interpolated
- * there.  n is chosen per cell, 1, 2, 4, ... up to MaximumLevel: the first at which, at every
- * point of the twice finer lattice, the map and the scalar are within `tolerance` times the
- * cell's size (the diagonal of its nodes' bounding box) and times the scalar's range of the
- * linear interpolation between the lattice points around it, as vtkTessellatorFilter bounds its
- * chord and field errors.  The pieces are then sorted exactly and split as every linear cell is.
+ * edge (vtkNNSLatticeDomain.h: hexahedra for hexahedra, wedges for wedges, tetrahedra by
+ * Freudenthal's subdivision, pyramids as collapsed cubes), each lattice point placed by the
+ * cell's isoparametric map (its interpolation functions) and carrying every point array
+ * interpolated there.  A cell needs the first n of 1, 2, 3, 4, 6 and MaximumLevel at which, at
+ * every point of the twice finer lattice, the map and the scalar are within `tolerance` times
+ * the cell's size (the diagonal of its nodes' bounding box) and times the scalar's range of the
+ * linear interpolation between the lattice points around it, as vtkTessellatorFilter bounds
+ * its chord and field errors.  Every cell is cut at the n the finest of them needs: cells of
+ * different n would not meet face to face, and the sort would see their seams as boundary.
+ * The pieces are then sorted exactly and split as every linear cell is.
  *
  * A lattice point on an edge or face is named by the weights the cell's corners give it, which
- * depend on that edge or face alone: two cells of the same level that share a face make the
- * same points on it, and their pieces, split by point ids (CellTetrahedra), cut it the same
- * way.  Between cells of different levels the two sides differ by at most the tolerance.
+ * depend on that edge or face alone: two cells that share a face make the same points on it,
+ * and their pieces, split by point ids (CellTetrahedra), cut it the same way.
  *
- * A cell whose map folds (the Jacobian's determinant takes both signs at the lattice points)
+ * A cell whose map folds (turns some of its pieces inside out and not others: the Jacobian's
+ * determinant changes sign)
  * is drawn as its pieces are, and counted (GetNumberOfFoldedCells).  A cell with the wrong
  * number of points for its type or order, with no HigherOrderDegrees where its point count does
  * not give its order, with point ids out of range or NaN or infinite nodes, or of a type this

@@ -155,13 +155,14 @@ public:
   ///@{
   /**
    * Curved cells (quadratic, Lagrange and Bézier tetrahedra, hexahedra, wedges, pyramids) are
-   * subdivided into linear cells of their own family, each as finely as it needs, 1 to 8
-   * divisions per edge: until, at the points of the next finer lattice, the isoparametric map
-   * is within CurvedTolerance times the cell's size (its nodes' bounding-box diagonal) and the
-   * scalar within CurvedTolerance times the scalar's range of their linear interpolation, as
-   * vtkTessellatorFilter bounds its chord and field errors.  The pieces are then sorted and
-   * drawn as linear cells are.  The subdivision is made when the input, the tolerance or the
-   * scalar array changes, not every render.  Default 0.01.
+   * subdivided into linear cells of their own family on a lattice of 1, 2, 3, 4, 6 or 8
+   * divisions per edge: the finest that any of them needs for its isoparametric map to be
+   * within CurvedTolerance times the cell's size (its nodes' bounding-box diagonal), and its
+   * scalar within CurvedTolerance times the scalar's range, of the linear pieces, as
+   * vtkTessellatorFilter bounds its chord and field errors.  All alike, so that neighbours meet
+   * face to face.  The pieces are then sorted and drawn as linear cells are.  The subdivision
+   * is made when the input, the tolerance or the scalar array changes, not every render.
+   * Default 0.005.
    */
   vtkSetClampMacro(CurvedTolerance, double, 1e-4, 1.0);
   vtkGetMacro(CurvedTolerance, double);
@@ -235,7 +236,7 @@ protected:
   double OpacityTableRange = 4.0;
   int VectorMode = FIRST_COMPONENT;
   int VectorComponent = 0;
-  double CurvedTolerance = 0.01;
+  double CurvedTolerance = 0.005;
 
 private:
   vtkNNSProjectedTetrahedraMapper(const vtkNNSProjectedTetrahedraMapper&) = delete;

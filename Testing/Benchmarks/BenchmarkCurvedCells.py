@@ -35,7 +35,7 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 GRIDS = (("quadratic tetrahedra", VTK_QUADRATIC_TETRA, 2),
          ("quadratic hexahedra", VTK_QUADRATIC_HEXAHEDRON, 2),
          ("Lagrange hexahedra, order 3", VTK_LAGRANGE_HEXAHEDRON, 3))
-TOLERANCES = (0.03, 0.01, 0.003, 0.001)
+TOLERANCES = (0.1, 0.03, 0.01, 0.005)
 
 
 def parse_args(argv):

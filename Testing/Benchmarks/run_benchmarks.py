@@ -61,6 +61,9 @@ FULL = dict(
     tf_wavelet="wavelet-40.vtu",
     tf_frames=5,
     tf_size=400,
+    cc_blocks=8,
+    cc_frames=5,
+    cc_size=300,
 )
 QUICK = dict(
     name="quick",
@@ -78,6 +81,9 @@ QUICK = dict(
     tf_wavelet="wavelet-22.vtu",
     tf_frames=2,
     tf_size=256,
+    cc_blocks=4,
+    cc_frames=2,
+    cc_size=200,
 )
 
 COMMITTED_MESHES = ["openfoam/flange-whole.vtu", "openfoam/flange-decomposed.vtu",
@@ -388,6 +394,10 @@ def run_benchmarks(form, build, wavelets, meshes, foam_case):
         "--plugin", plugins[0], "--mesh", os.path.join(wavelets, form["tf_wavelet"]),
         "--foam", foam_case, "--frames", str(form["tf_frames"]), "--size",
         str(form["tf_size"])]).start()
+    runs["curved"] = Run("ParaView, curved cells", [
+        "pvbatch", "--force-offscreen-rendering", os.path.join(HERE, "BenchmarkCurvedCells.py"),
+        "--plugin", plugins[0], "--blocks", str(form["cc_blocks"]), "--frames",
+        str(form["cc_frames"]), "--size", str(form["cc_size"])]).start()
     return runs
 
 
@@ -470,6 +480,13 @@ def section(form, runs, started, loads, durations):
               "\"Volume\" with the projected tetrahedra mapper, seconds per frame:", ""]
     lines += paraview.tables()[0] if paraview.tables() else ["(no table)"]
     lines += transfer_section(runs["transfer"])
+    curved = runs["curved"]
+    lines += ["", "### ParaView, curved cells", "", "    " + curved.shown(), "",
+              curved.output.splitlines()[0] + "; first frame and later frames of \"NNS Volume\" "
+              "(default CurvedTolerance 0.005) and \"Volume\", then \"NNS Volume\" at each "
+              "tolerance:", ""]
+    for table in curved.tables():
+        lines += table + [""]
     return "\n".join(lines) + "\n"
 
 

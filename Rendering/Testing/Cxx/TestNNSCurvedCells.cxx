@@ -6,7 +6,7 @@
 // bent into a quarter annulus) and view (oblique, along an axis), prints the RMS error (8-bit
 // units) and the pixels off by more than 16 of VTK's stock path (vtkDataSetTriangleFilter's
 // tetrahedra through the nodes, vtkOpenGLProjectedTetrahedraMapper: ParaView's "Volume"),
-// of vtkNNSProjectedTetrahedraMapper (pre-integrated, CurvedTolerance 0.01), of the same on
+// of vtkNNSProjectedTetrahedraMapper (pre-integrated, its default CurvedTolerance), of the same on
 // the stock tetrahedra, and with CurvedTolerance 1 (corners only).  Asserts: ours within
 // 1.5/255 and below stock, every pixel of the footprint drawn; the linearised ones beyond
 // 1.5 (so that the measure catches linearising).  With --convergence, also prints how much
@@ -124,7 +124,10 @@ vtkSmartPointer<vtkImageData> Ours(
 {
   vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
   mapper->SetColorMethodToPreIntegrated();
-  mapper->SetCurvedTolerance(tolerance);
+  if (tolerance > 0)
+  {
+    mapper->SetCurvedTolerance(tolerance);
+  }
   return nnsmapperpicture::Draw(mapper, grid, property, camera, Size);
 }
 
@@ -216,7 +219,7 @@ int TestNNSCurvedCells(int argc, char* argv[])
 {
   bool convergence = false;
   int level = 8;
-  double tolerance = 0.01;
+  double tolerance = -1; // the mapper's default
   for (int a = 1; a < argc; ++a)
   {
     convergence = convergence || std::strcmp(argv[a], "--convergence") == 0;

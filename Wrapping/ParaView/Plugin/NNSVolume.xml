@@ -65,7 +65,7 @@
         </EnumerationDomain>
       </IntVectorProperty>
       <DoubleVectorProperty name="CurvedTolerance" command="SetCurvedTolerance"
-        default_values="0.01" number_of_elements="1">
+        default_values="0.005" number_of_elements="1">
         <Documentation>Quadratic, Lagrange and Bézier cells are subdivided into linear ones
           until their geometry and scalar are within this fraction of the cell's size and of
           the scalar range (as Tessellate's chord and field errors).</Documentation>

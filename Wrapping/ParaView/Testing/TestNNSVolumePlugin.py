@@ -348,20 +348,22 @@ def grab_curved(representation_type, setup=None):
 
 display, curved_nns = grab_curved("NNS Volume")
 nns_vtk = display.GetClientSideObject().GetActiveRepresentation()
-coarse_cells = int(printed().get("NumberOfSortedCells", -1))
-display.CurvedTolerance = 0.002
-Render(view)
 fine_cells = int(printed().get("NumberOfSortedCells", -1))
+default_tolerance = display.CurvedTolerance
+display.CurvedTolerance = 0.05
+Render(view)
+coarse_cells = int(printed().get("NumberOfSortedCells", -1))
 tolerance = printed().get("CurvedTolerance")
 Delete(display)
 _, curved_stock = grab_curved("Volume", lambda d: setattr(d, "SelectMapper", "Projected tetra"))
 lit_nns = curved_nns.sum(axis=2) > 3
 lit_stock = curved_stock.sum(axis=2) > 3
 overlap = (lit_nns & lit_stock).sum() / max(1, (lit_nns | lit_stock).sum())
-print("curved: %d quadratic tetrahedra, %d and %d sorted (tolerance 0.01, %s), %.3f lit "
-      "(Volume %.3f), overlap %.3f" % (curved_grid.GetNumberOfCells(), coarse_cells, fine_cells,
-                                      tolerance, lit_nns.mean(), lit_stock.mean(), overlap))
-if not curved_grid.GetNumberOfCells() < coarse_cells < fine_cells or tolerance != "0.002":
+print("curved: %d quadratic tetrahedra, %d and %d sorted (tolerance %s, %s), %.3f lit "
+      "(Volume %.3f), overlap %.3f" % (curved_grid.GetNumberOfCells(), fine_cells, coarse_cells,
+                                      default_tolerance, tolerance, lit_nns.mean(),
+                                      lit_stock.mean(), overlap))
+if not curved_grid.GetNumberOfCells() < coarse_cells < fine_cells or tolerance != "0.05":
     fail("the quadratic tetrahedra were not subdivided as CurvedTolerance says")
 if lit_nns.mean() < 0.05 or overlap < 0.95:
     fail("NNS Volume does not cover the quadratic grid's footprint (overlap %.3f)" % overlap)

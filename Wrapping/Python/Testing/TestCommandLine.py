@@ -464,6 +464,16 @@ class CommandLine(unittest.TestCase):
                              "--size", "64", "64", "--stats", "--curved-tolerance", "1")
         self.assertEqual(code, 0, err)
         self.assertIn("curved cells: 1 linear pieces", out)
+        # Its edge 0-1's middle node pulled through the opposite face: the map folds.
+        folded = vtk.vtkUnstructuredGrid()
+        folded.DeepCopy(quadratic)
+        folded.GetPoints().SetPoint(4, 0.5, 1.2, 1.2)
+        code, out, err = run("render", self.write(folded, "folded.vtu"), "-o", output,
+                             "--size", "64", "64")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertIn("1 of 1 curved cells fold", err)
+        self.assertPicture(output, 64, 64)
         # A Lagrange hexahedron of 9 points (no order has 9): one warning, the rest drawn.
         quadratic.InsertNextCell(vtk.VTK_LAGRANGE_HEXAHEDRON, 9, list(range(9)))
         code, out, err = run("render", self.write(quadratic, "bad-lagrange.vtu"), "-o", output,

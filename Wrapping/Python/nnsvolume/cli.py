@@ -815,10 +815,10 @@ def _parser():
                         help="colour along each ray: average, Williams-Max thick vertex, the "
                         "exact integral per fragment of the vertex colours, or the transfer "
                         "functions pre-integrated along the ray (exact for the true picture)")
-    render.add_argument("--curved-tolerance", type=_positive, default=0.01, metavar="T",
+    render.add_argument("--curved-tolerance", type=_positive, default=0.005, metavar="T",
                         help="quadratic, Lagrange and Bezier cells: subdivide each until its "
                         "geometry and scalar are within T of the cell's size and of the scalar "
-                        "range (default 0.01; 1e-4 to 1)")
+                        "range (default 0.005; 1e-4 to 1)")
     render.add_argument("--stats", action="store_true",
                         help="print the sort's statistics (pairs per test of the paper, cycles, "
                         "times of the first render) and the tetrahedra drawn")

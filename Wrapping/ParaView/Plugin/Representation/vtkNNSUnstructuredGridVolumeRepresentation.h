@@ -69,7 +69,7 @@ public:
 
   ///@{
   /**
-   * The mapper's CurvedTolerance (vtkNNSProjectedTetrahedraMapper; default 0.01): quadratic,
+   * The mapper's CurvedTolerance (vtkNNSProjectedTetrahedraMapper; default 0.005): quadratic,
    * Lagrange and Bézier cells are subdivided until their geometry and scalar are within it,
    * as fractions of the cell's size and of the scalar range.
    */
