@@ -278,7 +278,7 @@ TEST(CurvedCells, HigherOrderDegreesGiveTheOrder)
   EXPECT_GT(curved.GetNumberOfPieces(), 1);
 }
 
-TEST(CurvedCells, LinearCellsPassThrough)
+TEST(CurvedCells, LinearCellsAndPolyhedraPassThrough)
 {
   vtkSmartPointer<vtkUnstructuredGrid> grid = nnstest::CurvedGrid(VTK_QUADRATIC_HEXAHEDRON, 1, 2);
   const vtkIdType first = grid->GetNumberOfPoints();
@@ -289,17 +289,50 @@ TEST(CurvedCells, LinearCellsPassThrough)
   }
   const vtkIdType tet[4] = { first, first + 1, first + 2, first + 3 };
   grid->InsertNextCell(VTK_TETRA, 4, tet);
+  // The same tetrahedron as a polyhedron: its face stream.
+  const vtkIdType faces[] = { 4, 3, tet[0], tet[2], tet[1], 3, tet[0], tet[1], tet[3], 3, tet[1],
+    tet[2], tet[3], 3, tet[2], tet[0], tet[3] };
+  grid->InsertNextCell(VTK_POLYHEDRON, 4, tet, 4, faces + 1);
   EXPECT_TRUE(nnsvolume::CurvedCells::HasCurvedCells(grid));
   nnsvolume::CurvedCells curved;
   curved.Build(grid, grid->GetPointData()->GetScalars(), 0, 0.01);
   vtkUnstructuredGrid* out = curved.GetOutput();
   const vtkIdType last = out->GetNumberOfCells() - 1;
-  EXPECT_EQ(out->GetCellType(last), VTK_TETRA);
+  EXPECT_EQ(out->GetCellType(last - 1), VTK_TETRA);
+  EXPECT_EQ(out->GetCellType(last), VTK_POLYHEDRON);
   vtkNew<vtkIdList> ids;
-  out->GetCellPoints(last, ids);
+  out->GetCellPoints(last - 1, ids);
   for (int v = 0; v < 4; ++v)
   {
     EXPECT_EQ(ids->GetId(v), tet[v]);
   }
+  out->GetFaceStream(last, ids);
+  ASSERT_EQ(ids->GetNumberOfIds(), 17);
+  for (vtkIdType i = 0; i < 17; ++i)
+  {
+    EXPECT_EQ(ids->GetId(i), faces[i]);
+  }
   EXPECT_FALSE(nnsvolume::CurvedCells::HasCurvedCells(out));
+}
+
+TEST(CurvedCells, UpdateBuildsOnlyWhenSomethingChanged)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = nnstest::CurvedGrid(VTK_QUADRATIC_TETRA, 1, 2);
+  vtkDataArray* field = grid->GetPointData()->GetScalars();
+  nnsvolume::CurvedCells curved;
+  EXPECT_TRUE(curved.Update(grid, field, 0, 0.01));
+  vtkUnstructuredGrid* first = curved.GetOutput();
+  EXPECT_FALSE(curved.Update(grid, field, 0, 0.01)); // a render with nothing changed
+  EXPECT_EQ(curved.GetOutput(), first);
+  EXPECT_TRUE(curved.Update(grid, field, 0, 0.05));   // the tolerance
+  EXPECT_TRUE(curved.Update(grid, nullptr, 0, 0.05)); // the scalars
+  grid->Modified();
+  EXPECT_TRUE(curved.Update(grid, nullptr, 0, 0.05)); // the input
+  EXPECT_FALSE(curved.Update(grid, nullptr, 0, 0.05));
+  // A grid without curved cells: looked at once, no output.
+  vtkNew<vtkUnstructuredGrid> linear;
+  linear->DeepCopy(curved.GetOutput());
+  EXPECT_TRUE(curved.Update(linear, nullptr, 0, 0.05));
+  EXPECT_EQ(curved.GetNumberOfCurvedCells(), 0);
+  EXPECT_FALSE(curved.Update(linear, nullptr, 0, 0.01));
 }
