@@ -46,6 +46,7 @@ enum Reason
   NoDegrees,
   BadIds,
   NonFinite,
+  ShortArray,
   Unknown,
   ReasonCount
 };
@@ -135,9 +136,18 @@ Reason CheckCell(vtkUnstructuredGridBase* input, vtkIdType cellId, int type, vtk
 {
   const vtkIdType n = ids->GetNumberOfIds();
   const int fixed = FixedCount(type);
-  const Reason order = fixed
-    ? (n == fixed ? Fine : BadCount)
-    : CheckOrder(ShapeOf(type), n, input->GetCellData()->GetHigherOrderDegrees(), cellId);
+  // vtkDataSet::GetCell reads these arrays at the cell and at its points, unchecked.
+  vtkDataArray* degrees = input->GetCellData()->GetHigherOrderDegrees();
+  vtkDataArray* rational = input->GetPointData()->GetRationalWeights();
+  if ((degrees &&
+        (degrees->GetNumberOfTuples() <= cellId || degrees->GetNumberOfComponents() < 3)) ||
+    (rational && type >= VTK_BEZIER_CURVE &&
+      rational->GetNumberOfTuples() < input->GetNumberOfPoints()))
+  {
+    return ShortArray;
+  }
+  const Reason order =
+    fixed ? (n == fixed ? Fine : BadCount) : CheckOrder(ShapeOf(type), n, degrees, cellId);
   if (order != Fine)
   {
     return order;
@@ -173,7 +183,9 @@ std::string DescribeReasons(const vtkIdType counts[ReasonCount])
   static const char* const what[ReasonCount] = { "",
     "with the wrong number of points for their type or order",
     "with no HigherOrderDegrees to give their order", "with point ids out of range",
-    "with NaN or infinite points", "of a type this VTK cannot evaluate" };
+    "with NaN or infinite points",
+    "with no entry (of 3 degrees) in HigherOrderDegrees, or in RationalWeights",
+    "of a type this VTK cannot evaluate" };
   std::string words;
   for (int r = BadCount; r < ReasonCount; ++r)
   {

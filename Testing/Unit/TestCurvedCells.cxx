@@ -276,6 +276,15 @@ TEST(CurvedCells, HigherOrderDegreesGiveTheOrder)
   curved.Build(wrong, nullptr, 0, 0.01);
   EXPECT_EQ(curved.GetNumberOfSkippedCells(), 0);
   EXPECT_GT(curved.GetNumberOfPieces(), 1);
+  // A second cell, past the end of the array: left out (VTK would read beyond it).
+  vtkNew<vtkIdList> ids;
+  wrong->GetCellPoints(0, ids);
+  wrong->InsertNextCell(VTK_LAGRANGE_HEXAHEDRON, ids);
+  curved.Build(wrong, nullptr, 0, 0.01);
+  EXPECT_EQ(curved.GetNumberOfSkippedCells(), 1);
+  EXPECT_NE(curved.GetSkipReason().find("1 with no entry (of 3 degrees) in HigherOrderDegrees"),
+    std::string::npos)
+    << curved.GetSkipReason();
 }
 
 TEST(CurvedCells, LinearCellsAndPolyhedraPassThrough)
