@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Curved cells against their true picture: the transfer functions applied along rays through
 // the isoparametric geometry and field (NNSReferenceImage.h with alongRays, on every curved
-// cell cut into 16^3 pieces, rays through them).  Per cell family (quadratic tetrahedra,
+// cell cut into 8^3 pieces, rays through them).  Per cell family (quadratic tetrahedra,
 // hexahedra, wedges and pyramids, Lagrange hexahedra of order 3, Bézier tetrahedra of order 3;
-// bent into a quarter annulus) and view (oblique, along an axis), prints the RMS error (8-bit
-// units) and the pixels off by more than 16 of VTK's stock path (vtkDataSetTriangleFilter's
-// tetrahedra through the nodes, vtkOpenGLProjectedTetrahedraMapper: ParaView's "Volume"),
-// of vtkNNSProjectedTetrahedraMapper (pre-integrated, its default CurvedTolerance), of the same on
-// the stock tetrahedra, and with CurvedTolerance 1 (corners only).  Asserts: ours within
-// 1.5/255 and below stock, every pixel of the footprint drawn; the linearised ones beyond
-// 1.5 (so that the measure catches linearising).  With --convergence, also prints how much
-// the reference moves from 8^3 to 16^3 pieces per cell.
+// 4^3 blocks bent into a quarter annulus) and gmsh's second-order CAD part, and per view
+// (oblique, along an axis), prints the RMS error (8-bit units) and the pixels off by more than
+// 16 of VTK's stock path (vtkDataSetTriangleFilter's tetrahedra through the nodes,
+// vtkOpenGLProjectedTetrahedraMapper: ParaView's "Volume"), of vtkNNSProjectedTetrahedraMapper
+// (pre-integrated, its default CurvedTolerance), of the same on the stock tetrahedra, and with
+// CurvedTolerance 1 (corners only).  Asserts: ours within 1.5/255 and below stock, with no more
+// of the footprint undrawn than stock; the corners-only picture, and the node-split one in
+// some view, beyond 1.5 (so that the test fails when the cells are linearised).  Options, for
+// the tables of docs/correctness.md: --level N (the reference's divisions per edge, 8),
+// --convergence (also how much the reference moves at twice that), --tolerance T, --blocks B
+// (4), --family TEXT (only the families whose name holds it).
 #include "vtkNNSCurvedCells.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
@@ -156,7 +159,6 @@ struct Family
 {
   const char* Name;
   int Type;
-  int Blocks;
   int Order;
 };
 
@@ -220,29 +222,42 @@ int TestNNSCurvedCells(int argc, char* argv[])
   bool convergence = false;
   int level = 8;
   double tolerance = -1; // the mapper's default
+  int blocks = 4;
+  std::string only;
   for (int a = 1; a < argc; ++a)
   {
     convergence = convergence || std::strcmp(argv[a], "--convergence") == 0;
     level = std::strcmp(argv[a], "--level") == 0 && a + 1 < argc ? std::atoi(argv[a + 1]) : level;
     tolerance =
       std::strcmp(argv[a], "--tolerance") == 0 && a + 1 < argc ? std::atof(argv[a + 1]) : tolerance;
+    blocks =
+      std::strcmp(argv[a], "--blocks") == 0 && a + 1 < argc ? std::atoi(argv[a + 1]) : blocks;
+    only = std::strcmp(argv[a], "--family") == 0 && a + 1 < argc ? argv[a + 1] : only;
   }
-  const Family families[] = { { "quadratic tetrahedra", VTK_QUADRATIC_TETRA, 4, 2 },
-    { "quadratic hexahedra", VTK_QUADRATIC_HEXAHEDRON, 4, 2 },
-    { "Lagrange hexahedra, order 3", VTK_LAGRANGE_HEXAHEDRON, 4, 3 },
-    { "quadratic wedges", VTK_QUADRATIC_WEDGE, 4, 2 },
-    { "quadratic pyramids", VTK_QUADRATIC_PYRAMID, 4, 2 },
-    { "Bezier tetrahedra, order 3", VTK_BEZIER_TETRAHEDRON, 4, 3 } };
+  const Family families[] = { { "quadratic tetrahedra", VTK_QUADRATIC_TETRA, 2 },
+    { "quadratic hexahedra", VTK_QUADRATIC_HEXAHEDRON, 2 },
+    { "Lagrange hexahedra, order 3", VTK_LAGRANGE_HEXAHEDRON, 3 },
+    { "quadratic wedges", VTK_QUADRATIC_WEDGE, 2 },
+    { "quadratic pyramids", VTK_QUADRATIC_PYRAMID, 2 },
+    { "Bezier tetrahedra, order 3", VTK_BEZIER_TETRAHEDRON, 3 } };
   std::printf("%-28s %-8s %16s %16s %16s %16s\n", "cells", "view", "stock", "ours",
     "ours on stock's", "corners only");
   for (const Family& family : families)
   {
-    auto grid = nnstest::CurvedGrid(family.Type, family.Blocks, family.Order);
+    if (std::string(family.Name).find(only) == std::string::npos)
+    {
+      continue;
+    }
+    auto grid = nnstest::CurvedGrid(family.Type, blocks, family.Order);
     const double linearised = Row(family.Name, grid, 0.4, level, tolerance, convergence);
     Check(
       linearised > 1.5, std::string(family.Name) + ": cells split through their nodes are caught");
   }
   // A real mesh: gmsh's second-order tetrahedra of a CAD part (Testing/Data/gmsh).
+  if (std::string("gmsh part, order 2").find(only) == std::string::npos)
+  {
+    return nnstest::Result();
+  }
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->SetFileName(NNSVOLUME_TEST_DATA "/gmsh/part-quadratic.vtu");
   reader->Update();
