@@ -87,16 +87,30 @@ PictureError Draw(vtkUnstructuredGridVolumeMapper* mapper, vtkUnstructuredGrid* 
   return Compare(nnsmapperpicture::Draw(mapper, grid, property, camera, Size), reference);
 }
 
-void Mesh(const char* file, bool tetrahedralised = false)
+// A committed OpenFOAM mesh (Testing/Data/openfoam), and vtkDataSetTriangleFilter's
+// tetrahedra of it (ParaView's "Volume" path).
+struct FlangeMesh
+{
+  vtkSmartPointer<vtkUnstructuredGrid> Cells;
+  vtkSmartPointer<vtkUnstructuredGrid> Tetrahedra;
+};
+
+FlangeMesh ReadMesh(const char* file)
 {
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   reader->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/openfoam/" + file).c_str());
   reader->Update();
-  vtkUnstructuredGrid* grid = reader->GetOutput();
   vtkNew<vtkDataSetTriangleFilter> triangulate;
-  triangulate->SetInputData(grid);
+  triangulate->SetInputData(reader->GetOutput());
   triangulate->Update();
-  vtkUnstructuredGrid* tetrahedra = triangulate->GetOutput();
+  return { reader->GetOutput(), triangulate->GetOutput() };
+}
+
+void Mesh(const char* file, bool tetrahedralised = false)
+{
+  const FlangeMesh mesh = ReadMesh(file);
+  vtkUnstructuredGrid* grid = mesh.Cells;
+  vtkUnstructuredGrid* tetrahedra = mesh.Tetrahedra;
   vtkIdType zeroVolume = 0;
   if (tetrahedralised)
   {
@@ -186,14 +200,9 @@ void Mesh(const char* file, bool tetrahedralised = false)
 // than 16/255.
 void Tent(const char* file)
 {
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/openfoam/" + file).c_str());
-  reader->Update();
-  vtkUnstructuredGrid* grid = reader->GetOutput();
-  vtkNew<vtkDataSetTriangleFilter> triangulate;
-  triangulate->SetInputData(grid);
-  triangulate->Update();
-  vtkUnstructuredGrid* tetrahedra = triangulate->GetOutput();
+  const FlangeMesh mesh = ReadMesh(file);
+  vtkUnstructuredGrid* grid = mesh.Cells;
+  vtkUnstructuredGrid* tetrahedra = mesh.Tetrahedra;
   double range[2], bounds[6];
   grid->GetPointData()->GetScalars()->GetRange(range);
   grid->GetBounds(bounds);

@@ -109,6 +109,11 @@ def grab(representation_type, setup=None):
     view.CameraFocalPoint = [0, 0, 0]
     view.CameraViewUp = [0, 1, 0]
     view.CameraParallelScale = 8
+    return display, rendered_pixels()
+
+
+def rendered_pixels():
+    """The view rendered, read back from the back buffer as float RGB rows."""
     Render(view)
     grabber = vtkWindowToImageFilter()
     grabber.SetInput(view.GetRenderWindow())
@@ -117,7 +122,7 @@ def grab(representation_type, setup=None):
     out = grabber.GetOutput()
     width, height, _ = out.GetDimensions()
     pixels = vtk_to_numpy(out.GetPointData().GetScalars()).reshape(height, width, -1)[:, :, :3]
-    return display, pixels.astype(float)
+    return pixels.astype(float)
 
 
 defaults = []
@@ -335,15 +340,7 @@ def grab_curved(representation_type, setup=None):
     if setup:
         setup(curved_display)
     view.ResetCamera()
-    Render(view)
-    grabber = vtkWindowToImageFilter()
-    grabber.SetInput(view.GetRenderWindow())
-    grabber.ReadFrontBufferOff()
-    grabber.Update()
-    out = grabber.GetOutput()
-    width, height, _ = out.GetDimensions()
-    pixels = vtk_to_numpy(out.GetPointData().GetScalars()).reshape(height, width, -1)[:, :, :3]
-    return curved_display, pixels.astype(float)
+    return curved_display, rendered_pixels()
 
 
 display, curved_nns = grab_curved("NNS Volume")
