@@ -16,6 +16,8 @@
  * lines, polygons, higher-order cells), cells whose point ids are out of range, cells with no
  * geometry (NaN or infinite coordinates, zero volume) and polyhedra whose face list is not a closed
  * surface are not returned; one warning per input says how many were skipped and why.
+ * (vtkNNSProjectedTetrahedraMapper subdivides higher-order cells into linear ones and sorts
+ * those.)
  *
  * The paper sorts in three stages: (1) every vertex is taken to screen space by the whole
  * viewing transformation with a perspective-corrected Z; (2) the cells are roughly sorted
