@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNNSCurvedCells.h"
+#include "vtkNNSCellChecks.h" // For Orientation
 #include "vtkNNSLatticeDomain.h"
 
 #include "vtkBoundingBox.h"
@@ -24,7 +25,6 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <unordered_map>
 #include <vector>
 
 namespace
@@ -569,11 +569,7 @@ struct Output
     {
       this->Grid->GetPoints()->GetPoint(t[v], p[v]);
     }
-    double a[3], b[3], c[3];
-    vtkMath::Subtract(p[1], p[0], a);
-    vtkMath::Subtract(p[2], p[0], b);
-    vtkMath::Subtract(p[3], p[0], c);
-    return vtkMath::Determinant3x3(a, b, c);
+    return nnsvolume::Orientation(p[0], p[1], p[2], p[3]);
   }
 };
 

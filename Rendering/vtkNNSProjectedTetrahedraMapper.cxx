@@ -93,7 +93,7 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
 {
   // The input's curved cells subdivided, when it has any: the grid drawn instead of it.
   nnsvolume::CurvedCells Curved;
-  bool DrawsCurved = false;
+  bool DrawsCurved() const { return this->Curved.GetNumberOfCurvedCells() > 0; }
   nnsvolume::CellTetrahedra Tetrahedra;
   // The input's points, 3 doubles each (read in place or copied: ModelPoints).
   nnsvolume::ModelPoints Points;
@@ -122,8 +122,8 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   bool HasTetrahedra(vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input);
   vtkUnstructuredGridBase* Drawn(vtkUnstructuredGridBase* input) const
   {
-    return this->DrawsCurved ? static_cast<vtkUnstructuredGridBase*>(this->Curved.GetOutput())
-                             : input;
+    return this->DrawsCurved() ? static_cast<vtkUnstructuredGridBase*>(this->Curved.GetOutput())
+                               : input;
   }
   bool SubdivideCurvedCells(vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input);
   bool MapScalars(vtkNNSProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
@@ -180,7 +180,7 @@ bool vtkNNSProjectedTetrahedraMapper::vtkInternals::HasTetrahedra(
     }
     else
     {
-      std::string reason = this->DrawsCurved ? this->Curved.GetSkipReason() : std::string();
+      std::string reason = this->DrawsCurved() ? this->Curved.GetSkipReason() : std::string();
       if (!this->Tetrahedra.GetSkipReason().empty())
       {
         reason += (reason.empty() ? "" : ", ") + this->Tetrahedra.GetSkipReason();
@@ -664,13 +664,13 @@ double vtkNNSProjectedTetrahedraMapper::GetLastPreIntegrationTime() const
 //------------------------------------------------------------------------------
 double vtkNNSProjectedTetrahedraMapper::GetLastSubdivisionTime() const
 {
-  return this->Internals->DrawsCurved ? this->Internals->Curved.GetBuildTime() : 0.0;
+  return this->Internals->DrawsCurved() ? this->Internals->Curved.GetBuildTime() : 0.0;
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkNNSProjectedTetrahedraMapper::GetNumberOfCurvedPieces() const
 {
-  return this->Internals->DrawsCurved ? this->Internals->Curved.GetNumberOfPieces() : 0;
+  return this->Internals->DrawsCurved() ? this->Internals->Curved.GetNumberOfPieces() : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -713,7 +713,6 @@ bool vtkNNSProjectedTetrahedraMapper::vtkInternals::SubdivideCurvedCells(
   {
     return false;
   }
-  this->DrawsCurved = this->Curved.GetNumberOfCurvedCells() > 0;
   if (!this->Curved.GetWarning().empty())
   {
     vtkWarningWithObjectMacro(self, << this->Curved.GetWarning());
