@@ -244,6 +244,7 @@ int main(int argc, char* argv[])
   {
     // flange-xl-whole: 60,018 cells, 423,727 tetrahedra once tetrahedralised.
     for (const char* mesh : { "openfoam/flange-whole.vtu", "openfoam/flange-decomposed.vtu",
+           "openfoam/opposite_walls-whole.vtu", "openfoam/opposite_walls-decomposed.vtu",
            "gmsh/part-mixed.vtu", "gmsh/part-tetra.vtu", "openfoam/flange-xl-whole.vtu" })
     {
       settings.Meshes.push_back(std::string(NNSVOLUME_TEST_DATA) + "/" + mesh);

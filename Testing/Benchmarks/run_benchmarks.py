@@ -87,7 +87,9 @@ QUICK = dict(
 )
 
 COMMITTED_MESHES = ["openfoam/flange-whole.vtu", "openfoam/flange-decomposed.vtu",
-                    "gmsh/part-mixed.vtu", "gmsh/part-tetra.vtu", "openfoam/flange-xl-whole.vtu"]
+                    "openfoam/opposite_walls-whole.vtu",
+                    "openfoam/opposite_walls-decomposed.vtu", "gmsh/part-mixed.vtu",
+                    "gmsh/part-tetra.vtu", "openfoam/flange-xl-whole.vtu"]
 
 
 def parse_args(argv):

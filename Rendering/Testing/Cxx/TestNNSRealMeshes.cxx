@@ -15,6 +15,9 @@
 // more than 16/255 and no larger RMS than the stock one.  With a tent of opacity,
 // pre-integrated, against the true picture on the filter's tetrahedra: the whole cells within
 // 0.1/255 RMS of those tetrahedra.
+// With --mesh FILE (and --size N, 160; --rays N, 100) it checks nothing and prints, for any
+// .vtu mesh in four views, the tent's errors and the order violations that
+// docs/correctness.md quotes for the snappyHexMesh tutorials.
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
@@ -44,7 +47,10 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
+#include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -95,15 +101,36 @@ struct FlangeMesh
   vtkSmartPointer<vtkUnstructuredGrid> Tetrahedra;
 };
 
-FlangeMesh ReadMesh(const char* file)
+FlangeMesh ReadPath(const std::string& path)
 {
   vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName((std::string(NNSVOLUME_TEST_DATA) + "/openfoam/" + file).c_str());
+  reader->SetFileName(path.c_str());
   reader->Update();
   vtkNew<vtkDataSetTriangleFilter> triangulate;
   triangulate->SetInputData(reader->GetOutput());
   triangulate->Update();
   return { reader->GetOutput(), triangulate->GetOutput() };
+}
+
+FlangeMesh ReadMesh(const char* file)
+{
+  return ReadPath(std::string(NNSVOLUME_TEST_DATA) + "/openfoam/" + file);
+}
+
+// Violations of VTK's centre sort of the cells on the ray oracle (rays x rays).
+long long CentreViolations(vtkUnstructuredGrid* grid, vtkCamera* camera, int rays)
+{
+  vtkNew<vtkCellCenterDepthSort> centre;
+  centre->SetInput(grid);
+  centre->SetCamera(camera);
+  centre->SetDirectionToBackToFront();
+  centre->InitTraversal();
+  std::vector<vtkIdType> order;
+  for (vtkIdTypeArray* ids = centre->GetNextCells(); ids; ids = centre->GetNextCells())
+  {
+    order.insert(order.end(), ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfTuples());
+  }
+  return nnsoracle::CountViolations(grid, camera, nullptr, order, rays, rays).Violations;
 }
 
 void Mesh(const char* file, bool tetrahedralised = false)
@@ -158,19 +185,7 @@ void Mesh(const char* file, bool tetrahedralised = false)
     auto sort = vtkNNSVisibilitySort::SafeDownCast(mapper->GetVisibilitySort());
     const auto order = nnspieces::CountViolations(grid, sort, camera, 40);
     // VTK's centre sort of the same cells, by the same oracle.
-    vtkNew<vtkCellCenterDepthSort> centre;
-    centre->SetInput(grid);
-    centre->SetCamera(camera);
-    centre->SetDirectionToBackToFront();
-    centre->InitTraversal();
-    std::vector<vtkIdType> centreOrder;
-    for (vtkIdTypeArray* ids = centre->GetNextCells(); ids; ids = centre->GetNextCells())
-    {
-      centreOrder.insert(
-        centreOrder.end(), ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfTuples());
-    }
-    const auto centreViolations =
-      nnsoracle::CountViolations(grid, camera, nullptr, centreOrder, 40, 40).Violations;
+    const long long centreViolations = CentreViolations(grid, camera, 40);
     std::printf("| %s | %d | %lld | %lld | %lld | %lld | %lld (%lld pairs) | %lld | %.2f | "
                 "%lld | %.2f | %lld |\n",
       name.c_str(), view, static_cast<long long>(grid->GetNumberOfCells()),
@@ -192,17 +207,10 @@ void Mesh(const char* file, bool tetrahedralised = false)
     Check(nns.RMS <= stock.RMS, label + ": RMS no larger than the stock mapper's");
   }
 }
-}
 
-// A tent of opacity 8 % of the range wide, pre-integrated, against the true picture on
-// vtkDataSetTriangleFilter's tetrahedra (ParaView's "Volume" path): the whole cells within
-// 0.1/255 RMS of those tetrahedra drawn by the same mapper, and no more pixels off by more
-// than 16/255.
-void Tent(const char* file)
+// A tent of opacity 8 % of the range wide, around the middle of the scalar range.
+vtkSmartPointer<vtkVolumeProperty> TentProperty(vtkUnstructuredGrid* grid)
 {
-  const FlangeMesh mesh = ReadMesh(file);
-  vtkUnstructuredGrid* grid = mesh.Cells;
-  vtkUnstructuredGrid* tetrahedra = mesh.Tetrahedra;
   double range[2], bounds[6];
   grid->GetPointData()->GetScalars()->GetRange(range);
   grid->GetBounds(bounds);
@@ -215,15 +223,20 @@ void Tent(const char* file)
   opacity->AddPoint(middle - half, 0);
   opacity->AddPoint(middle, 1);
   opacity->AddPoint(middle + half, 0);
-  auto property = nnsrenderscenes::MakeProperty(color, opacity, 0.05 * (bounds[1] - bounds[0]));
+  return nnsrenderscenes::MakeProperty(color, opacity, 0.05 * (bounds[1] - bounds[0]));
+}
+
+// The tent, pre-integrated, against the true picture on vtkDataSetTriangleFilter's
+// tetrahedra (ParaView's "Volume" path): whole cells [0] and those tetrahedra [1] by
+// vtkNNSProjectedTetrahedraMapper, and the tetrahedra by VTK's stock mapper [2].
+std::array<PictureError, 3> TentErrors(const FlangeMesh& mesh, vtkCamera* camera, int size)
+{
+  auto property = TentProperty(mesh.Cells);
   const double background[3] = { 0, 0, 0 };
-  auto camera = nnsrenderscenes::SceneCamera(grid, 30, 20, false);
-  // Smaller than the other pictures: the along-ray reference is the costly part.
-  constexpr int size = 128;
   const auto reference = nnsreference::Render(
-    tetrahedra, nullptr, property, camera, nullptr, size, size, background, 1, true);
-  PictureError errors[2];
-  vtkUnstructuredGrid* forms[2] = { grid, tetrahedra };
+    mesh.Tetrahedra, nullptr, property, camera, nullptr, size, size, background, 1, true);
+  std::array<PictureError, 3> errors;
+  vtkUnstructuredGrid* forms[2] = { mesh.Cells, mesh.Tetrahedra };
   for (int f = 0; f < 2; ++f)
   {
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
@@ -231,6 +244,21 @@ void Tent(const char* file)
     errors[f] =
       Compare(nnsmapperpicture::Draw(mapper, forms[f], property, camera, size), reference);
   }
+  vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
+  errors[2] =
+    Compare(nnsmapperpicture::Draw(stock, mesh.Tetrahedra, property, camera, size), reference);
+  return errors;
+}
+
+// The tent on a committed mesh: the whole cells within 0.1/255 RMS of their tetrahedra drawn by
+// the same mapper, and no more pixels off by more than 16/255.
+void Tent(const char* file)
+{
+  // Smaller than the other pictures: the along-ray reference is the costly part.
+  constexpr int size = 128;
+  const FlangeMesh mesh = ReadMesh(file);
+  const auto errors =
+    TentErrors(mesh, nnsrenderscenes::SceneCamera(mesh.Cells, 30, 20, false), size);
   std::printf("tent, pre-integrated, %s: whole cells RMS %.2f (%lld > 16), tetrahedra %.2f "
               "(%lld)\n",
     file, errors[0].RMS, errors[0].Off, errors[1].RMS, errors[1].Off);
@@ -239,8 +267,61 @@ void Tent(const char* file)
   Check(errors[0].Off <= errors[1].Off, label + "no more pixels off than the tetrahedra");
 }
 
-int TestNNSRealMeshes(int, char*[])
+// Violations of the sort's order on the ray oracle (rays x rays), and of VTK's centre sort.
+std::array<long long, 2> OrderViolations(vtkUnstructuredGrid* grid, vtkCamera* camera, int rays)
 {
+  vtkNew<vtkNNSVisibilitySort> sort;
+  return { nnspieces::CountViolations(grid, sort, camera, rays).Violations,
+    CentreViolations(grid, camera, rays) };
+}
+
+// --mesh FILE: the tent table and the order violations of any .vtu mesh, in four views (three
+// oblique, one along an axis), as docs/correctness.md quotes them.  Checks nothing.
+void Survey(const std::string& path, int size, int rays)
+{
+  const FlangeMesh mesh = ReadPath(path);
+  // The same cells as the mapper splits them: the filter's split but where a cell is not
+  // convex, which the filter fills to its points' convex hull (vtkPolyhedron::Triangulate).
+  const FlangeMesh own{ mesh.Cells, nnsmapperpicture::MapperTetrahedra(mesh.Cells) };
+  std::printf("%s: %lld cells, %lld tetrahedra; tent at %d x %d, oracle %d x %d rays\n",
+    path.c_str(), static_cast<long long>(mesh.Cells->GetNumberOfCells()),
+    static_cast<long long>(mesh.Tetrahedra->GetNumberOfCells()), size, size, rays, rays);
+  std::printf("| view | stock, tetrahedra | ours, tetrahedra | ours, whole cells | ours, whole "
+              "cells, on their own split | violations, whole (centre sort) | violations, "
+              "tetrahedra (centre sort) |\n");
+  const double views[4][2] = { { 30, 20 }, { -55, 35 }, { 150, -30 }, { 0, 0 } };
+  for (const auto& view : views)
+  {
+    auto camera = nnsrenderscenes::SceneCamera(mesh.Cells, view[0], view[1], false);
+    const auto e = TentErrors(mesh, camera, size);
+    const PictureError onOwn = TentErrors(own, camera, size)[0];
+    const auto whole = OrderViolations(mesh.Cells, camera, rays);
+    const auto tetrahedra = OrderViolations(mesh.Tetrahedra, camera, rays);
+    std::printf("| %g, %g | %.2f (%lld) | %.2f (%lld) | %.2f (%lld) | %.2f (%lld) | %lld (%lld) | "
+                "%lld (%lld) |\n",
+      view[0], view[1], e[2].RMS, e[2].Off, e[1].RMS, e[1].Off, e[0].RMS, e[0].Off, onOwn.RMS,
+      onOwn.Off, whole[0], whole[1], tetrahedra[0], tetrahedra[1]);
+    std::fflush(stdout);
+  }
+}
+}
+
+int TestNNSRealMeshes(int argc, char* argv[])
+{
+  for (int a = 1; a + 1 < argc; ++a)
+  {
+    if (std::strcmp(argv[a], "--mesh") == 0)
+    {
+      int size = 160, rays = 100;
+      for (int b = 1; b + 1 < argc; ++b)
+      {
+        size = std::strcmp(argv[b], "--size") == 0 ? std::atoi(argv[b + 1]) : size;
+        rays = std::strcmp(argv[b], "--rays") == 0 ? std::atoi(argv[b + 1]) : rays;
+      }
+      Survey(argv[a + 1], size, rays);
+      return 0;
+    }
+  }
   Tent("flange-whole.vtu");
   Tent("flange-decomposed.vtu");
   Mesh("flange-whole.vtu");

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Read an OpenFOAM case's internal mesh with VTK's vtkOpenFOAMReader and write it as .vtu.
 
-Usage: write_vtu.py CASE.foam OUTDIR.  Writes OUTDIR/flange-whole.vtu (polyhedra whole, the
-reader's "Decompose polyhedra" off) and OUTDIR/flange-decomposed.vtu (on, ParaView's default),
+Usage: write_vtu.py CASE.foam OUTDIR [NAME].  Writes OUTDIR/NAME-whole.vtu (polyhedra whole,
+the reader's "Decompose polyhedra" off) and OUTDIR/NAME-decomposed.vtu (on, ParaView's default;
+NAME is "flange" unless given),
 each with one point scalar "Distance": the distance from the centre of the mesh's bounds, set
 as the active scalars (the case has no solution field).  Prints the cells by VTK type.
 """
@@ -44,7 +45,9 @@ def internal_mesh(case, decompose):
 
 def main():
     case, out = sys.argv[1], sys.argv[2]
-    for decompose, name in ((0, "flange-whole.vtu"), (1, "flange-decomposed.vtu")):
+    stem = sys.argv[3] if len(sys.argv) > 3 else "flange"
+    for decompose, form in ((0, "whole"), (1, "decomposed")):
+        name = "%s-%s.vtu" % (stem, form)
         grid = internal_mesh(case, decompose)
         types = collections.Counter(grid.GetCellType(i) for i in range(grid.GetNumberOfCells()))
         print("%s: %d points, %d cells %s" % (name, grid.GetNumberOfPoints(),
