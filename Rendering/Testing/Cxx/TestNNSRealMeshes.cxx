@@ -17,7 +17,8 @@
 // 0.1/255 RMS of those tetrahedra.
 // With --mesh FILE (and --size N, 160; --rays N, 100) it checks nothing and prints, for any
 // .vtu mesh in four views, the tent's errors and the order violations that
-// docs/correctness.md quotes for the snappyHexMesh tutorials.
+// docs/correctness.md quotes for the snappyHexMesh tutorials.  The tent also runs on the
+// committed opposite_walls mesh, whole, against the true picture on the mapper's own split.
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 #include "vtkNNSVisibilitySort.h"
@@ -251,17 +252,24 @@ std::array<PictureError, 3> TentErrors(const FlangeMesh& mesh, vtkCamera* camera
 }
 
 // The tent on a committed mesh: the whole cells within 0.1/255 RMS of their tetrahedra drawn by
-// the same mapper, and no more pixels off by more than 16/255.
-void Tent(const char* file)
+// the same mapper, and no more pixels off by more than 16/255.  The tetrahedra are the
+// filter's, or with `ownSplit` the mapper's own split, which differs where a cell is not
+// convex (the filter fills such a polyhedron to its convex hull).
+void Tent(const char* file, bool ownSplit = false, double azimuth = 30, double elevation = 20)
 {
   // Smaller than the other pictures: the along-ray reference is the costly part.
   constexpr int size = 128;
-  const FlangeMesh mesh = ReadMesh(file);
+  FlangeMesh mesh = ReadMesh(file);
+  if (ownSplit)
+  {
+    mesh.Tetrahedra = nnsmapperpicture::MapperTetrahedra(mesh.Cells);
+  }
   const auto errors =
-    TentErrors(mesh, nnsrenderscenes::SceneCamera(mesh.Cells, 30, 20, false), size);
-  std::printf("tent, pre-integrated, %s: whole cells RMS %.2f (%lld > 16), tetrahedra %.2f "
+    TentErrors(mesh, nnsrenderscenes::SceneCamera(mesh.Cells, azimuth, elevation, false), size);
+  std::printf("tent, pre-integrated, %s%s: whole cells RMS %.2f (%lld > 16), tetrahedra %.2f "
               "(%lld)\n",
-    file, errors[0].RMS, errors[0].Off, errors[1].RMS, errors[1].Off);
+    file, ownSplit ? " on its own split" : "", errors[0].RMS, errors[0].Off, errors[1].RMS,
+    errors[1].Off);
   const std::string label = std::string(file) + ", tent: ";
   Check(errors[0].RMS <= errors[1].RMS + 0.1, label + "whole cells within 0.1/255 of tetrahedra");
   Check(errors[0].Off <= errors[1].Off, label + "no more pixels off than the tetrahedra");
@@ -324,6 +332,9 @@ int TestNNSRealMeshes(int argc, char* argv[])
   }
   Tent("flange-whole.vtu");
   Tent("flange-decomposed.vtu");
+  // Faces up to 43 % off their plane, and cells that overlap for the sort's tests, seen along
+  // an axis.
+  Tent("opposite_walls-whole.vtu", true, 0, 0);
   Mesh("flange-whole.vtu");
   Mesh("flange-decomposed.vtu");
   Mesh("flange-whole.vtu", true);

@@ -11,6 +11,7 @@ set -eu
 HERE=$(cd "$(dirname "$0")" && pwd)
 OUT=${1:-$HERE}
 TUTORIAL=${2:-flange}
+mkdir -p "$OUT"
 EXAMPLES=/usr/share/doc/openfoam-examples/examples
 case "$TUTORIAL" in
   flange | opposite_walls) SOURCE=$EXAMPLES/mesh/snappyHexMesh/$TUTORIAL ;;

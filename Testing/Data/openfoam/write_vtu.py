@@ -59,8 +59,9 @@ def main():
         writer.EncodeAppendedDataOff()
         writer.SetCompressorTypeToZLib()
         writer.SetHeaderTypeToUInt64()
-        if not writer.Write():
-            sys.exit("could not write " + name)
+        # (Write() can return 1 when the file could not be opened: the error code says.)
+        if not writer.Write() or writer.GetErrorCode() != 0:
+            sys.exit("could not write " + os.path.join(out, name))
 
 
 if __name__ == "__main__":
