@@ -74,31 +74,6 @@ public:
     }
     this->Index = 1;
     this->Assigned = std::numeric_limits<std::int32_t>::max();
-    // The whole graph's walk (no subset, no edge passed over) reads its rows with no test
-    // but the visit's.
-    if (member || (skip && !skip->empty()) || limit != std::numeric_limits<std::int32_t>::max())
-    {
-      this->WalkRoots<true>(graph, roots, member, stamp, emit, skip, limit);
-    }
-    else
-    {
-      this->WalkRoots<false>(graph, roots, member, stamp, emit, skip, limit);
-    }
-  }
-
-private:
-  struct Frame
-  {
-    std::int32_t Cell;
-    std::int32_t Next;
-    bool Root;
-  };
-
-  template <bool Filtered, typename Emit>
-  void WalkRoots(const CompressedRows& graph, const std::vector<std::int32_t>& roots,
-    const std::vector<std::int32_t>* member, std::int32_t stamp, Emit&& emit,
-    const std::vector<Edge>* skip, std::int32_t limit)
-  {
     for (std::int32_t root : roots)
     {
       if (this->Rindex[root] != 0)
@@ -108,7 +83,7 @@ private:
       this->Open(root, graph);
       while (!this->Calls.empty())
       {
-        const std::int32_t down = this->ScanTop<Filtered>(graph, member, stamp, skip, limit);
+        const std::int32_t down = this->ScanTop(graph, member, stamp, skip, limit);
         if (down >= 0)
         {
           this->Open(down, graph);
@@ -121,6 +96,14 @@ private:
     }
   }
 
+private:
+  struct Frame
+  {
+    std::int32_t Cell;
+    std::int32_t Next;
+    bool Root;
+  };
+
   void Open(std::int32_t v, const CompressedRows& graph)
   {
     this->Rindex[v] = this->Index++;
@@ -130,13 +113,12 @@ private:
   /// The top node's row, scanned in registers up to the first node not yet visited (the
   /// loads of its row's numbers then overlap; the frame is written back once, when the walk
   /// goes down or the row ends).  Returns the node to go down to, or -1 at the row's end.
-  template <bool Filtered>
   std::int32_t ScanTop(const CompressedRows& graph, const std::vector<std::int32_t>* member,
     std::int32_t stamp, const std::vector<Edge>* skip, std::int32_t limit)
   {
     Frame& top = this->Calls.back();
     const std::int32_t v = top.Cell;
-    const std::int32_t end = graph.End(v);
+    const std::int32_t end = graph.Offsets[v + 1];
     std::int32_t next = top.Next;
     std::int32_t lowest = this->Rindex[v];
     bool isRoot = top.Root;
@@ -144,17 +126,14 @@ private:
     while (next < end)
     {
       const std::int32_t w = graph.Cells[next++];
-      if (Filtered)
+      if (w >= limit || (member && (*member)[w] != stamp))
       {
-        if (w >= limit || (member && (*member)[w] != stamp))
-        {
-          continue;
-        }
-        if (skip && !skip->empty() &&
-          std::binary_search(skip->begin(), skip->end(), std::make_pair(w, v)))
-        {
-          continue;
-        }
+        continue;
+      }
+      if (skip && !skip->empty() &&
+        std::binary_search(skip->begin(), skip->end(), std::make_pair(w, v)))
+      {
+        continue;
       }
       const std::int32_t rw = this->Rindex[w];
       if (rw == 0)

@@ -24,17 +24,12 @@ namespace nnsvolume
 /// An edge of the relation: first must be drawn before second.
 using Edge = std::pair<std::int32_t, std::int32_t>;
 
-/// A graph in compressed rows: node v's row is Cells[Offsets[v] .. End(v)), its
-/// predecessors or its successors as built.  Built by BuildFrom, the rows follow one another
-/// (End(v) is Offsets[v + 1]); filled by FillFrom, each row has room for every edge that may
-/// come to it and ends where its edges do.
+/// A graph in compressed rows: node v's row is Cells[Offsets[v] .. Offsets[v + 1]), its
+/// predecessors or its successors as built.
 struct CompressedRows
 {
   std::vector<std::int32_t> Offsets;
-  std::vector<std::int32_t> Ends;
   std::vector<std::int32_t> Cells;
-
-  std::int32_t End(std::int32_t v) const { return this->Ends[v]; }
 
   /// From the edges `forEach` lists: forEach(add) calls add(first, second) for each edge
   /// (first drawn before second), the same edges in the same order each time it is called.
@@ -50,21 +45,6 @@ struct CompressedRows
     std::vector<std::int32_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
     forEach([this, &fill](std::int32_t first, std::int32_t second)
       { this->Cells[fill[second]++] = first; });
-    this->Ends = std::move(fill);
-  }
-
-  /// As BuildFrom, in one pass over the edges: `room` (n + 1 offsets) gives each row room for
-  /// at least the edges that come to it.  (Where the same edges come every time with only
-  /// their way round changing, a row's room is the number of edges at its node, and the pass
-  /// that counts them is saved.)
-  template <typename ForEach>
-  void FillFrom(const std::vector<std::int32_t>& room, ForEach&& forEach)
-  {
-    this->Offsets = room;
-    this->Cells.resize(room.back());
-    this->Ends.assign(room.begin(), room.end() - 1);
-    forEach([this](std::int32_t first, std::int32_t second)
-      { this->Cells[this->Ends[second]++] = first; });
   }
 
   /// The rows of predecessors of `n` nodes from a list of edges.

@@ -227,7 +227,7 @@ std::vector<Edge> ExteriorCycles::CellRelation(const std::vector<std::int32_t>& 
   for (size_t i = 0; i < members.size(); ++i)
   {
     const std::int32_t v = members[i];
-    for (std::int32_t e = graph.Offsets[v]; e < graph.End(v); ++e)
+    for (std::int32_t e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
     {
       const std::int32_t w = graph.Cells[e];
       if (w < this->N && local[w] >= 0)
@@ -275,7 +275,7 @@ std::vector<Edge> ExteriorCycles::ContractedRelation(
     {
       const std::int32_t v = stack.back();
       stack.pop_back();
-      for (std::int32_t e = graph.Offsets[v]; e < graph.End(v); ++e)
+      for (std::int32_t e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
       {
         const std::int32_t w = graph.Cells[e];
         const std::int32_t p = position[w];

@@ -271,7 +271,7 @@ void ExteriorGraphOrder(const ConvexCells& cells, ScreenView& view, const Exteri
   const vtkIdType total = n + exterior.GetNumberOfLeaves();
   const ExteriorEdges edges(cells, exterior, direction, verdict, planeSide);
   CompressedRows graph;
-  graph.FillFrom(exterior.GetRowRoom(),
+  graph.BuildFrom(total,
     [&edges](auto&& add)
     { edges([&add](std::int32_t first, std::int32_t second) { add(second, first); }); });
   std::vector<std::int8_t>().swap(direction);

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
-#include <numeric>
 #include <tuple>
 #include <utility>
 
@@ -48,7 +47,6 @@ size_t ExteriorSpace::GetMemorySize() const
     this->PairsOverlap.capacity() + this->ScreenTestedCells.capacity() * sizeof(std::int32_t) +
     this->OverlappingCells.capacity() * sizeof(std::int32_t) +
     this->CellCentres.capacity() * sizeof(this->CellCentres[0]) +
-    this->RowRoom.capacity() * sizeof(std::int32_t) +
     this->RegionTree.Nodes.capacity() * sizeof(BoundaryTree::Node) +
     this->RegionTree.Planes.capacity() * sizeof(Plane) +
     this->LeafRegions.capacity() * sizeof(std::int32_t);
@@ -93,7 +91,6 @@ bool ExteriorSpace::Build(const ConvexCells& cells, const double* model, bool ke
   // The pieces of plane, with those the order does without last.
   this->FindAdjacencies(tree, leaves);
   this->PutLeftOutLast();
-  this->FindRowRoom(cells);
   if (keepRegions)
   {
     this->RegionTree = tree.Skeleton();
@@ -514,30 +511,6 @@ void ExteriorSpace::PutLeftOutLast()
       return !(leaf && (overlaps(a.Back) || overlaps(a.Front)));
     });
   this->OrderingAdjacencies = static_cast<size_t>(kept - this->Adjacencies.begin());
-}
-
-//------------------------------------------------------------------------------
-void ExteriorSpace::FindRowRoom(const ConvexCells& cells)
-{
-  const size_t total = this->CellCount + static_cast<size_t>(this->NumberOfLeaves);
-  std::vector<std::int32_t>& room = this->RowRoom;
-  room.assign(total + 1, 0);
-  for (const SharedFace& face : cells.GetSharedFaces())
-  {
-    ++room[face.A + 1];
-    ++room[face.B + 1];
-  }
-  for (const auto& pair : this->TestedPairs)
-  {
-    ++room[pair.first + 1];
-    ++room[pair.second + 1];
-  }
-  for (size_t k = 0; k < this->OrderingAdjacencies; ++k)
-  {
-    ++room[this->Adjacencies[k].Back + 1];
-    ++room[this->Adjacencies[k].Front + 1];
-  }
-  std::partial_sum(room.begin(), room.end(), room.begin());
 }
 
 }

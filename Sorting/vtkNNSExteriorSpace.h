@@ -87,10 +87,6 @@ public:
   /// all but those between a leaf and a cell of GetOverlappingCells() (PutLeftOutLast says
   /// why).
   size_t GetNumberOfOrderingAdjacencies() const { return this->OrderingAdjacencies; }
-  /// Offsets of rows with room for every relation at each node of the order's graph (the
-  /// cells, then the leaves): its shared faces, tested pairs and ordering adjacencies
-  /// (CompressedRows::FillFrom).  A view gives each relation its way round only.
-  const std::vector<std::int32_t>& GetRowRoom() const { return this->RowRoom; }
   /// The planes of the tree's nodes, which Adjacency::Plane indexes.
   const std::vector<Plane>& GetPlanes() const { return this->Planes; }
   /// After Build with keepRegions: the empty region holding point x inside GetBounds() --
@@ -160,7 +156,6 @@ private:
   void FindAdjacencies(const BoundaryTree& tree, const TreeLeaves& leaves);
   void AddSlidingInterfaces(const BoundaryTree& tree, std::int32_t k);
   void PutLeftOutLast();
-  void FindRowRoom(const ConvexCells& cells);
 
   bool Built = false;
   std::string Reason;
@@ -177,7 +172,6 @@ private:
   std::vector<std::array<float, 3>> CellCentres;
   double CentreOrigin[3] = { 0, 0, 0 };
   size_t OrderingAdjacencies = 0;
-  std::vector<std::int32_t> RowRoom;
   size_t CellCount = 0;
   // With keepRegions: the tree's nodes and planes, and each leaf's region (FindRegion).
   BoundaryTree RegionTree;

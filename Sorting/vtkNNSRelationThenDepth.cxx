@@ -64,7 +64,7 @@ CompressedRows PartPredecessors(const CompressedRows& successors,
     {
       for (std::int32_t i = 0; i < size; ++i)
       {
-        for (std::int32_t e = successors.Offsets[part[i]]; e < successors.End(part[i]); ++e)
+        for (std::int32_t e = successors.Offsets[part[i]]; e < successors.Offsets[part[i] + 1]; ++e)
         {
           const std::int32_t j = localOf[successors.Cells[e]];
           if (j >= 0)

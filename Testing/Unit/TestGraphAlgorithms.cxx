@@ -170,44 +170,6 @@ TEST(GraphAlgorithms, CompressedRowsFromEdges)
   EXPECT_TRUE(empty.Cells.empty());
 }
 
-// Rows filled in one pass into room for every edge at each node (the undirected degree, as
-// the exterior order gives it): each row holds what BuildFrom's does, in the same order, and
-// ends before its room does where an edge went the other way; the walk reads only that.
-TEST(GraphAlgorithms, CompressedRowsFilledIntoRoom)
-{
-  // Node v's room: edges at v in either direction (0: 3, 1: 2, 2: 3, 3: 2, 4: 0).
-  const std::vector<Edge> edges = { { 0, 2 }, { 1, 2 }, { 3, 0 }, { 2, 3 }, { 0, 1 } };
-  const Nodes room = { 0, 3, 5, 8, 10, 10 };
-  auto forEach = [&edges](auto&& add)
-  {
-    for (const Edge& e : edges)
-    {
-      add(e.second, e.first);
-    }
-  };
-  CompressedRows built, filled;
-  built.BuildFrom(5, forEach);
-  filled.FillFrom(room, forEach);
-  EXPECT_EQ(filled.Offsets, room);
-  for (std::int32_t v = 0; v < 5; ++v)
-  {
-    const Nodes a(built.Cells.begin() + built.Offsets[v], built.Cells.begin() + built.End(v));
-    const Nodes b(filled.Cells.begin() + filled.Offsets[v], filled.Cells.begin() + filled.End(v));
-    EXPECT_EQ(a, b) << "row " << v;
-    EXPECT_LE(filled.End(v), room[v + 1]);
-  }
-  // A chain 0 -> 1 -> 2 on rows of successors with room for 2 each: what lies past a row's
-  // end (node 0, as the room is made) would make one cycle of the three.
-  CompressedRows chain;
-  chain.FillFrom(Nodes{ 0, 2, 4, 6 },
-    [](auto&& add)
-    {
-      add(1, 0);
-      add(2, 1);
-    });
-  EXPECT_EQ(Components(chain, 3, { 0, 1, 2 }), (std::vector<Nodes>{ { 2 }, { 1 }, { 0 } }));
-}
-
 // A DAG on rows of predecessors: every component is one node, and each comes after the
 // nodes to be drawn before it.  2 before 0, 0 before 1, 3 before 1; from roots 0, 1, 2, 3 the
 // walk goes down from 0 to 2 (emitted, then 0), from 1 to 0 (done) and 3 (emitted, then 1).
