@@ -227,9 +227,10 @@ vtkSmartPointer<vtkVolumeProperty> TentProperty(vtkUnstructuredGrid* grid)
   return nnsrenderscenes::MakeProperty(color, opacity, 0.05 * (bounds[1] - bounds[0]));
 }
 
-// The tent, pre-integrated, against the true picture on vtkDataSetTriangleFilter's
-// tetrahedra (ParaView's "Volume" path): whole cells [0] and those tetrahedra [1] by
-// vtkNNSProjectedTetrahedraMapper, and the tetrahedra by VTK's stock mapper [2].
+// The tent, pre-integrated, against the true picture on mesh.Tetrahedra (as ReadMesh gives
+// them, vtkDataSetTriangleFilter's: ParaView's "Volume" path): whole cells [0] and those
+// tetrahedra [1] by vtkNNSProjectedTetrahedraMapper, and the tetrahedra by VTK's stock
+// mapper [2].
 std::array<PictureError, 3> TentErrors(const FlangeMesh& mesh, vtkCamera* camera, int size)
 {
   auto property = TentProperty(mesh.Cells);
