@@ -49,31 +49,19 @@ int ProjectedHull(const ConvexCells& cells, const ScreenView& view, vtkIdType c,
   const int n = cells.NumberOfPoints(c);
   ScratchArray<std::array<double, 2>, 64> scratch(n);
   std::array<double, 2>* p = scratch.data();
-  bool anyNaN = false;
   for (int i = 0; i < n; ++i)
   {
     const double* s = view.Point(cells.Points(c)[i]);
     p[i] = { s[0], s[1] };
-    anyNaN = anyNaN || std::isnan(s[0]) || std::isnan(s[1]);
   }
   // Lexicographic, NaN taken as +infinity: a strict weak order for any input, so that
-  // std::sort stays inside the array (a NaN breaks the plain < order, which is all the sort
-  // needs where there is none).
-  if (anyNaN)
-  {
-    std::sort(p, p + n,
-      [](const std::array<double, 2>& u, const std::array<double, 2>& v)
-      {
-        auto key = [](double x) { return std::isnan(x) ? Infinity : x; };
-        return key(u[0]) < key(v[0]) || (!(key(v[0]) < key(u[0])) && key(u[1]) < key(v[1]));
-      });
-  }
-  else
-  {
-    std::sort(p, p + n,
-      [](const std::array<double, 2>& u, const std::array<double, 2>& v)
-      { return u[0] < v[0] || (!(v[0] < u[0]) && u[1] < v[1]); });
-  }
+  // std::sort stays inside the array (a NaN breaks the plain < order).
+  std::sort(p, p + n,
+    [](const std::array<double, 2>& u, const std::array<double, 2>& v)
+    {
+      auto key = [](double x) { return std::isnan(x) ? Infinity : x; };
+      return key(u[0]) < key(v[0]) || (!(key(v[0]) < key(u[0])) && key(u[1]) < key(v[1]));
+    });
   auto cross = [](const double* o, const double* a, const std::array<double, 2>& b)
   { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); };
   int k = 0;
