@@ -48,6 +48,7 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -230,8 +231,9 @@ vtkSmartPointer<vtkVolumeProperty> TentProperty(vtkUnstructuredGrid* grid)
 // The tent, pre-integrated, against the true picture on mesh.Tetrahedra (as ReadMesh gives
 // them, vtkDataSetTriangleFilter's: ParaView's "Volume" path): whole cells [0] and those
 // tetrahedra [1] by vtkNNSProjectedTetrahedraMapper, and the tetrahedra by VTK's stock
-// mapper [2].
-std::array<PictureError, 3> TentErrors(const FlangeMesh& mesh, vtkCamera* camera, int size)
+// mapper [2]; the first `pictures` of them are drawn (the rest left zero).
+std::array<PictureError, 3> TentErrors(
+  const FlangeMesh& mesh, vtkCamera* camera, int size, int pictures = 3)
 {
   auto property = TentProperty(mesh.Cells);
   const double background[3] = { 0, 0, 0 };
@@ -239,16 +241,19 @@ std::array<PictureError, 3> TentErrors(const FlangeMesh& mesh, vtkCamera* camera
     mesh.Tetrahedra, nullptr, property, camera, nullptr, size, size, background, 1, true);
   std::array<PictureError, 3> errors;
   vtkUnstructuredGrid* forms[2] = { mesh.Cells, mesh.Tetrahedra };
-  for (int f = 0; f < 2; ++f)
+  for (int f = 0; f < std::min(pictures, 2); ++f)
   {
     vtkNew<vtkNNSProjectedTetrahedraMapper> mapper;
     mapper->SetColorMethodToPreIntegrated();
     errors[f] =
       Compare(nnsmapperpicture::Draw(mapper, forms[f], property, camera, size), reference);
   }
-  vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
-  errors[2] =
-    Compare(nnsmapperpicture::Draw(stock, mesh.Tetrahedra, property, camera, size), reference);
+  if (pictures > 2)
+  {
+    vtkNew<vtkOpenGLProjectedTetrahedraMapper> stock;
+    errors[2] =
+      Compare(nnsmapperpicture::Draw(stock, mesh.Tetrahedra, property, camera, size), reference);
+  }
   return errors;
 }
 
@@ -266,7 +271,7 @@ void Tent(const char* file, bool ownSplit = false, double azimuth = 30, double e
     mesh.Tetrahedra = nnsmapperpicture::MapperTetrahedra(mesh.Cells);
   }
   const auto errors =
-    TentErrors(mesh, nnsrenderscenes::SceneCamera(mesh.Cells, azimuth, elevation, false), size);
+    TentErrors(mesh, nnsrenderscenes::SceneCamera(mesh.Cells, azimuth, elevation, false), size, 2);
   std::printf("tent, pre-integrated, %s%s: whole cells RMS %.2f (%lld > 16), tetrahedra %.2f "
               "(%lld)\n",
     file, ownSplit ? " on its own split" : "", errors[0].RMS, errors[0].Off, errors[1].RMS,
@@ -303,7 +308,7 @@ void Survey(const std::string& path, int size, int rays)
   {
     auto camera = nnsrenderscenes::SceneCamera(mesh.Cells, view[0], view[1], false);
     const auto e = TentErrors(mesh, camera, size);
-    const PictureError onOwn = TentErrors(own, camera, size)[0];
+    const PictureError onOwn = TentErrors(own, camera, size, 1)[0];
     const auto whole = OrderViolations(mesh.Cells, camera, rays);
     const auto tetrahedra = OrderViolations(mesh.Tetrahedra, camera, rays);
     std::printf("| %g, %g | %.2f (%lld) | %.2f (%lld) | %.2f (%lld) | %.2f (%lld) | %lld (%lld) | "
