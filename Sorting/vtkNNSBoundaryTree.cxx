@@ -8,12 +8,25 @@
 
 namespace nnsvolume
 {
+namespace
+{
+// Each fragment ends up in a node's plane, so the tree has a node for each fragment and each
+// split of one, and about as many empty leaves -- which, with their pieces of plane, are most
+// of the order's graph in every view (vtkNNSExteriorGraphOrder.h).  So the splitter is
+// chosen among many candidates, for fewer splits; each scored on fewer samples, so that the
+// choice costs no more than that of a few candidates on many samples.
+constexpr size_t SplitterCandidates = 16;
+constexpr size_t SplitterSamples = 24;
+// Above this many fragments a region is halved first.  Halving keeps leaves from spanning
+// far (fewer cycles through them), but each halving plane cuts fragments and leaves too.
+constexpr size_t HalvingAbove = 64;
+}
 
 //------------------------------------------------------------------------------
 size_t BoundaryTree::ChooseSplitter(const std::vector<Fragment>& list, double eps)
 {
-  const size_t candidates = std::min<size_t>(list.size(), 5);
-  const size_t samples = std::min<size_t>(list.size(), 40);
+  const size_t candidates = std::min(list.size(), SplitterCandidates);
+  const size_t samples = std::min(list.size(), SplitterSamples);
   size_t best = 0;
   double bestScore = Infinity;
   for (size_t c = 0; c < candidates; ++c)
@@ -51,7 +64,7 @@ size_t BoundaryTree::ChooseSplitter(const std::vector<Fragment>& list, double ep
 //------------------------------------------------------------------------------
 BoundaryTree::Plane BoundaryTree::ChoosePlane(const Task& task, Task sides[2]) const
 {
-  if (task.List.size() > 32 && task.Halvings < 24)
+  if (task.List.size() > HalvingAbove && task.Halvings < 24)
   {
     // Many faces: halve the region across its longest side first, so that no leaf spans far
     // (a large leaf touching faces far apart closes cycles with the cells between them).
