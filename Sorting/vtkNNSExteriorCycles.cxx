@@ -13,12 +13,6 @@
 namespace nnsvolume
 {
 
-namespace
-{
-/// The most nodes of a component whose leaves' relations are contracted.
-constexpr size_t ContractionLimit = 4096;
-}
-
 //------------------------------------------------------------------------------
 ExteriorCycles::ExteriorCycles(const ConvexCells& cells, ScreenView& view,
   const CompressedRows& graph, ComponentWalker& graphWalker, vtkIdType n,
@@ -50,6 +44,12 @@ std::vector<std::vector<vtkIdType>> ExteriorCycles::Order(
     cellsOnly.erase(
       std::remove_if(cellsOnly.begin(), cellsOnly.end(), [n](std::int32_t v) { return v >= n; }),
       cellsOnly.end());
+    if (cellsOnly.size() <= 1)
+    {
+      // A cell in a cycle with leaves alone: nothing to order.
+      ordered[k].assign(cellsOnly.begin(), cellsOnly.end());
+      continue;
+    }
     if (this->OrderOverlapping(component, cellsOnly, ordered[k]))
     {
       continue;
@@ -59,11 +59,6 @@ std::vector<std::vector<vtkIdType>> ExteriorCycles::Order(
     {
       // Cells only: a cycle of the mesh itself.
       this->OrderLocal(cellsOnly, this->CellRelation(cellsOnly), ordered[k]);
-      continue;
-    }
-    if (component.size() <= ContractionLimit &&
-      this->OrderContracted(component, cellsOnly, ordered[k]))
-    {
       continue;
     }
     tested[k] = 1;
@@ -98,30 +93,6 @@ bool ExteriorCycles::OrderOverlapping(const std::vector<std::int32_t>& component
   RelationThenDepth(this->Cells, this->View, cellsOnly, this->Graph, this->GraphWalker, nullptr,
     this->Position, out, this->Statistics);
   return true;
-}
-
-//------------------------------------------------------------------------------
-bool ExteriorCycles::OrderContracted(const std::vector<std::int32_t>& component,
-  const std::vector<std::int32_t>& cellsOnly, std::vector<vtkIdType>& out)
-{
-  const std::vector<Edge> contracted = this->ContractedRelation(component, cellsOnly);
-  CompressedRows relation;
-  relation.Build(static_cast<vtkIdType>(cellsOnly.size()), contracted);
-  ComponentWalker walker(static_cast<vtkIdType>(cellsOnly.size()));
-  std::vector<std::int32_t> roots(cellsOnly.size());
-  std::iota(roots.begin(), roots.end(), 0);
-  bool acyclic = true;
-  walker.Walk(relation, roots, nullptr, 0,
-    [&](const std::vector<std::int32_t>& part)
-    {
-      acyclic = acyclic && part.size() == 1;
-      out.push_back(cellsOnly[part[0]]);
-    });
-  if (!acyclic)
-  {
-    out.clear();
-  }
-  return acyclic;
 }
 
 //------------------------------------------------------------------------------
@@ -239,65 +210,6 @@ std::vector<Edge> ExteriorCycles::CellRelation(const std::vector<std::int32_t>& 
   for (std::int32_t c : members)
   {
     local[c] = -1;
-  }
-  return edges;
-}
-
-//------------------------------------------------------------------------------
-std::vector<Edge> ExteriorCycles::ContractedRelation(
-  const std::vector<std::int32_t>& nodes, const std::vector<std::int32_t>& kept)
-{
-  // An edge between two cells wherever one reaches the other directly or through leaves
-  // only (along the rows of successors).
-  std::vector<std::int32_t>& position = this->Position;
-  if (position.empty())
-  {
-    position.assign(this->Graph.Offsets.size() - 1, -1);
-  }
-  std::vector<std::int32_t> keptIndex(nodes.size(), -1); // by position: index in kept
-  for (size_t i = 0; i < nodes.size(); ++i)
-  {
-    position[nodes[i]] = static_cast<std::int32_t>(i);
-  }
-  for (size_t i = 0; i < kept.size(); ++i)
-  {
-    keptIndex[position[kept[i]]] = static_cast<std::int32_t>(i);
-  }
-  const CompressedRows& graph = this->Graph;
-  std::vector<Edge> edges;
-  std::vector<std::int32_t> stack;
-  std::vector<std::int32_t> seen(nodes.size(), -1); // by position: the last cell it was met from
-  for (size_t i = 0; i < kept.size(); ++i)
-  {
-    const auto c = static_cast<std::int32_t>(i);
-    stack.assign(1, kept[i]);
-    while (!stack.empty())
-    {
-      const std::int32_t v = stack.back();
-      stack.pop_back();
-      for (std::int32_t e = graph.Offsets[v]; e < graph.Offsets[v + 1]; ++e)
-      {
-        const std::int32_t w = graph.Cells[e];
-        const std::int32_t p = position[w];
-        if (p < 0 || seen[p] == c)
-        {
-          continue;
-        }
-        seen[p] = c;
-        if (keptIndex[p] >= 0)
-        {
-          edges.emplace_back(c, keptIndex[p]);
-        }
-        else
-        {
-          stack.push_back(w);
-        }
-      }
-    }
-  }
-  for (std::int32_t v : nodes)
-  {
-    position[v] = -1;
   }
   return edges;
 }

@@ -29,12 +29,14 @@ namespace nnsvolume
 /**
  * Order the exterior graph's strongly connected components of more than one node, each in
  * its own small graph (local indices).  One of cells only is a cycle of the mesh itself,
- * broken by the paper's rule as GraphOrder does.  One that holds a leaf is first tried with
- * its leaves' relations contracted into relations between its cells (paths through leaves
- * only): if they are acyclic, their order is the component's.  Else it is ordered without
- * its leaves as GraphOrder orders a whole mesh: its cells' own relations (shared faces,
- * interfaces) plus the paper's tests on its boundary cells whose screen boxes overlap.  That
- * is exact: every ray's relation between two of its cells runs through the component.
+ * broken by the paper's rule as GraphOrder does.  One of a single cell and leaves needs no
+ * order.  One of more cells and leaves is ordered without its leaves as GraphOrder orders a
+ * whole mesh: its cells' own relations (shared faces, interfaces) plus the paper's tests on
+ * its boundary cells whose screen boxes overlap.  That is exact: every ray's relation between
+ * two of its cells runs through the component.  (Its leaves' relations contracted into
+ * relations between its cells, paths through leaves alone, would not do: in a strongly
+ * connected component each of its cells reaches each other, so those relations always
+ * close a cycle.)
  * Except in a component that holds cells which overlap (or may: a cell of a tested pair,
  * `overlappingCells`): no exact order exists there, and its boundary pairs can be very many
  * -- it is ordered by its cells' own relations and, where they say nothing, by depth
@@ -60,10 +62,6 @@ private:
   /// none, or no leaf.
   bool OrderOverlapping(const std::vector<std::int32_t>& component,
     const std::vector<std::int32_t>& cellsOnly, std::vector<vtkIdType>& out);
-  /// Orders a component with leaves by its contracted relation; false where that has a
-  /// cycle (then `out` is left empty).
-  bool OrderContracted(const std::vector<std::int32_t>& component,
-    const std::vector<std::int32_t>& cellsOnly, std::vector<vtkIdType>& out);
   /// The tested components (`tested`, by component): their cells' own relations and the
   /// pair tests, on all of them at once (one parallel pass, not one per component).
   void OrderTested(const std::vector<std::vector<std::int32_t>>& kept,
@@ -76,10 +74,6 @@ private:
     std::vector<std::int32_t>& componentOf);
   /// A component's cells' own relation in indices into `members` (its cells).
   std::vector<Edge> CellRelation(const std::vector<std::int32_t>& members);
-  /// A component's relation in indices into `kept` (its cells) with the paths through its
-  /// leaves contracted.
-  std::vector<Edge> ContractedRelation(
-    const std::vector<std::int32_t>& nodes, const std::vector<std::int32_t>& kept);
   /// The order of cells `kept` related by `edges` (indices into kept): components of the
   /// relation, each cycle broken by the paper's rule.
   void OrderLocal(const std::vector<std::int32_t>& kept, const std::vector<Edge>& edges,
