@@ -18,7 +18,8 @@ namespace
 constexpr size_t SplitterCandidates = 16;
 constexpr size_t SplitterSamples = 24;
 // Above this many fragments a region is halved first.  Halving keeps leaves from spanning
-// far (fewer cycles through them), but each halving plane cuts fragments and leaves too.
+// far (fewer cycles through them), but each halving plane also splits fragments and adds
+// leaves.
 constexpr size_t HalvingAbove = 64;
 }
 
