@@ -20,7 +20,7 @@ std::vector<VertexAttribute> FanBuilder::Attributes(const VertexLayout& layout)
     return { { "vertexClip", 0, 4 }, { "vertexFront", 4, 4 }, { "vertexBack", 8, 4 },
       { "vertexFrontEye", 12, 3 }, { "vertexBackEye", 15, 3 }, { "vertexInverseW", 18, 2 } };
   }
-  return { { "vertexClip", 0, 4 }, { "vertexColor", 4, 3 }, { "vertexOpacity", 7, 3 } };
+  return { { "vertexClip", 0, 4 }, { "vertexColor", 4, 3 }, { "vertexOpacity", 7, 2 } };
 }
 
 //------------------------------------------------------------------------------
@@ -42,7 +42,7 @@ void FanBuilder::Clear()
 //------------------------------------------------------------------------------
 // One vertex of a tetrahedron's fan: a thin vertex (front = back) or the thick one.
 void FanBuilder::AppendVertex(const ProjectedCorner& front, const ProjectedCorner& back,
-  const double color[3], const double opacity[3])
+  const double color[3], const double opacity[2])
 {
   const VertexLayout& layout = this->Settings.Layout;
   const size_t base = this->Vertices.size();
@@ -65,8 +65,9 @@ void FanBuilder::AppendVertex(const ProjectedCorner& front, const ProjectedCorne
   for (int k = 0; k < 3; ++k)
   {
     v[4 + k] = static_cast<float>(color[k]);
-    v[7 + k] = static_cast<float>(opacity[k]);
   }
+  v[7] = static_cast<float>(opacity[0]);
+  v[8] = static_cast<float>(opacity[1]);
 }
 
 //------------------------------------------------------------------------------
@@ -109,7 +110,7 @@ void FanBuilder::AppendPerFragment(
 //------------------------------------------------------------------------------
 // One tetrahedron in front of the near plane: the fan of Shirley and Tuckman's triangles
 // around the thick vertex, appended to the vertex and index lists.
-void FanBuilder::AppendFan(const ProjectedCorner* const c[4], bool constantTau)
+void FanBuilder::AppendFan(const ProjectedCorner* const c[4])
 {
   const FanSettings& fan = this->Settings;
   const TetrahedronProjection projection = ProjectTetrahedron(c);
@@ -117,16 +118,14 @@ void FanBuilder::AppendFan(const ProjectedCorner* const c[4], bool constantTau)
   {
     return; // seen edge-on: no area
   }
-  double thickColor[3] = { 0, 0, 0 }, thickOpacity[3];
-  ThickVertexValues(
-    projection, fan.Thick, fan.LinearOpacity, constantTau, thickColor, thickOpacity);
+  double thickColor[3] = { 0, 0, 0 }, thickOpacity[2];
+  ThickVertexValues(projection, fan.Thick, fan.LinearOpacity, thickColor, thickOpacity);
   const auto base = static_cast<unsigned int>(this->Vertices.size() / fan.Layout.Stride());
   this->AppendVertex(projection.Front, projection.Back, thickColor, thickOpacity);
   for (int i = 0; i < projection.ThinCount; ++i)
   {
     const ProjectedCorner& v = *c[projection.Thin[i]];
-    const double opacity[3] = { fan.LinearOpacity ? 0.0 : v.Tau, 0.0,
-      !fan.LinearOpacity && constantTau ? 1.0 : 0.0 };
+    const double opacity[2] = { fan.LinearOpacity ? 0.0 : v.Tau, 0.0 };
     this->AppendVertex(v, v, v.Color, opacity);
   }
   for (int i = 0; i < projection.ThinCount; ++i)
@@ -166,12 +165,10 @@ void FanBuilder::AppendTetrahedron(vtkIdType cell, const std::array<vtkIdType, 4
   {
     return; // no scalar to integrate through
   }
-  const bool constantTau =
-    c[0]->Tau == c[1]->Tau && c[0]->Tau == c[2]->Tau && c[0]->Tau == c[3]->Tau;
   const int inside = ClipToNearPlane(c, this->Settings.Parallel, this->CutCorners, this->CutPieces);
   if (inside == 4)
   {
-    this->AppendFan(c, constantTau);
+    this->AppendFan(c);
     return;
   }
   this->Clipped += inside > 0 ? 1 : 0;
@@ -179,7 +176,7 @@ void FanBuilder::AppendTetrahedron(vtkIdType cell, const std::array<vtkIdType, 4
   {
     const ProjectedCorner* piece[4] = { &this->CutCorners[p[0]], &this->CutCorners[p[1]],
       &this->CutCorners[p[2]], &this->CutCorners[p[3]] };
-    this->AppendFan(piece, constantTau);
+    this->AppendFan(piece);
   }
 }
 

@@ -37,8 +37,8 @@ struct VertexLayout
   bool PreIntegrated = false; ///< PRE_INTEGRATED_COLOR
   double LengthScale = 1;     ///< the grid's longest edge: per-fragment lengths in its units
 
-  /// Floats per vertex: 10 for the paper's methods, 20 per fragment, 14 pre-integrated.
-  int Stride() const { return this->PreIntegrated ? 14 : (this->PerFragment ? 20 : 10); }
+  /// Floats per vertex: 9 for the paper's methods, 20 per fragment, 14 pre-integrated.
+  int Stride() const { return this->PreIntegrated ? 14 : (this->PerFragment ? 20 : 9); }
 };
 
 /// One attribute of the vertices: the shader's name, its first float and its floats.
@@ -102,9 +102,9 @@ public:
   vtkIdType GetNumberOfClipped() const { return this->Clipped; }
 
 private:
-  void AppendFan(const ProjectedCorner* const c[4], bool constantTau);
+  void AppendFan(const ProjectedCorner* const c[4]);
   void AppendVertex(const ProjectedCorner& front, const ProjectedCorner& back,
-    const double color[3], const double opacity[3]);
+    const double color[3], const double opacity[2]);
   void AppendPerFragment(float* v, const ProjectedCorner& front, const ProjectedCorner& back) const;
 
   FanSettings Settings;

@@ -108,10 +108,9 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
   nnsvolume::ViewPoints View;
   nnsvolume::FanBuilder Fans;
 
-  // TEXTURE_OPACITY's tables and their textures (bound for every method).
+  // TEXTURE_OPACITY's table and its texture (bound for every method).
   nnsvolume::OpacityTable Opacity;
-  vtkNew<vtkTextureObject> Table1D;
-  vtkNew<vtkTextureObject> Table2D;
+  vtkNew<vtkTextureObject> OpacityTexture;
 
   int ColorMethod = WILLIAMS_MAX_COLOR; // the one drawn: PRE_INTEGRATED may fall back
   int ProgramKey = -1;
@@ -135,10 +134,8 @@ struct vtkNNSProjectedTetrahedraMapper::vtkInternals
     vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, int colorMethod);
   void BindTables(vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window,
     vtkShaderProgram* program, int colorMethod, double lengthScale);
-  void UpdateOpacityTables(vtkOpenGLRenderWindow* window, int size, double range, double tauScale,
-    double lengthScale, int size2);
-  void SetTableUniforms(
-    vtkShaderProgram* program, double range, double tauScale, double lengthScale, int size2);
+  void UpdateOpacityTable(vtkOpenGLRenderWindow* window, int size, double range);
+  void SetTableUniforms(vtkShaderProgram* program, double range);
   void BindSegmentTables(
     vtkOpenGLRenderWindow* window, vtkShaderProgram* program, double lengthScale);
   void DeactivateTables();
@@ -306,9 +303,9 @@ vtkShaderProgram* vtkNNSProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
 }
 
 //------------------------------------------------------------------------------
-// The opacity tables, covering every optical depth (entry t at u = R t / (1 - t)), bound,
-// and the segment tables (PRE_INTEGRATED); the tables' uniforms set.  The
-// tables are bound for every method: without textures bound while drawing into the
+// The opacity table, covering every optical depth (entry t at u = R t / (1 - t)), bound,
+// and the segment tables (PRE_INTEGRATED); the tables' uniforms set.  The opacity
+// table is bound for every method: without textures bound while drawing into the
 // floating-point framebuffer, Mesa's llvmpipe draws nothing (VTK 9.2 / Mesa 22.3); binding
 // them costs nothing.
 void vtkNNSProjectedTetrahedraMapper::vtkInternals::BindTables(
@@ -317,60 +314,47 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::BindTables(
 {
   const bool perFragment = colorMethod >= PER_FRAGMENT_COLOR;
   const bool sampled = self->OpacityMethod == TEXTURE_OPACITY && !perFragment;
-  const double tauScale = this->Colors.GetTauScale() > 0 ? this->Colors.GetTauScale() : 1.0;
-  const int size2 = std::max(16, std::min(1024, self->OpacityTableSize));
-  this->UpdateOpacityTables(
-    window, self->OpacityTableSize, self->OpacityTableRange, tauScale, lengthScale, size2);
-  this->Table1D->Activate();
-  this->Table2D->Activate();
+  this->UpdateOpacityTable(window, self->OpacityTableSize, self->OpacityTableRange);
+  this->OpacityTexture->Activate();
   if (colorMethod == PRE_INTEGRATED_COLOR)
   {
     this->BindSegmentTables(window, program, lengthScale);
   }
   if (sampled)
   {
-    this->SetTableUniforms(program, self->OpacityTableRange, tauScale, lengthScale, size2);
+    this->SetTableUniforms(program, self->OpacityTableRange);
   }
 }
 
 //------------------------------------------------------------------------------
-// The opacity tables (OpacityTable) as textures, uploaded when their scales change.
-void vtkNNSProjectedTetrahedraMapper::vtkInternals::UpdateOpacityTables(
-  vtkOpenGLRenderWindow* window, int size, double range, double tauScale, double lengthScale,
-  int size2)
+// The opacity table (OpacityTable) as a texture, uploaded when its size or range changes.
+void vtkNNSProjectedTetrahedraMapper::vtkInternals::UpdateOpacityTable(
+  vtkOpenGLRenderWindow* window, int size, double range)
 {
-  if (!this->Opacity.Update(size, range, tauScale, lengthScale, size2))
+  if (!this->Opacity.Update(size, range))
   {
     return;
   }
-  for (vtkTextureObject* texture : { this->Table1D.Get(), this->Table2D.Get() })
-  {
-    texture->SetContext(window);
-    texture->SetWrapS(vtkTextureObject::ClampToEdge);
-    texture->SetWrapT(vtkTextureObject::ClampToEdge);
-    // Nearest entries: bilinear filtering costs llvmpipe more than the whole exponential.
-    texture->SetMinificationFilter(vtkTextureObject::Nearest);
-    texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  }
+  vtkTextureObject* texture = this->OpacityTexture;
+  texture->SetContext(window);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  // Nearest entries: bilinear filtering costs llvmpipe more than the whole exponential.
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
   // Create2DFromRaw takes a non-const pointer but only reads.
-  this->Table1D->Create2DFromRaw(
-    size, 1, 1, VTK_FLOAT, const_cast<float*>(this->Opacity.GetTable1D().data()));
-  this->Table2D->Create2DFromRaw(
-    size2, size2, 1, VTK_FLOAT, const_cast<float*>(this->Opacity.GetTable2D().data()));
+  texture->Create2DFromRaw(
+    size, 1, 1, VTK_FLOAT, const_cast<float*>(this->Opacity.GetTable().data()));
 }
 
 //------------------------------------------------------------------------------
-// TEXTURE_OPACITY's tables and their scales, for the paper's fragment shader.
+// TEXTURE_OPACITY's table, its range and size, for the paper's fragment shader.
 void vtkNNSProjectedTetrahedraMapper::vtkInternals::SetTableUniforms(
-  vtkShaderProgram* program, double range, double tauScale, double lengthScale, int size2)
+  vtkShaderProgram* program, double range)
 {
-  program->SetUniformi("table1D", this->Table1D->GetTextureUnit());
-  program->SetUniformi("table2D", this->Table2D->GetTextureUnit());
-  const float scales[4] = { static_cast<float>(range), static_cast<float>(tauScale),
-    static_cast<float>(lengthScale), 0.0f };
-  program->SetUniform4f("tableScales", scales);
-  const float sizes[2] = { static_cast<float>(this->Opacity.GetSize()), static_cast<float>(size2) };
-  program->SetUniform2f("tableSizes", sizes);
+  program->SetUniformi("table1D", this->OpacityTexture->GetTextureUnit());
+  program->SetUniformf("tableRange", static_cast<float>(range));
+  program->SetUniformf("tableSize", static_cast<float>(this->Opacity.GetSize()));
 }
 
 //------------------------------------------------------------------------------
@@ -421,8 +405,7 @@ void vtkNNSProjectedTetrahedraMapper::vtkInternals::BindSegmentTables(
 //------------------------------------------------------------------------------
 void vtkNNSProjectedTetrahedraMapper::vtkInternals::DeactivateTables()
 {
-  this->Table1D->Deactivate();
-  this->Table2D->Deactivate();
+  this->OpacityTexture->Deactivate();
   if (this->SegmentColors->GetHandle())
   {
     this->SegmentColors->Deactivate();
@@ -684,8 +667,7 @@ void vtkNNSProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window
 {
   if (this->Internals)
   {
-    this->Internals->Table1D->ReleaseGraphicsResources(window);
-    this->Internals->Table2D->ReleaseGraphicsResources(window);
+    this->Internals->OpacityTexture->ReleaseGraphicsResources(window);
     this->Internals->SegmentColors->ReleaseGraphicsResources(window);
     this->Internals->SegmentDepths->ReleaseGraphicsResources(window);
     this->Internals->Opacity.Invalidate();

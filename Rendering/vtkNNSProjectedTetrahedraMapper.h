@@ -13,10 +13,10 @@
  *   back to front among themselves;
  * - each tetrahedron projects to one to four triangles around a "thick" vertex, the
  *   projection of the segment A0A1 where a viewing ray crosses it;
- * - opacity: TEXTURE_OPACITY (default) looks 1 - exp(-u) up in a 1-D table, u = tau l
- *   interpolated from 0 at the thin vertices, where the extinction tau is constant over the
- *   tetrahedron, and 1 - exp(-tau l) in a 2-D table indexed by the interpolated tau and l
- *   where it varies; LINEAR_OPACITY interpolates the opacity itself (Shirley-Tuckman, with
+ * - opacity: TEXTURE_OPACITY (default) looks 1 - exp(-tau l) up in a texture, with the
+ *   extinction tau and the length l interpolated across the fan (l from 0 at the thin
+ *   vertices): the paper's 2-D table of (tau, l) as a 1-D table of u = tau l, the product
+ *   formed per fragment; LINEAR_OPACITY interpolates the opacity itself (Shirley-Tuckman, with
  *   the Mach bands of the paper's Figure 2); EXACT_OPACITY evaluates the exponential per
  *   fragment;
  * - colour: WILLIAMS_MAX_COLOR (default) gives the thick vertex the exact colour of the ray
@@ -46,7 +46,7 @@
  * the volume's model transform and opaque geometry in the scene (depth test) work as with
  * vtkOpenGLProjectedTetrahedraMapper.
  *
- * The opacity tables cover every optical depth: a table entry t holds the opacity at
+ * The opacity table covers every optical depth: its entry t holds the opacity at
  * u = R t / (1 - t), R = OpacityTableRange, so no value is ever clamped below its opacity.
  *
  * @sa vtkNNSVisibilitySort vtkOpenGLProjectedTetrahedraMapper
@@ -135,9 +135,9 @@ public:
 
   ///@{
   /**
-   * Entries of the 1-D opacity table, and of the 2-D table along each axis (at most 1024).
-   * The tables are sampled without filtering (fast on every OpenGL, llvmpipe included): at
-   * the default 1024 the opacity is off by less than 2e-4.  Default 1024.
+   * Entries of the opacity table.  It is sampled without filtering (fast on every OpenGL,
+   * llvmpipe included): the opacity is off by at most half the step between two entries,
+   * less than 2e-4 at the defaults.  Default 4096.
    */
   vtkSetClampMacro(OpacityTableSize, int, 16, 16384);
   vtkGetMacro(OpacityTableSize, int);
@@ -145,8 +145,9 @@ public:
 
   ///@{
   /**
-   * The optical depth u = tau l at the middle of the opacity tables (entry t holds
-   * u = R t / (1 - t)).  Default 4.
+   * The optical depth u = tau l at the middle of the opacity table (entry t holds
+   * u = R t / (1 - t)).  Near R the entries are closest in opacity: 1 spaces them most
+   * evenly.  Default 1.
    */
   vtkSetClampMacro(OpacityTableRange, double, 1e-6, 1e6);
   vtkGetMacro(OpacityTableRange, double);
@@ -232,8 +233,8 @@ protected:
 
   int OpacityMethod = TEXTURE_OPACITY;
   int ColorMethod = WILLIAMS_MAX_COLOR;
-  int OpacityTableSize = 1024;
-  double OpacityTableRange = 4.0;
+  int OpacityTableSize = 4096;
+  double OpacityTableRange = 1.0;
   int VectorMode = FIRST_COMPONENT;
   int VectorComponent = 0;
   double CurvedTolerance = 0.005;

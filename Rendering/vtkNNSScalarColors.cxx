@@ -121,13 +121,12 @@ vtkIdType ScalarColors::ClearNonFinite(vtkDataArray* scalars)
 }
 
 //------------------------------------------------------------------------------
-// Byte colours scaled to 0..1, and the extinctions max(0, A) / unitDistance with their maximum.
+// Byte colours scaled to 0..1, and the extinctions max(0, A) / unitDistance.
 void ScalarColors::Extinctions(bool bytes, double unitDistance)
 {
   const vtkIdType count = this->Colors->GetNumberOfTuples();
   float* c = this->Colors->GetPointer(0);
   this->Tau.resize(count);
-  this->TauScale = 0;
   for (vtkIdType i = 0; i < count; ++i)
   {
     if (bytes)
@@ -139,7 +138,6 @@ void ScalarColors::Extinctions(bool bytes, double unitDistance)
     }
     const double tau = std::max(0.0, static_cast<double>(c[4 * i + 3])) / unitDistance;
     this->Tau[i] = std::isfinite(tau) ? tau : 0.0;
-    this->TauScale = std::max(this->TauScale, this->Tau[i]);
   }
 }
 

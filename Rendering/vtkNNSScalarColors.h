@@ -66,8 +66,6 @@ public:
   const float* GetColors() const { return this->Colors->GetPointer(0); }
   /// Extinction per world unit, per point or cell.
   const std::vector<double>& GetTau() const { return this->Tau; }
-  /// The largest extinction (0 when there is none).
-  double GetTauScale() const { return this->TauScale; }
 
 private:
   vtkIdType ClearNonFinite(vtkDataArray* scalars);
@@ -75,7 +73,6 @@ private:
 
   vtkNew<vtkFloatArray> Colors;
   std::vector<double> Tau;
-  double TauScale = 1;
   vtkTimeStamp NoScalarsReported;
 };
 

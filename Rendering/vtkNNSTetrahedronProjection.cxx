@@ -276,7 +276,7 @@ int ClipToNearPlane(const ProjectedCorner* const c[4], bool parallel,
 
 //------------------------------------------------------------------------------
 void ThickVertexValues(const TetrahedronProjection& projection, ThickColor color,
-  bool linearOpacity, bool constantTau, double rgb[3], double opacity[3])
+  bool linearOpacity, double rgb[3], double opacity[2])
 {
   const ProjectedCorner& front = projection.Front;
   const ProjectedCorner& back = projection.Back;
@@ -294,7 +294,7 @@ void ThickVertexValues(const TetrahedronProjection& projection, ThickColor color
     double alpha;
     SegmentColor(front.Color, front.Tau, back.Color, back.Tau, l, rgb, alpha);
   }
-  opacity[0] = opacity[1] = opacity[2] = 0;
+  opacity[0] = opacity[1] = 0;
   if (linearOpacity)
   {
     opacity[0] = -std::expm1(-meanTau * l);
@@ -303,7 +303,6 @@ void ThickVertexValues(const TetrahedronProjection& projection, ThickColor color
   {
     opacity[0] = meanTau;
     opacity[1] = l;
-    opacity[2] = constantTau ? 1 : 0;
   }
 }
 }

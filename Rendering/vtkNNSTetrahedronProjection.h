@@ -75,11 +75,11 @@ enum class ThickColor
 
 /**
  * The thick vertex's colour and opacity terms.  opacity: with `linearOpacity` the opacity
- * 1 - exp(-tau l) of the segment in [0]; else (mean tau, length l, 1 if tau is constant in the
- * tetrahedron) for the shaders' tables or exponential.
+ * 1 - exp(-tau l) of the segment in [0]; else (mean tau, length l) for the shaders' table or
+ * exponential.
  */
 void ThickVertexValues(const TetrahedronProjection& projection, ThickColor color,
-  bool linearOpacity, bool constantTau, double rgb[3], double opacity[3]);
+  bool linearOpacity, double rgb[3], double opacity[2]);
 }
 
 #endif

@@ -9,9 +9,9 @@
 // interpolating them over the front surface.
 in vec4 vertexClip;
 in vec3 vertexColor;
-in vec3 vertexOpacity;
+in vec2 vertexOpacity;
 out vec3 fColor;
-out vec3 fOpacity;
+out vec2 fOpacity;
 void main()
 {
   fColor = vertexColor;

@@ -86,6 +86,9 @@ QUICK = dict(
     cc_size=200,
 )
 
+# The transfer functions' small real mesh: large whole polyhedra, few cells, so that the
+# fragments' cost shows beside the wavelet's and the flange's.
+TRANSFER_MESH = "openfoam/opposite_walls-whole.vtu"
 COMMITTED_MESHES = ["openfoam/flange-whole.vtu", "openfoam/flange-decomposed.vtu",
                     "openfoam/opposite_walls-whole.vtu",
                     "openfoam/opposite_walls-decomposed.vtu", "gmsh/part-mixed.vtu",
@@ -394,7 +397,8 @@ def run_benchmarks(form, build, wavelets, meshes, foam_case):
     runs["transfer"] = Run("ParaView, transfer functions", [
         "pvbatch", "--force-offscreen-rendering", os.path.join(HERE, "BenchmarkTransferFunctions.py"),
         "--plugin", plugins[0], "--mesh", os.path.join(wavelets, form["tf_wavelet"]),
-        "--foam", foam_case, "--frames", str(form["tf_frames"]), "--size",
+        "--mesh", os.path.join(DATA, TRANSFER_MESH), "--foam", foam_case,
+        "--frames", str(form["tf_frames"]), "--size",
         str(form["tf_size"])]).start()
     runs["curved"] = Run("ParaView, curved cells", [
         "pvbatch", "--force-offscreen-rendering", os.path.join(HERE, "BenchmarkCurvedCells.py"),

@@ -82,7 +82,6 @@ TEST(FanBuilder, ClassOneIsThreeTrianglesAroundTheThickVertex)
   EXPECT_FLOAT_EQ(thick[4], 0.5f); // AVERAGE_COLOR: (C0 + C1) / 2
   EXPECT_FLOAT_EQ(thick[7], 2.0f); // mean extinction
   EXPECT_FLOAT_EQ(thick[8], 1.0f); // length of A0A1
-  EXPECT_FLOAT_EQ(thick[9], 1.0f); // extinction constant over the tetrahedron
   for (vtkIdType k = 1; k < 4; ++k)
   {
     const float* thin = Vertex(fans, k);

@@ -50,7 +50,6 @@ TEST(ScalarColors, TransferFunctionsGiveColourAndExtinction)
   EXPECT_NEAR(tau[1], 0.25, 1e-7);
   EXPECT_NEAR(tau[2], 0.4, 1e-7);
   EXPECT_EQ(tau[3], 0.0); // the NaN: no extinction
-  EXPECT_NEAR(colors.GetTauScale(), 0.4, 1e-7);
 }
 
 TEST(ScalarColors, DependentByteComponentsAreColoursInZeroTo255)

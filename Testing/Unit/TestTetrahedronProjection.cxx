@@ -195,18 +195,15 @@ TEST(TetrahedronProjection, ThickVertexValues)
   projection.Back = At(0, 0, -6, 1.5);
   projection.Front.Color[0] = 1;
   projection.Back.Color[0] = 0;
-  double rgb[3] = { -1, -1, -1 }, opacity[3];
-  nnsvolume::ThickVertexValues(
-    projection, nnsvolume::ThickColor::Average, true, false, rgb, opacity);
+  double rgb[3] = { -1, -1, -1 }, opacity[2];
+  nnsvolume::ThickVertexValues(projection, nnsvolume::ThickColor::Average, true, rgb, opacity);
   EXPECT_NEAR(rgb[0], 0.5, 1e-12);
   EXPECT_NEAR(opacity[0], 1 - std::exp(-1.0 * 2.0), 1e-12); // mean tau 1, length 2
-  nnsvolume::ThickVertexValues(
-    projection, nnsvolume::ThickColor::WilliamsMax, false, true, rgb, opacity);
+  nnsvolume::ThickVertexValues(projection, nnsvolume::ThickColor::WilliamsMax, false, rgb, opacity);
   // The front colour weighs more than the back one: the back is seen through the front.
   EXPECT_GT(rgb[0], 0.5);
   EXPECT_LT(rgb[0], 1.0);
   EXPECT_NEAR(rgb[1], 0.5, 1e-9);
   EXPECT_NEAR(opacity[0], 1.0, 1e-12);
   EXPECT_NEAR(opacity[1], 2.0, 1e-12);
-  EXPECT_EQ(opacity[2], 1.0);
 }

@@ -5,8 +5,9 @@
 // order).  RMS differences in 8-bit units over the volume's footprint, printed as a table.
 // Asserts: PER_FRAGMENT_COLOR within 1.5 on every scene and view; the default (texture
 // opacity, Williams-Max colour) at most half the stock mapper's error on the thick scene;
-// linear opacity worse than texture opacity; a mixed-cell grid and polyhedra of 144 points
-// (faces of 72 vertices) within 1.5 of the reference built on the same tetrahedra.
+// linear opacity worse than texture opacity, and texture opacity within 0.02 of the exact
+// exponential's error with the paper's colours; a mixed-cell grid and polyhedra of 144
+// points (faces of 72 vertices) within 1.5 of the reference built on the same tetrahedra.
 #include "vtkNNSCellTetrahedra.h"
 #include "vtkNNSProjectedTetrahedraMapper.h"
 
@@ -31,6 +32,7 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -176,6 +178,11 @@ int TestNNSExactness(int, char*[])
         if (view < 2)
         {
           Check(errors[0][1] > errors[1][1], label + ": linear opacity worse than texture opacity");
+        }
+        for (int c = 0; c < 2; ++c)
+        {
+          Check(std::abs(errors[1][c] - errors[2][c]) <= 0.02,
+            label + ": texture opacity within 0.02 of the exact exponential's error");
         }
         if (scene.Name == "thick" && view < 2)
         {
