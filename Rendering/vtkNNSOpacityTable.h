@@ -9,8 +9,8 @@
  * bands of the paper's Figure 2) but looked up per fragment in a texture.  The paper indexes
  * a 2-D table by the interpolated tau and l, for hardware that could not multiply per
  * fragment; the fragment shader forms u = tau l from the same interpolated values and looks
- * 1 - exp(-u) up in this 1-D table: the same function, from a table of a thousand entries
- * instead of a million.
+ * 1 - exp(-u) up in this 1-D table: the same function, from a table of a few thousand
+ * entries instead of a million.
  *
  * The table covers every optical depth: entry i holds u = R t / (1 - t), t = i / (n - 1) and R
  * the range, so no depth is ever clamped below its opacity.  The last entry (t = 1) is
@@ -37,7 +37,7 @@ public:
    */
   bool Update(int size, double range);
 
-  /// Forget the scales, so that the next Update computes the table again.
+  /// Forget the size and range, so that the next Update computes the table again.
   void Invalidate() { this->Size = 0; }
 
   /// Entries of the table (0 before the first Update).

@@ -307,7 +307,7 @@ vtkShaderProgram* vtkNNSProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
 // and the segment tables (PRE_INTEGRATED); the tables' uniforms set.  The opacity
 // table is bound for every method: without textures bound while drawing into the
 // floating-point framebuffer, Mesa's llvmpipe draws nothing (VTK 9.2 / Mesa 22.3); binding
-// them costs nothing.
+// it costs nothing.
 void vtkNNSProjectedTetrahedraMapper::vtkInternals::BindTables(
   vtkNNSProjectedTetrahedraMapper* self, vtkOpenGLRenderWindow* window, vtkShaderProgram* program,
   int colorMethod, double lengthScale)
